@@ -1,0 +1,96 @@
+cmake_minimum_required(VERSION 3.25)
+project(rnsim VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Reactionless control of free-floating space robots")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+# Release is -O2 here (not CMake's -O3): the figures in BENCHMARKS.md are for -O2.
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "" FORCE)
+
+option(RNSIM_BUILD_TESTS "Build the tests" ON)
+option(RNSIM_BUILD_BENCHMARKS "Build the Google Benchmark suites" ON)
+option(RNSIM_BUILD_APPS "Build the rnsim command-line tool" ON)
+option(RNSIM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(SUNDIALS REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+if(RNSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/rnsim/version.hpp @ONLY)
+
+# --- header-only core: model, algorithms, controllers (Eigen only) ---
+add_library(rnsim_core INTERFACE)
+add_library(rnsim::core ALIAS rnsim_core)
+target_include_directories(rnsim_core INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(rnsim_core INTERFACE Eigen3::Eigen)
+target_compile_features(rnsim_core INTERFACE cxx_std_17)
+set_target_properties(rnsim_core PROPERTIES EXPORT_NAME core)
+
+# --- URDF input (urdfdom stays private) ---
+add_library(rnsim_urdf src/urdf.cpp)
+add_library(rnsim::urdf ALIAS rnsim_urdf)
+target_link_libraries(rnsim_urdf PUBLIC rnsim_core PRIVATE urdfdom::urdfdom_model)
+set_target_properties(rnsim_urdf PROPERTIES EXPORT_NAME urdf POSITION_INDEPENDENT_CODE ON)
+
+# --- CVODE integration (SUNDIALS stays private) ---
+add_library(rnsim_cvode src/integrator.cpp)
+add_library(rnsim::cvode ALIAS rnsim_cvode)
+target_link_libraries(rnsim_cvode PUBLIC rnsim_core
+  PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
+          SUNDIALS::sunlinsoldense_shared SUNDIALS::sunnonlinsolfixedpoint_shared)
+set_target_properties(rnsim_cvode PROPERTIES EXPORT_NAME cvode POSITION_INDEPENDENT_CODE ON)
+
+set(RNSIM_COMPILED_TARGETS rnsim_urdf rnsim_cvode)
+if(EXISTS ${PROJECT_SOURCE_DIR}/src/sim)
+  include(${PROJECT_SOURCE_DIR}/src/sim/targets.cmake)
+endif()
+
+# --- umbrella ---
+add_library(rnsim INTERFACE)
+add_library(rnsim::rnsim ALIAS rnsim)
+target_link_libraries(rnsim INTERFACE rnsim_core ${RNSIM_COMPILED_TARGETS})
+
+if(RNSIM_BUILD_APPS AND EXISTS ${PROJECT_SOURCE_DIR}/apps/rnsim/CMakeLists.txt)
+  add_subdirectory(apps/rnsim)
+endif()
+
+if(RNSIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(RNSIM_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+
+# --- install and package config ---
+install(DIRECTORY include/rnsim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${PROJECT_BINARY_DIR}/include/rnsim/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rnsim)
+install(TARGETS rnsim_core ${RNSIM_COMPILED_TARGETS} rnsim EXPORT rnsimTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(EXPORT rnsimTargets NAMESPACE rnsim:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rnsim)
+configure_package_config_file(cmake/rnsimConfig.cmake.in ${PROJECT_BINARY_DIR}/rnsimConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rnsim)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/rnsimConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/rnsimConfig.cmake ${PROJECT_BINARY_DIR}/rnsimConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rnsim)
+install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rnsim/models)
+install(FILES package.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/rnsim)

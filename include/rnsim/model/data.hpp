@@ -1,0 +1,89 @@
+/// @file
+/// Scratch and result buffers for the algorithms, allocated once per model.
+#pragma once
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+#include "rnsim/model/model.hpp"
+
+namespace rnsim {
+
+/// Every buffer an algorithm writes. Construct once with DataTpl(model); afterwards no
+/// algorithm allocates. Positions are in the inertial frame unless noted.
+template <typename Scalar>
+struct DataTpl {
+  using VectorX = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+  using MatrixX = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  using Matrix2X = Eigen::Matrix<Scalar, 2, Eigen::Dynamic>;
+  using Vector2 = Eigen::Matrix<Scalar, 2, 1>;
+
+  // forwardKinematics
+  VectorX angle;    ///< absolute body angle (dim nb) [rad]
+  Matrix2X origin;  ///< body frame origins (2 x nb) [m]
+  Matrix2X com;     ///< body CoMs (2 x nb) [m]
+  Matrix2X dof_origin;  ///< origin of each generalized dof's axis (2 x nq)
+  Matrix2X dof_axis;    ///< prismatic-like dofs: unit axis in the plane (2 x nq)
+  Vector2 ee;       ///< end-effector position [m]
+
+  // forwardVelocities (velocity-product accelerations are with qddot = 0)
+  VectorX omega;       ///< body angular velocities (dim nb) [rad/s]
+  Matrix2X v_origin;   ///< body origin velocities (2 x nb)
+  Matrix2X v_com;      ///< body CoM velocities (2 x nb)
+  Matrix2X a0_origin;  ///< origin accelerations at qddot = 0 (2 x nb)
+  Matrix2X a0_com;     ///< CoM accelerations at qddot = 0 (2 x nb)
+
+  // composite quantities of each subtree, positions relative to the base origin
+  VectorX sub_mass;      ///< subtree mass (dim nb)
+  Matrix2X sub_moment;   ///< subtree first moment sum m (c - o_0) (2 x nb)
+  VectorX sub_inertia;   ///< subtree polar inertia about o_0 (dim nb)
+  Matrix2X sub_force;    ///< subtree sum of m a0 (2 x nb)
+  VectorX sub_torque;    ///< subtree sum of (c - o_0) x m a0 (dim nb)
+
+  // full dynamics
+  MatrixX H;        ///< mass matrix (nq x nq)
+  VectorX c;        ///< velocity-dependent terms (dim nq)
+  VectorX qdd;      ///< forwardDynamics result (dim nq)
+  VectorX rhs;      ///< scratch (dim nq)
+  Eigen::LLT<MatrixX> llt;  ///< factorization of H
+
+  // reduced (base translation eliminated) dynamics, r = [phi_b, theta]
+  MatrixX Ht;       ///< reduced inertia [[m~w, m~wm], [m~wm^T, M~m]] (nr x nr), nr = 1+n
+  VectorX ct;       ///< reduced nonlinear terms [c~w; c~m] (dim nr)
+  VectorX rdd;      ///< reducedForwardDynamics result (dim nr)
+  VectorX rrhs;     ///< scratch (dim nr)
+  Eigen::LLT<MatrixX> llt_r;  ///< factorization of Ht
+  VectorX q;        ///< full coordinates recovered from a reduced state (dim nq)
+  VectorX qd;       ///< full velocities recovered from a reduced state (dim nq)
+
+  // Jacobians
+  Eigen::Matrix<Scalar, 2, Eigen::Dynamic> J_ee;   ///< end-effector point Jacobian (2 x nq)
+  Eigen::Matrix<Scalar, 3, Eigen::Dynamic> J_body; ///< body CoM Jacobian [v; omega] (3 x nq)
+  Eigen::Matrix<Scalar, 2, Eigen::Dynamic> J_red;  ///< EE Jacobian, translation eliminated (2 x nr)
+  Eigen::Matrix<Scalar, 2, Eigen::Dynamic> J_gen;  ///< generalized Jacobian (2 x n)
+
+  /// Allocates every buffer for @p model.
+  explicit DataTpl(const ModelTpl<Scalar>& model) {
+    const int nb = model.nb(), nq = model.nq(), nr = 1 + model.nj(), n = model.nj();
+    angle = VectorX::Zero(nb);
+    origin = com = v_origin = v_com = a0_origin = a0_com = Matrix2X::Zero(2, nb);
+    dof_origin = dof_axis = Matrix2X::Zero(2, nq);
+    ee.setZero();
+    omega = sub_mass = sub_inertia = sub_torque = VectorX::Zero(nb);
+    sub_moment = sub_force = Matrix2X::Zero(2, nb);
+    H = MatrixX::Zero(nq, nq);
+    c = qdd = rhs = q = qd = VectorX::Zero(nq);
+    llt = Eigen::LLT<MatrixX>(nq);
+    Ht = MatrixX::Zero(nr, nr);
+    ct = rdd = rrhs = VectorX::Zero(nr);
+    llt_r = Eigen::LLT<MatrixX>(nr);
+    J_ee = Eigen::Matrix<Scalar, 2, Eigen::Dynamic>::Zero(2, nq);
+    J_body = Eigen::Matrix<Scalar, 3, Eigen::Dynamic>::Zero(3, nq);
+    J_red = Eigen::Matrix<Scalar, 2, Eigen::Dynamic>::Zero(2, nr);
+    J_gen = Eigen::Matrix<Scalar, 2, Eigen::Dynamic>::Zero(2, n);
+  }
+};
+
+using Data = DataTpl<double>;
+
+}  // namespace rnsim

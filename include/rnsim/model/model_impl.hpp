@@ -1,0 +1,182 @@
+/// @file
+/// Inline definitions of ModelBuilder, addPointMass and planarChain (included by
+/// model.hpp; kept apart so the declarations stay readable).
+#pragma once
+#include <cmath>
+#include <functional>
+#include <map>
+#include <sstream>
+
+
+namespace rnsim {
+
+namespace detail {
+
+inline std::string num(double v) {
+  std::ostringstream os;
+  os.precision(10);
+  os << v;
+  return os.str();
+}
+
+inline void checkInertial(const std::string& model, const BodySpec& s) {
+  if (!std::isfinite(s.mass) || s.mass <= 0)
+    throw ModelError("model '" + model + "': link '" + s.name + "': mass must be > 0 kg, got " + detail::num(s.mass));
+  if (!std::isfinite(s.izz) || s.izz < 0)
+    throw ModelError("model '" + model + "': link '" + s.name + "': izz must be >= 0 kg m^2, got " + detail::num(s.izz));
+  if (!s.com.allFinite())
+    throw ModelError("model '" + model + "': link '" + s.name + "': CoM offset is not finite");
+}
+
+}  // namespace detail
+
+inline ModelBuilder::ModelBuilder(std::string model_name, std::string base_name, double mass,
+                           const Eigen::Vector2d& com, double izz)
+    : name_(std::move(model_name)) {
+  BodySpec b;
+  b.name = std::move(base_name);
+  b.joint = JointType::Fixed;
+  b.mass = mass;
+  b.com = com;
+  b.izz = izz;
+  detail::checkInertial(name_, b);
+  specs_.push_back(b);
+  ee_body_ = specs_[0].name;
+}
+
+inline ModelBuilder& ModelBuilder::addBody(const BodySpec& s) {
+  detail::checkInertial(name_, s);
+  bool parent_found = false;
+  for (const auto& e : specs_) {
+    if (e.name == s.name) throw ModelError("model '" + name_ + "': duplicate link name '" + s.name + "'");
+    if (!s.joint_name.empty() && e.joint_name == s.joint_name)
+      throw ModelError("model '" + name_ + "': duplicate joint name '" + s.joint_name + "'");
+    parent_found = parent_found || e.name == s.parent;
+  }
+  if (!parent_found)
+    throw ModelError("model '" + name_ + "': joint '" + s.joint_name + "': parent link '" + s.parent +
+                     "' does not exist (add parents before children)");
+  if (!s.joint_xy.allFinite() || !std::isfinite(s.joint_angle))
+    throw ModelError("model '" + name_ + "': joint '" + s.joint_name + "': origin is not finite");
+  BodySpec c = s;
+  if (c.joint == JointType::Revolute && std::abs(std::abs(c.axis_sign) - 1.0) > 1e-12)
+    throw ModelError("model '" + name_ + "': joint '" + s.joint_name + "': revolute axis sign must be +1 or -1, got " +
+                     detail::num(c.axis_sign));
+  if (c.joint == JointType::Prismatic) {
+    const double n = c.axis.norm();
+    if (!(n > 1e-12) || !std::isfinite(n))
+      throw ModelError("model '" + name_ + "': joint '" + s.joint_name + "': prismatic axis must be a nonzero vector in the plane");
+    c.axis /= n;
+  }
+  specs_.push_back(c);
+  return *this;
+}
+
+inline ModelBuilder& ModelBuilder::setEndEffector(const std::string& body, const Eigen::Vector2d& offset,
+                                           std::string name) {
+  ee_body_ = body;
+  ee_offset_ = offset;
+  ee_name_ = std::move(name);
+  return *this;
+}
+
+inline Model ModelBuilder::build() const {
+  // children lists, then a depth-first preorder from the base
+  std::map<std::string, int> index;
+  for (int i = 0; i < static_cast<int>(specs_.size()); ++i) index[specs_[i].name] = i;
+  std::vector<std::vector<int>> children(specs_.size());
+  for (int i = 1; i < static_cast<int>(specs_.size()); ++i) children[index.at(specs_[i].parent)].push_back(i);
+
+  Model m;
+  m.name = name_;
+  std::vector<int> order;
+  std::function<void(int)> visit = [&](int s) {
+    order.push_back(s);
+    for (int c : children[s]) visit(c);
+  };
+  visit(0);
+  std::map<int, int> new_index;
+  for (int i = 0; i < static_cast<int>(order.size()); ++i) new_index[order[i]] = i;
+  for (int i = 0; i < static_cast<int>(order.size()); ++i) {
+    const BodySpec& s = specs_[order[i]];
+    Body b;
+    b.name = s.name;
+    b.joint_name = s.joint_name;
+    b.parent = i == 0 ? -1 : new_index.at(index.at(s.parent));
+    b.joint = i == 0 ? JointType::Fixed : s.joint;
+    b.joint_xy = s.joint_xy;
+    b.joint_angle = s.joint_angle;
+    b.axis_sign = s.axis_sign < 0 ? -1.0 : 1.0;
+    b.axis = s.axis;
+    b.mass = s.mass;
+    b.com = s.com;
+    b.izz = s.izz;
+    if (b.joint != JointType::Fixed) {
+      b.dof = static_cast<int>(m.dof_body.size());
+      m.dof_body.push_back(i);
+    }
+    m.bodies.push_back(b);
+  }
+  for (int i = m.nb() - 1; i >= 0; --i) {
+    int last = i;
+    for (int j = i + 1; j < m.nb(); ++j) {
+      int a = m.bodies[j].parent;
+      while (a > i) a = m.bodies[a].parent;
+      if (a == i) last = j; else break;
+    }
+    m.bodies[i].last_descendant = last;
+  }
+  m.support.resize(m.nb());
+  for (int i = 0; i < m.nb(); ++i) {
+    std::vector<int> path;
+    for (int a = i; a > 0; a = m.bodies[a].parent)
+      if (m.bodies[a].dof >= 0) path.push_back(3 + m.bodies[a].dof);
+    m.support[i] = {0, 1, 2};
+    m.support[i].insert(m.support[i].end(), path.rbegin(), path.rend());
+  }
+  m.ee_body = m.bodyIndex(ee_body_);
+  m.ee_offset = ee_offset_;
+  m.ee_name = ee_name_;
+  return m;
+}
+
+inline Model addPointMass(const Model& model, int body, const Eigen::Vector2d& point, double mass) {
+  if (body < 0 || body >= model.nb())
+    throw ModelError("addPointMass: body index " + std::to_string(body) + " out of range");
+  if (!std::isfinite(mass) || !point.allFinite())
+    throw ModelError("addPointMass: mass and point must be finite");
+  Model m = model;
+  Body& b = m.bodies[body];
+  const double mt = b.mass + mass;
+  if (!(mt > 0))
+    throw ModelError("addPointMass: link '" + b.name + "' would have mass " + detail::num(mt) + " kg (must stay > 0)");
+  const Eigen::Vector2d c = (b.mass * b.com + mass * point) / mt;
+  double izz = b.izz + b.mass * (b.com - c).squaredNorm() + mass * (point - c).squaredNorm();
+  if (izz < 0) izz = 0;  // only reachable by removing more than was added (round-off)
+  b.mass = mt;
+  b.com = c;
+  b.izz = izz;
+  return m;
+}
+
+inline Model planarChain(int n, double link_length, double link_mass, double base_mass, double base_izz) {
+  if (n < 1) throw ModelError("planarChain: need at least one link, got " + std::to_string(n));
+  ModelBuilder b("planar_chain_" + std::to_string(n), "base", base_mass, Eigen::Vector2d::Zero(), base_izz);
+  for (int i = 1; i <= n; ++i) {
+    BodySpec s;
+    s.name = "link" + std::to_string(i);
+    s.parent = i == 1 ? "base" : "link" + std::to_string(i - 1);
+    s.joint_name = "joint" + std::to_string(i);
+    s.joint = JointType::Revolute;
+    s.joint_xy = i == 1 ? Eigen::Vector2d(0, 0.3) : Eigen::Vector2d(link_length, 0);
+    s.joint_angle = i == 1 ? M_PI : 0.0;
+    s.mass = link_mass;
+    s.com = Eigen::Vector2d(link_length / 2, 0);
+    s.izz = link_mass * link_length * link_length / 12.0;
+    b.addBody(s);
+  }
+  b.setEndEffector("link" + std::to_string(n), Eigen::Vector2d(link_length, 0));
+  return b.build();
+}
+
+}  // namespace rnsim

@@ -1,0 +1,233 @@
+// URDF input through urdfdom. Only this file includes urdfdom headers.
+#include <console_bridge/console.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <urdf_parser/urdf_parser.h>
+
+#include <Eigen/Geometry>
+
+#include "rnsim/io/urdf.hpp"
+
+namespace rnsim {
+
+namespace {
+
+// Captures urdfdom's console_bridge messages so they end up in our one-line errors
+// instead of on stderr.
+class CaptureHandler : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error.empty()) first_error = text;
+  }
+  std::string first_error;
+};
+
+std::mutex& parserMutex() {
+  static std::mutex m;
+  return m;
+}
+
+std::string num(double v) {
+  std::ostringstream os;
+  os.precision(10);
+  os << v;
+  return os.str();
+}
+
+std::string oneLine(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
+constexpr double kTol = 1e-9;
+
+struct Frame {
+  std::string body;            // body the frame is rigidly attached to
+  Eigen::Vector2d xy{0, 0};    // frame origin in that body
+  double yaw = 0;              // frame yaw in that body
+};
+
+Model build(const urdf::ModelInterface& u, const std::string& src, const UrdfOptions& opt) {
+  auto fail = [&](const std::string& what) { throw ModelError(src + ": " + what); };
+  const urdf::LinkConstSharedPtr root = u.getRoot();
+  if (!root) fail("no root link");
+  if (!root->inertial) fail("link '" + root->name + "' (the base): missing <inertial>");
+
+  auto inertialOf = [&](const urdf::Link& l, double& m, Eigen::Vector2d& com, double& izz) {
+    const urdf::Inertial& in = *l.inertial;
+    const urdf::Pose& p = in.origin;
+    double qx, qy, qz, qw;
+    p.rotation.getQuaternion(qx, qy, qz, qw);
+    // izz of the link-frame tensor R I R^T (only the zz entry matters in the plane)
+    const Eigen::Matrix3d R = Eigen::Quaterniond(qw, qx, qy, qz).toRotationMatrix();
+    Eigen::Matrix3d I;
+    I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    m = in.mass;
+    com = Eigen::Vector2d(p.position.x, p.position.y);
+    izz = (R * I * R.transpose())(2, 2);
+    if (!std::isfinite(m) || m <= 0) fail("link '" + l.name + "': mass must be > 0 kg, got " + num(m));
+    if (!std::isfinite(izz) || izz < 0) fail("link '" + l.name + "': izz must be >= 0 kg m^2, got " + num(izz));
+  };
+
+  auto planarOrigin = [&](const urdf::Joint& j, Eigen::Vector2d& xy, double& yaw) {
+    const urdf::Pose& p = j.parent_to_joint_origin_transform;
+    if (std::abs(p.position.z) > kTol)
+      fail("joint '" + j.name + "': origin z = " + num(p.position.z) + " m, a planar model needs z = 0");
+    double roll, pitch, y;
+    p.rotation.getRPY(roll, pitch, y);
+    if (std::abs(roll) > kTol || std::abs(pitch) > kTol)
+      fail("joint '" + j.name + "': origin rpy = (" + num(roll) + " " + num(pitch) + " " + num(y) +
+           "), a planar model needs roll = pitch = 0");
+    xy = Eigen::Vector2d(p.position.x, p.position.y);
+    yaw = y;
+  };
+
+  double bm, bizz;
+  Eigen::Vector2d bcom;
+  inertialOf(*root, bm, bcom, bizz);
+  ModelBuilder builder(u.getName(), root->name, bm, bcom, bizz);
+  std::map<std::string, Frame> frames;  // massless fixed leaf links
+  std::vector<std::string> body_order{root->name};
+
+  std::vector<urdf::LinkConstSharedPtr> stack{root};
+  std::map<std::string, int> seen;
+  while (!stack.empty()) {
+    urdf::LinkConstSharedPtr link = stack.back();
+    stack.pop_back();
+    if (seen[link->name]++)
+      fail("link '" + link->name + "' is the child of more than one joint (a kinematic loop); the model must be a tree");
+    // reverse so that the first child is visited first
+    for (auto it = link->child_links.rbegin(); it != link->child_links.rend(); ++it) stack.push_back(*it);
+    if (link == root) continue;
+    const urdf::Joint& j = *link->parent_joint;
+    Eigen::Vector2d xy;
+    double yaw;
+    planarOrigin(j, xy, yaw);
+    if (!link->inertial) {
+      if (j.type != urdf::Joint::FIXED)
+        fail("link '" + link->name + "': missing <inertial> (only a link on a fixed joint may be massless)");
+      if (!link->child_links.empty())
+        fail("link '" + link->name + "': missing <inertial> on a link that has children");
+      Frame f;
+      auto pf = frames.find(j.parent_link_name);
+      if (pf != frames.end()) fail("link '" + link->name + "': parent '" + j.parent_link_name + "' is massless");
+      f.body = j.parent_link_name;
+      f.xy = xy;
+      f.yaw = yaw;
+      frames[link->name] = f;
+      continue;
+    }
+    BodySpec s;
+    s.name = link->name;
+    s.parent = j.parent_link_name;
+    s.joint_name = j.name;
+    s.joint_xy = xy;
+    s.joint_angle = yaw;
+    switch (j.type) {
+      case urdf::Joint::REVOLUTE:
+      case urdf::Joint::CONTINUOUS: {
+        s.joint = JointType::Revolute;
+        const urdf::Vector3& a = j.axis;
+        if (std::abs(a.x) > kTol || std::abs(a.y) > kTol || std::abs(std::abs(a.z) - 1) > kTol)
+          fail("joint '" + j.name + "': axis (" + num(a.x) + " " + num(a.y) + " " + num(a.z) +
+               ") is not +-z; a planar revolute joint needs axis \"0 0 1\" or \"0 0 -1\"");
+        s.axis_sign = a.z > 0 ? 1.0 : -1.0;
+        break;
+      }
+      case urdf::Joint::PRISMATIC: {
+        s.joint = JointType::Prismatic;
+        const urdf::Vector3& a = j.axis;
+        if (std::abs(a.z) > kTol || std::hypot(a.x, a.y) < kTol)
+          fail("joint '" + j.name + "': prismatic axis (" + num(a.x) + " " + num(a.y) + " " + num(a.z) +
+               ") must lie in the plane (z = 0)");
+        s.axis = Eigen::Vector2d(a.x, a.y);
+        break;
+      }
+      case urdf::Joint::FIXED:
+        s.joint = JointType::Fixed;
+        break;
+      case urdf::Joint::FLOATING:
+        fail("joint '" + j.name + "': type 'floating' is not supported (only the root floats)");
+      case urdf::Joint::PLANAR:
+        fail("joint '" + j.name + "': type 'planar' is not supported (use revolute, prismatic or fixed)");
+      default:
+        fail("joint '" + j.name + "': unsupported joint type");
+    }
+    inertialOf(*link, s.mass, s.com, s.izz);
+    try {
+      builder.addBody(s);
+    } catch (const ModelError& e) {
+      fail(e.what());
+    }
+    body_order.push_back(link->name);
+  }
+
+  // End-effector
+  std::string ee_link = opt.end_effector_link;
+  if (ee_link.empty()) {
+    if (frames.size() == 1) {
+      ee_link = frames.begin()->first;
+    } else {
+      // last leaf body (depth-first), tip at the given offset
+      ee_link = body_order.back();
+    }
+  }
+  auto f = frames.find(ee_link);
+  Eigen::Vector2d off;
+  std::string body;
+  if (f != frames.end()) {
+    body = f->second.body;
+    const double c = std::cos(f->second.yaw), s = std::sin(f->second.yaw);
+    off = f->second.xy + Eigen::Vector2d(c * opt.end_effector_offset.x() - s * opt.end_effector_offset.y(),
+                                         s * opt.end_effector_offset.x() + c * opt.end_effector_offset.y());
+  } else {
+    if (!u.getLink(ee_link)) fail("end-effector link '" + ee_link + "' does not exist");
+    body = ee_link;
+    off = opt.end_effector_offset;
+  }
+  builder.setEndEffector(body, off, ee_link);
+  try {
+    return builder.build();
+  } catch (const ModelError& e) {
+    fail(e.what());
+  }
+  return Model{};  // unreachable
+}
+
+}  // namespace
+
+Model loadUrdfString(const std::string& xml, const std::string& source_name, const UrdfOptions& options) {
+  urdf::ModelInterfaceSharedPtr u;
+  std::string err;
+  {
+    std::lock_guard<std::mutex> lock(parserMutex());
+    CaptureHandler h;
+    console_bridge::OutputHandler* previous = console_bridge::getOutputHandler();
+    console_bridge::useOutputHandler(&h);
+    try {
+      u = urdf::parseURDF(xml);
+    } catch (const std::exception& e) {
+      h.first_error = e.what();
+    }
+    console_bridge::useOutputHandler(previous);
+    err = h.first_error;
+  }
+  if (!u) throw ModelError(source_name + ": not a valid URDF: " + oneLine(err.empty() ? "parse failed" : err));
+  return build(*u, source_name, options);
+}
+
+Model loadUrdf(const std::string& path, const UrdfOptions& options) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ModelError(path + ": cannot open URDF file (does it exist?)");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return loadUrdfString(ss.str(), path, options);
+}
+
+}  // namespace rnsim

@@ -1,0 +1,19 @@
+# Installs rnsim into a staging prefix and builds a tiny consumer project against it
+# with find_package(rnsim REQUIRED).
+set(stage ${CMAKE_CURRENT_BINARY_DIR}/stage)
+add_test(NAME package.install
+  COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${stage})
+add_test(NAME package.consumer_configure
+  COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/consumer -B ${CMAKE_CURRENT_BINARY_DIR}/consumer
+          -DCMAKE_PREFIX_PATH=${stage} -DCMAKE_BUILD_TYPE=Release
+          -DRNSIM_MODELS_DIR=${PROJECT_SOURCE_DIR}/models)
+add_test(NAME package.consumer_build
+  COMMAND ${CMAKE_COMMAND} --build ${CMAKE_CURRENT_BINARY_DIR}/consumer)
+add_test(NAME package.consumer_run COMMAND ${CMAKE_CURRENT_BINARY_DIR}/consumer/consumer)
+set_tests_properties(package.install PROPERTIES FIXTURES_SETUP rnsim_stage LABELS package)
+set_tests_properties(package.consumer_configure PROPERTIES FIXTURES_REQUIRED rnsim_stage
+  FIXTURES_SETUP rnsim_consumer_cfg LABELS package)
+set_tests_properties(package.consumer_build PROPERTIES FIXTURES_REQUIRED rnsim_consumer_cfg
+  FIXTURES_SETUP rnsim_consumer_bin LABELS package)
+set_tests_properties(package.consumer_run PROPERTIES FIXTURES_REQUIRED rnsim_consumer_bin
+  PASS_REGULAR_EXPRESSION "m~w = 2[0-9.]+ kg m\\^2" LABELS package)

@@ -1,0 +1,6 @@
+cmake_minimum_required(VERSION 3.25)
+project(rnsim_consumer CXX)
+find_package(rnsim 0.1 REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE rnsim::rnsim)
+target_compile_definitions(consumer PRIVATE RNSIM_MODELS_DIR="${RNSIM_MODELS_DIR}")

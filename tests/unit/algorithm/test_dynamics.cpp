@@ -1,0 +1,150 @@
+// Full-model algorithms: mass matrix, velocity terms, Jacobians, momentum, energy.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+
+#include "fixtures.hpp"
+
+using namespace rnsim;
+using rnsim_test::randomVector;
+
+namespace {
+
+std::vector<Model> models() {
+  return {rnsim_test::paperModel(), rnsim_test::branchedModel(), planarChain(6)};
+}
+
+// c_i = sum_jk (dH_ij/dq_k - 1/2 dH_jk/dq_i) qd_j qd_k, with dH/dq by central differences.
+Eigen::VectorXd christoffel(const Model& m, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+  const int nq = m.nq();
+  const double h = 1e-6;
+  std::vector<Eigen::MatrixXd> dH(nq);
+  Data d(m);
+  for (int k = 0; k < nq; ++k) {
+    Eigen::VectorXd qp = q, qm = q;
+    qp(k) += h;
+    qm(k) -= h;
+    forwardKinematics(m, d, qp);
+    const Eigen::MatrixXd Hp = massMatrix(m, d);
+    forwardKinematics(m, d, qm);
+    const Eigen::MatrixXd Hm = massMatrix(m, d);
+    dH[k] = (Hp - Hm) / (2 * h);
+  }
+  Eigen::VectorXd c = Eigen::VectorXd::Zero(nq);
+  for (int i = 0; i < nq; ++i)
+    for (int j = 0; j < nq; ++j)
+      for (int k = 0; k < nq; ++k) c(i) += (dH[k](i, j) - 0.5 * dH[i](j, k)) * qd(j) * qd(k);
+  return c;
+}
+
+}  // namespace
+
+TEST(Dynamics, MassMatrixSymmetricPositiveDefinite) {
+  std::mt19937 rng(1);
+  for (const Model& m : models()) {
+    Data d(m);
+    for (int trial = 0; trial < 50; ++trial) {
+      const Eigen::VectorXd q = randomVector(rng, m.nq(), -3, 3);
+      forwardKinematics(m, d, q);
+      const Eigen::MatrixXd H = massMatrix(m, d);
+      EXPECT_LT((H - H.transpose()).norm(), 1e-12 * H.norm()) << m.name;
+      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(H);
+      EXPECT_GT(es.eigenvalues().minCoeff(), 0.0) << m.name;
+      EXPECT_NEAR(H(0, 0), m.totalMass(), 1e-12);
+    }
+  }
+}
+
+TEST(Dynamics, KineticEnergyMatchesBodySum) {
+  std::mt19937 rng(2);
+  for (const Model& m : models()) {
+    Data d(m);
+    for (int trial = 0; trial < 50; ++trial) {
+      const Eigen::VectorXd q = randomVector(rng, m.nq(), -3, 3);
+      const Eigen::VectorXd qd = randomVector(rng, m.nq(), -1, 1);
+      forwardKinematics(m, d, q);
+      forwardVelocities(m, d, qd);
+      massMatrix(m, d);
+      const double T_body = kineticEnergy(m, d);
+      const double T_H = 0.5 * qd.dot(d.H * qd);
+      EXPECT_NEAR(T_H, T_body, 1e-12 * T_body) << m.name;
+    }
+  }
+}
+
+TEST(Dynamics, NonlinearEffectsMatchChristoffelForm) {
+  std::mt19937 rng(3);
+  for (const Model& m : models()) {
+    Data d(m);
+    for (int trial = 0; trial < 10; ++trial) {
+      const Eigen::VectorXd q = randomVector(rng, m.nq(), -3, 3);
+      const Eigen::VectorXd qd = randomVector(rng, m.nq(), -1, 1);
+      forwardKinematics(m, d, q);
+      forwardVelocities(m, d, qd);
+      const Eigen::VectorXd c = nonlinearEffects(m, d);
+      const Eigen::VectorXd cf = christoffel(m, q, qd);
+      EXPECT_LT((c - cf).norm(), 1e-6 * std::max(1.0, cf.norm())) << m.name << "\n" << c.transpose() << "\n" << cf.transpose();
+    }
+  }
+}
+
+TEST(Dynamics, PointJacobianMatchesFiniteDifferences) {
+  std::mt19937 rng(4);
+  for (const Model& m : models()) {
+    Data d(m);
+    const Eigen::VectorXd q = randomVector(rng, m.nq(), -3, 3);
+    forwardKinematics(m, d, q);
+    const Eigen::MatrixXd J = endEffectorJacobian(m, d);
+    const Eigen::MatrixXd Jb = bodyJacobian(m, d, m.nb() - 1);
+    const double h = 1e-6;
+    for (int k = 0; k < m.nq(); ++k) {
+      Eigen::VectorXd qp = q, qm = q;
+      qp(k) += h;
+      qm(k) -= h;
+      forwardKinematics(m, d, qp);
+      const Eigen::Vector2d ep = d.ee, cp = d.com.col(m.nb() - 1);
+      const double ap = d.angle(m.nb() - 1);
+      forwardKinematics(m, d, qm);
+      EXPECT_LT((J.col(k) - (ep - d.ee) / (2 * h)).norm(), 1e-8) << m.name << " dof " << k;
+      EXPECT_LT((Jb.col(k).head<2>() - (cp - d.com.col(m.nb() - 1)) / (2 * h)).norm(), 1e-8);
+      EXPECT_NEAR(Jb(2, k), (ap - d.angle(m.nb() - 1)) / (2 * h), 1e-8);
+    }
+  }
+}
+
+TEST(Dynamics, MomentaFromJacobiansAndMassMatrix) {
+  // The base rows of H qdot are the linear momentum and the angular momentum about the
+  // base origin: two independent computations of the same quantities.
+  std::mt19937 rng(5);
+  for (const Model& m : models()) {
+    Data d(m);
+    const Eigen::VectorXd q = randomVector(rng, m.nq(), -3, 3);
+    const Eigen::VectorXd qd = randomVector(rng, m.nq(), -1, 1);
+    forwardKinematics(m, d, q);
+    forwardVelocities(m, d, qd);
+    massMatrix(m, d);
+    const Eigen::VectorXd hq = d.H * qd;
+    const Eigen::Vector2d p = linearMomentum(m, d);
+    EXPECT_NEAR(hq(0), p(0), 1e-10 * (1 + p.norm()));
+    EXPECT_NEAR(hq(1), p(1), 1e-10 * (1 + p.norm()));
+    const double L0 = angularMomentum(m, d, d.origin.col(0));
+    EXPECT_NEAR(hq(2), L0, 1e-10 * (1 + std::abs(L0)));
+  }
+}
+
+TEST(Dynamics, ForwardDynamicsInvertsInverseDynamics) {
+  std::mt19937 rng(6);
+  for (const Model& m : models()) {
+    Data d(m);
+    const Eigen::VectorXd q = randomVector(rng, m.nq(), -3, 3);
+    const Eigen::VectorXd qd = randomVector(rng, m.nq(), -1, 1);
+    const Eigen::VectorXd tau = randomVector(rng, m.nj(), -5, 5);
+    const double trw = 0.7;
+    const Eigen::VectorXd qdd = forwardDynamics(m, d, q, qd, trw, tau);
+    Eigen::VectorXd Q = d.H * qdd + d.c;
+    EXPECT_NEAR(Q(0), 0.0, 1e-9);
+    EXPECT_NEAR(Q(1), 0.0, 1e-9);
+    EXPECT_NEAR(Q(2), trw, 1e-9);
+    EXPECT_LT((Q.tail(m.nj()) - tau).norm(), 1e-9);
+  }
+}

@@ -1,0 +1,46 @@
+// Shared robots and random states for the unit tests.
+#pragma once
+
+#include <random>
+
+#include "rnsim/io/urdf.hpp"
+#include "rnsim/rnsim.hpp"
+
+namespace rnsim_test {
+
+/// The paper's robot from models/paper_3r.urdf.
+inline rnsim::Model paperModel() { return rnsim::loadUrdf(RNSIM_MODELS_DIR "/paper_3r.urdf"); }
+
+/// A branched robot with revolute, prismatic and fixed joints and offset CoMs, so the
+/// algorithms are exercised beyond a serial revolute chain.
+inline rnsim::Model branchedModel() {
+  using rnsim::BodySpec;
+  using rnsim::JointType;
+  rnsim::ModelBuilder b("branched", "base", 300.0, Eigen::Vector2d(0.05, -0.02), 25.0);
+  auto add = [&](const char* name, const char* parent, const char* joint, JointType t,
+                 Eigen::Vector2d xy, double yaw, double m, Eigen::Vector2d com, double izz,
+                 double sign = 1.0, Eigen::Vector2d axis = Eigen::Vector2d::UnitX()) {
+    BodySpec s;
+    s.name = name; s.parent = parent; s.joint_name = joint; s.joint = t; s.joint_xy = xy;
+    s.joint_angle = yaw; s.mass = m; s.com = com; s.izz = izz; s.axis_sign = sign; s.axis = axis;
+    b.addBody(s);
+  };
+  add("a1", "base", "ja1", JointType::Revolute, {0.0, 0.4}, 0.3, 12.0, {0.4, 0.05}, 0.9);
+  add("a2", "a1", "ja2", JointType::Prismatic, {0.8, 0.0}, 0.0, 6.0, {0.1, 0.0}, 0.2, 1.0, {1.0, 0.2});
+  add("a3", "a2", "ja3", JointType::Revolute, {0.3, 0.0}, -0.2, 4.0, {0.25, -0.03}, 0.1, -1.0);
+  add("b1", "base", "jb1", JointType::Revolute, {0.1, -0.4}, -1.2, 10.0, {0.35, 0.0}, 0.6);
+  add("b2", "b1", "jb2", JointType::Fixed, {0.7, 0.0}, 0.5, 3.0, {0.1, 0.1}, 0.05);
+  add("b3", "b2", "jb3", JointType::Revolute, {0.2, 0.0}, 0.0, 5.0, {0.3, 0.0}, 0.15);
+  b.setEndEffector("a3", Eigen::Vector2d(0.5, 0.0), "tip");
+  return b.build();
+}
+
+/// Uniform random vector in [lo, hi]^n.
+inline Eigen::VectorXd randomVector(std::mt19937& rng, int n, double lo, double hi) {
+  std::uniform_real_distribution<double> u(lo, hi);
+  Eigen::VectorXd v(n);
+  for (int i = 0; i < n; ++i) v(i) = u(rng);
+  return v;
+}
+
+}  // namespace rnsim_test

@@ -1,0 +1,99 @@
+// URDF input: accepted planar models and the documented rejections.
+#include <gtest/gtest.h>
+
+#include "fixtures.hpp"
+
+using namespace rnsim;
+
+namespace {
+
+const char* kLink = R"(<link name="%s"><inertial><origin xyz="0.5 0 0"/><mass value="2"/>
+  <inertia ixx="0" ixy="0" ixz="0" iyy="0.2" iyz="0" izz="0.2"/></inertial></link>)";
+
+std::string link(const std::string& name) {
+  std::string s = kLink;
+  return s.replace(s.find("%s"), 2, name);
+}
+
+std::string joint(const std::string& name, const std::string& type, const std::string& parent,
+                  const std::string& child, const std::string& origin = R"(xyz="1 0 0" rpy="0 0 0")",
+                  const std::string& axis = "0 0 1") {
+  return "<joint name=\"" + name + "\" type=\"" + type + "\"><parent link=\"" + parent +
+         "\"/><child link=\"" + child + "\"/><origin " + origin + "/><axis xyz=\"" + axis +
+         "\"/><limit lower=\"-3\" upper=\"3\" effort=\"1\" velocity=\"1\"/></joint>";
+}
+
+std::string robot(const std::string& body) { return "<robot name=\"r\">" + link("base") + body + "</robot>"; }
+
+// The message of the ModelError that loading @p xml throws ("" if none).
+std::string errorOf(const std::string& xml, const UrdfOptions& opt = {}) {
+  try {
+    loadUrdfString(xml, "test.urdf", opt);
+  } catch (const ModelError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+void expectContains(const std::string& msg, const std::vector<std::string>& parts) {
+  ASSERT_FALSE(msg.empty()) << "no error thrown";
+  EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+  for (const auto& p : parts) EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' not in: " << msg;
+}
+
+}  // namespace
+
+TEST(Urdf, AcceptsRevolutePrismaticFixedAndNegativeAxis) {
+  const std::string xml = robot(joint("j1", "revolute", "base", "l1") + link("l1") +
+                                joint("j2", "prismatic", "l1", "l2", R"(xyz="1 0 0" rpy="0 0 0.5")", "1 0 0") + link("l2") +
+                                joint("j3", "continuous", "l2", "l3", R"(xyz="1 0 0")", "0 0 -1") + link("l3") +
+                                joint("jf", "fixed", "l3", "tool") + "<link name=\"tool\"/>");
+  const Model m = loadUrdfString(xml, "test.urdf");
+  EXPECT_EQ(m.nj(), 3);
+  EXPECT_EQ(m.bodies[2].joint, JointType::Prismatic);
+  EXPECT_EQ(m.bodies[3].axis_sign, -1.0);
+  EXPECT_EQ(m.ee_name, "tool");
+  EXPECT_EQ(m.ee_body, 3);
+  EXPECT_EQ(m.ee_offset, Eigen::Vector2d(1, 0));
+  UrdfOptions o;
+  o.end_effector_link = "l2";
+  o.end_effector_offset = Eigen::Vector2d(0.25, 0);
+  const Model m2 = loadUrdfString(xml, "test.urdf", o);
+  EXPECT_EQ(m2.ee_body, 2);
+  EXPECT_EQ(m2.ee_offset, Eigen::Vector2d(0.25, 0));
+}
+
+TEST(Urdf, RejectsNonPlanarAndInvalidModels) {
+  expectContains(errorOf(robot(joint("j1", "revolute", "base", "l1", R"(xyz="1 0 0")", "0 1 0") + link("l1"))),
+                 {"test.urdf", "joint 'j1'", "axis", "+-z"});
+  expectContains(errorOf(robot(joint("j1", "revolute", "base", "l1", R"(xyz="1 0 0.2")") + link("l1"))),
+                 {"test.urdf", "joint 'j1'", "z = 0.2"});
+  expectContains(errorOf(robot(joint("j1", "revolute", "base", "l1", R"(xyz="1 0 0" rpy="0.1 0 0")") + link("l1"))),
+                 {"joint 'j1'", "roll"});
+  expectContains(errorOf(robot(joint("j1", "revolute", "base", "l1") + "<link name=\"l1\"/>")),
+                 {"link 'l1'", "missing <inertial>"});
+  std::string zero = link("l1");
+  zero.replace(zero.find("value=\"2\""), 9, "value=\"0\"");
+  expectContains(errorOf(robot(joint("j1", "revolute", "base", "l1") + zero)), {"link 'l1'", "mass must be > 0"});
+  expectContains(errorOf(robot(joint("j1", "floating", "base", "l1") + link("l1"))), {"joint 'j1'", "floating"});
+  expectContains(errorOf(robot(joint("j1", "planar", "base", "l1") + link("l1"))), {"joint 'j1'", "planar"});
+  expectContains(errorOf(robot(joint("j1", "prismatic", "base", "l1", R"(xyz="1 0 0")", "0 0 1") + link("l1"))),
+                 {"joint 'j1'", "prismatic axis"});
+  // a loop: l2 gets two parents
+  expectContains(errorOf(robot(joint("j1", "revolute", "base", "l1") + link("l1") + joint("j2", "revolute", "l1", "l2") +
+                               link("l2") + joint("j3", "revolute", "base", "l2"))),
+                 {"test.urdf", "link 'l2'", "loop"});
+  expectContains(errorOf("<robot name=\"r\"><link name=\"base\">"), {"test.urdf", "not a valid URDF"});
+  UrdfOptions o;
+  o.end_effector_link = "nope";
+  expectContains(errorOf(robot(joint("j1", "revolute", "base", "l1") + link("l1")), o), {"end-effector link 'nope'"});
+}
+
+TEST(Urdf, MissingFile) {
+  try {
+    loadUrdf("/nonexistent/robot.urdf");
+    FAIL();
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/robot.urdf: cannot open"), std::string::npos);
+  }
+}

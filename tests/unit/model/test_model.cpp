@@ -1,0 +1,93 @@
+// ModelBuilder and the paper's robot as CONVENTIONS.md defines it.
+#include <gtest/gtest.h>
+
+#include "fixtures.hpp"
+
+using namespace rnsim;
+
+TEST(PaperRobot, MatchesConventions) {
+  const Model m = rnsim_test::paperModel();
+  ASSERT_EQ(m.nj(), 3);
+  ASSERT_EQ(m.nb(), 4);
+  EXPECT_EQ(m.bodies[0].name, "base");
+  EXPECT_DOUBLE_EQ(m.bodies[0].mass, 1000.0);
+  EXPECT_DOUBLE_EQ(m.bodies[0].izz, 60.0);
+  EXPECT_EQ(m.bodies[0].com, Eigen::Vector2d(0, 0));
+  for (int i = 1; i <= 3; ++i) {
+    const Body& b = m.bodies[i];
+    EXPECT_EQ(b.joint, JointType::Revolute);
+    EXPECT_DOUBLE_EQ(b.mass, 20.0);
+    EXPECT_NEAR(b.izz, 20.0 / 12.0, 1e-15);
+    EXPECT_EQ(b.com, Eigen::Vector2d(0.5, 0));
+    EXPECT_EQ(b.axis_sign, 1.0);
+  }
+  EXPECT_EQ(m.bodies[1].joint_xy, Eigen::Vector2d(0, 0.3));
+  EXPECT_NEAR(m.bodies[1].joint_angle, M_PI, 1e-15);
+  EXPECT_EQ(m.bodies[2].joint_xy, Eigen::Vector2d(1, 0));
+  EXPECT_EQ(m.ee_body, 3);
+  EXPECT_EQ(m.ee_offset, Eigen::Vector2d(1, 0));
+  EXPECT_EQ(m.ee_name, "end_effector");
+
+  // theta = 0: link 1 points along -x from (0, 0.3); the arm lies along -x.
+  Data d(m);
+  forwardKinematics(m, d, Eigen::VectorXd::Zero(6));
+  EXPECT_LT((d.origin.col(1) - Eigen::Vector2d(0, 0.3)).norm(), 1e-15);
+  EXPECT_LT((d.ee - Eigen::Vector2d(-3, 0.3)).norm(), 1e-14);
+  // CONVENTIONS.md: arm CoM to base CoM at [29 170 10] deg is about 0.18 m.
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(6);
+  q.tail(3) << 29 * M_PI / 180, 170 * M_PI / 180, 10 * M_PI / 180;
+  forwardKinematics(m, d, q);
+  Eigen::Vector2d arm = Eigen::Vector2d::Zero();
+  for (int i = 1; i <= 3; ++i) arm += 20.0 * d.com.col(i);
+  arm /= 60.0;
+  EXPECT_NEAR(arm.norm(), 0.18, 0.01);
+}
+
+TEST(Builder, DepthFirstOrderAndSupport) {
+  const Model m = rnsim_test::branchedModel();
+  ASSERT_EQ(m.nb(), 7);
+  EXPECT_EQ(m.nj(), 5);  // jb2 is fixed
+  // preorder: base, a1, a2, a3, b1, b2, b3
+  EXPECT_EQ(m.bodies[3].name, "a3");
+  EXPECT_EQ(m.bodies[4].name, "b1");
+  EXPECT_EQ(m.bodies[1].last_descendant, 3);
+  EXPECT_EQ(m.bodies[0].last_descendant, 6);
+  EXPECT_EQ(m.support[6], (std::vector<int>{0, 1, 2, 3 + m.bodies[4].dof, 3 + m.bodies[6].dof}));
+  EXPECT_TRUE(m.isAncestor(4, 6));
+  EXPECT_FALSE(m.isAncestor(1, 6));
+  EXPECT_EQ(m.jointIndex("jb3"), m.bodies[6].dof);
+}
+
+TEST(Builder, RejectsBadInput) {
+  EXPECT_THROW(ModelBuilder("m", "base", 0.0, Eigen::Vector2d::Zero(), 1.0), ModelError);
+  EXPECT_THROW(ModelBuilder("m", "base", 1.0, Eigen::Vector2d::Zero(), -1.0), ModelError);
+  ModelBuilder b("m", "base", 1.0, Eigen::Vector2d::Zero(), 1.0);
+  BodySpec s;
+  s.name = "l"; s.parent = "nowhere"; s.joint_name = "j"; s.mass = 1;
+  try {
+    b.addBody(s);
+    FAIL() << "missing parent accepted";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("parent link 'nowhere'"), std::string::npos) << e.what();
+  }
+  s.parent = "base";
+  s.mass = std::nan("");
+  EXPECT_THROW(b.addBody(s), ModelError);
+  s.mass = 1;
+  b.addBody(s);
+  EXPECT_THROW(b.addBody(s), ModelError);  // duplicate name
+  b.setEndEffector("missing", Eigen::Vector2d::Zero());
+  EXPECT_THROW(b.build(), ModelError);
+}
+
+TEST(Builder, PointMassParallelAxis) {
+  const Model m = rnsim_test::paperModel();
+  const Model p = addPointMass(m, m.ee_body, m.ee_offset, 10.0);
+  const Body& b = p.bodies[m.ee_body];
+  EXPECT_DOUBLE_EQ(b.mass, 30.0);
+  EXPECT_NEAR(b.com.x(), (20 * 0.5 + 10 * 1.0) / 30, 1e-15);
+  // rod about its own CoM + parallel axis for rod and point
+  const double c = (20 * 0.5 + 10.0) / 30;
+  EXPECT_NEAR(b.izz, 20.0 / 12 + 20 * (0.5 - c) * (0.5 - c) + 10 * (1 - c) * (1 - c), 1e-13);
+  EXPECT_THROW(addPointMass(m, m.ee_body, m.ee_offset, -25.0), ModelError);
+}
