@@ -56,9 +56,15 @@ target_link_libraries(rnsim_cvode PUBLIC rnsim_core
           SUNDIALS::sunlinsoldense_shared SUNDIALS::sunnonlinsolfixedpoint_shared)
 set_target_properties(rnsim_cvode PROPERTIES EXPORT_NAME cvode POSITION_INDEPENDENT_CODE ON)
 
-set(RNSIM_COMPILED_TARGETS rnsim_urdf rnsim_cvode)
-if(EXISTS ${PROJECT_SOURCE_DIR}/src/sim)
-  include(${PROJECT_SOURCE_DIR}/src/sim/targets.cmake)
+# --- phase simulation (double only, over rnsim_cvode) ---
+add_library(rnsim_sim src/simulator.cpp)
+add_library(rnsim::sim ALIAS rnsim_sim)
+target_link_libraries(rnsim_sim PUBLIC rnsim_core rnsim_cvode)
+set_target_properties(rnsim_sim PROPERTIES EXPORT_NAME sim POSITION_INDEPENDENT_CODE ON)
+
+set(RNSIM_COMPILED_TARGETS rnsim_urdf rnsim_cvode rnsim_sim)
+if(EXISTS ${PROJECT_SOURCE_DIR}/src/plan.cpp)
+  include(${PROJECT_SOURCE_DIR}/cmake/plan_targets.cmake)
 endif()
 
 # --- umbrella ---

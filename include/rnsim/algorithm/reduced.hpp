@@ -50,6 +50,24 @@ Eigen::Matrix<Scalar, 2, 1> baseVelocityFromMomentum(const ModelTpl<Scalar>& mod
   return v;
 }
 
+/// Reduced inertia H~ = H_rr - H_rv H_vr / M of eq. (1) into data.Ht (nr x nr), from
+/// data.H (after reducedKinematics or massMatrix). Position-level only. Returns data.Ht.
+template <typename Scalar>
+const typename DataTpl<Scalar>::MatrixX& reducedInertia(const ModelTpl<Scalar>& model,
+                                                        DataTpl<Scalar>& data) {
+  const int nr = model.nj() + 1;
+  const Scalar M = data.H(0, 0);
+  for (int j = 0; j < nr; ++j) {
+    const Scalar hx = data.H(0, 2 + j) / M, hy = data.H(1, 2 + j) / M;
+    for (int i = j; i < nr; ++i) {
+      const Scalar v = data.H(2 + i, 2 + j) - hx * data.H(0, 2 + i) - hy * data.H(1, 2 + i);
+      data.Ht(i, j) = v;
+      data.Ht(j, i) = v;
+    }
+  }
+  return data.Ht;
+}
+
 /// Every term of eq. (1) at reduced state (r, rd) with system CoM @p com: data.Ht
 /// (m~w, m~wm, M~m), data.ct (c~w, c~m), the full q, qdot (data.q, data.qd) and all
 /// kinematics. Returns data.Ht.
@@ -65,16 +83,10 @@ const typename DataTpl<Scalar>::MatrixX& reducedDynamics(const ModelTpl<Scalar>&
   data.qd.tail(nr) = rd;
   forwardVelocities(model, data, data.qd);
   nonlinearEffects(model, data);
+  reducedInertia(model, data);
   const Scalar M = data.H(0, 0);
-  for (int j = 0; j < nr; ++j) {
-    const Scalar hx = data.H(0, 2 + j) / M, hy = data.H(1, 2 + j) / M;
-    for (int i = j; i < nr; ++i) {
-      const Scalar v = data.H(2 + i, 2 + j) - hx * data.H(0, 2 + i) - hy * data.H(1, 2 + i);
-      data.Ht(i, j) = v;
-      data.Ht(j, i) = v;
-    }
-    data.ct(j) = data.c(2 + j) - hx * data.c(0) - hy * data.c(1);
-  }
+  for (int j = 0; j < nr; ++j)
+    data.ct(j) = data.c(2 + j) - (data.H(0, 2 + j) * data.c(0) + data.H(1, 2 + j) * data.c(1)) / M;
   return data.Ht;
 }
 
@@ -111,18 +123,15 @@ const Eigen::Matrix<Scalar, 2, Eigen::Dynamic>& reducedEndEffectorJacobian(
 
 /// Generalized Jacobian (2 x n) of Umetani & Yoshida (1989): v_e = J_gen dtheta when the
 /// total linear and angular momentum are zero, i.e. w_b = -m~wm dtheta / m~w (eq. 2).
-/// Requires reducedKinematics; computes data.J_red on the way.
+/// Requires reducedKinematics; computes data.J_red and data.Ht on the way.
 template <typename Scalar>
 const Eigen::Matrix<Scalar, 2, Eigen::Dynamic>& generalizedJacobian(const ModelTpl<Scalar>& model,
                                                                      DataTpl<Scalar>& data) {
   reducedEndEffectorJacobian(model, data);
   const int n = model.nj();
-  const Scalar mw = data.H(2, 2) - (data.H(0, 2) * data.H(0, 2) + data.H(1, 2) * data.H(1, 2)) / data.H(0, 0);
-  for (int k = 0; k < n; ++k) {
-    const Scalar mwm = data.H(2, 3 + k) -
-                       (data.H(0, 2) * data.H(0, 3 + k) + data.H(1, 2) * data.H(1, 3 + k)) / data.H(0, 0);
-    data.J_gen.col(k) = data.J_red.col(1 + k) - data.J_red.col(0) * (mwm / mw);
-  }
+  reducedInertia(model, data);
+  const Scalar mw = data.Ht(0, 0);
+  for (int k = 0; k < n; ++k) data.J_gen.col(k) = data.J_red.col(1 + k) - data.J_red.col(0) * (data.Ht(0, 1 + k) / mw);
   return data.J_gen;
 }
 

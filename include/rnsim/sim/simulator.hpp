@@ -1,0 +1,190 @@
+/// @file
+/// Phase-by-phase simulation of a free-floating robot under the reactionless laws,
+/// integrated by CVODE in either of two modes (CONVENTIONS.md):
+///  - kinematic: joint rates equal the command exactly; the base attitude rate follows
+///    from angular momentum conservation (eq. 2, with the wheel's stored momentum);
+///  - dynamic: eq. (1) with a computed-torque joint servo tracking the command with time
+///    constant T_s and the exact feed-forward d/dt(dtheta_ref) (forward-mode AD).
+#pragma once
+
+#include <functional>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rnsim/control/laws.hpp"
+#include "rnsim/control/wheel.hpp"
+#include "rnsim/math/dual.hpp"
+#include "rnsim/sim/integrator.hpp"
+
+namespace rnsim {
+
+using DualD = Dual<double>;
+using VectorXdual = Eigen::Matrix<DualD, Eigen::Dynamic, 1>;
+
+/// Type-erased phase law: a joint-rate command evaluated in double and in Dual<double>.
+class RateLaw {
+ public:
+  virtual ~RateLaw() = default;
+  /// Controller name as in plans ("split_ptp", ...).
+  virtual const std::string& kind() const = 0;
+  /// dtheta_ref in double. Leaves the position-level terms in @p data.
+  virtual void rates(const Model& m, Data& d, const LawInput<double>& in, Eigen::VectorXd& out) const = 0;
+  /// dtheta_ref in Dual<double> (value and directional derivative).
+  virtual void rates(const ModelTpl<DualD>& m, DataTpl<DualD>& d, const LawInput<DualD>& in, VectorXdual& out) const = 0;
+  /// Phase-start hook, with @p d prepared at the start state.
+  virtual void begin(const Model& m, const Data& d, const Eigen::VectorXd& theta) = 0;
+  /// The law's task Jacobian at the prepared state (J^ for split_ptp, J_FAR otherwise).
+  virtual Eigen::Matrix<double, 2, Eigen::Dynamic> taskJacobian(const Model& m, const Data& d) const = 0;
+  /// End-effector target, or nullptr for joint-space laws.
+  virtual const EndEffectorTarget* target() const = 0;
+};
+
+/// Wraps one of the law structs of control/laws.hpp.
+template <typename Law>
+class LawAdapter final : public RateLaw {
+ public:
+  LawAdapter(std::string kind, Law law) : kind_(std::move(kind)), law(std::move(law)) {}
+  const std::string& kind() const override { return kind_; }
+  void rates(const Model& m, Data& d, const LawInput<double>& in, Eigen::VectorXd& out) const override {
+    law.evaluate(m, d, in, out);
+  }
+  void rates(const ModelTpl<DualD>& m, DataTpl<DualD>& d, const LawInput<DualD>& in, VectorXdual& out) const override {
+    law.evaluate(m, d, in, out);
+  }
+  void begin(const Model& m, const Data& d, const Eigen::VectorXd& theta) override { law.begin(m, d, theta); }
+  Eigen::Matrix<double, 2, Eigen::Dynamic> taskJacobian(const Model& m, const Data& d) const override {
+    if constexpr (std::is_same<Law, SplitPtpLaw>::value) {
+      Eigen::MatrixXd G;
+      Eigen::Matrix<double, 2, Eigen::Dynamic> Js;
+      law.maps(m, d, G, Js);
+      return Js;
+    } else {
+      return FarTransposeLaw{}.jacobian(m, d);
+    }
+  }
+  const EndEffectorTarget* target() const override {
+    if constexpr (std::is_same<Law, SplitPtpLaw>::value || std::is_same<Law, FarTransposeLaw>::value ||
+                  std::is_same<Law, RnsPinvLaw>::value)
+      return &law.target;
+    else
+      return nullptr;
+  }
+  Law law;
+
+ private:
+  std::string kind_;
+};
+
+/// Convenience: a shared RateLaw from a law struct.
+template <typename Law>
+std::shared_ptr<RateLaw> makeLaw(std::string kind, Law law) {
+  return std::make_shared<LawAdapter<Law>>(std::move(kind), std::move(law));
+}
+
+/// Simulation mode.
+enum class SimMode { Kinematic, Dynamic };
+inline const char* simModeName(SimMode m) { return m == SimMode::Kinematic ? "kinematic" : "dynamic"; }
+
+/// What a phase should achieve (for the report; the law drives the motion).
+struct PhaseGoal {
+  enum class Kind { None, Joints, EndEffector };
+  Kind kind = Kind::None;
+  Eigen::VectorXd joints;          ///< Joints: goal angles [rad] (n)
+  EndEffectorTarget target;        ///< EndEffector: target
+  double tolerance = 1e-3;         ///< [m] or [rad]
+};
+
+/// One phase of a plan.
+struct Phase {
+  std::string name;
+  double duration = 0;                 ///< [s], > 0
+  std::shared_ptr<RateLaw> law;        ///< joint-rate command; null: open-loop torque
+  Eigen::VectorXd torque;              ///< open-loop joint torques (dynamic mode, law null)
+  bool wheel = false;                  ///< reaction-wheel attitude control active
+  WheelParams wheel_params;
+  double payload_mass = 0;             ///< point mass added at the end-effector at the start [kg]
+  PhaseGoal goal;
+  /// Task constraint: max |base attitude change| allowed [deg] (infinity: none).
+  double max_attitude_deg = std::numeric_limits<double>::infinity();
+  /// Task constraint: max |tau_RW| allowed [N m] (infinity: none).
+  double max_wheel_torque = std::numeric_limits<double>::infinity();
+};
+
+/// Simulation settings.
+struct SimOptions {
+  SimMode mode = SimMode::Dynamic;
+  double servo_time_constant = 0.02;  ///< T_s [s] (dynamic mode)
+  IntegratorOptions integrator;
+  double output_dt = 0.01;            ///< sample period of the output [s]
+  double stall_rel_tol = 1e-3;        ///< isStalled() relative tolerance
+};
+
+/// One output sample (inertial frame, SI units, radians).
+struct Sample {
+  double t = 0;
+  int phase = 0;
+  double phi_b = 0, w_b = 0;
+  Eigen::Vector2d base = Eigen::Vector2d::Zero();
+  Eigen::VectorXd theta, dtheta, tau;
+  Eigen::Vector2d ee = Eigen::Vector2d::Zero(), ee_A = Eigen::Vector2d::Zero();
+  double ee_error = std::numeric_limits<double>::quiet_NaN();  ///< |x_des - x_e| [m], NaN without target
+  double tau_rw = 0;
+  bool saturated = false;
+  double h_w = 0;        ///< wheel stored momentum [N m s]
+  double L_total = 0;    ///< bodies + wheel angular momentum [N m s]
+  double sigma_min = 0;  ///< smallest singular value of the phase's task Jacobian [m]
+};
+
+/// Per-phase figures.
+struct PhaseReport {
+  std::string name, controller;
+  double t_start = 0, t_end = 0;
+  double max_attitude_deg = 0;        ///< max |phi_b - phi_b(0)| over the phase [deg]
+  double max_attitude_change_deg = 0; ///< max |phi_b - phi_b(phase start)| [deg]
+  double peak_wheel_torque = 0;       ///< max |tau_RW| [N m]
+  double time_saturated = 0;          ///< time with the wheel at its limit [s] (sampled)
+  double final_error = std::numeric_limits<double>::quiet_NaN();  ///< [m] or [rad]
+  std::string error_unit;             ///< "m", "rad" or ""
+  bool has_goal = false, goal_met = false, stalled = false;
+  double final_drive = 0;             ///< |J^T dx_e| at the end (stall measure)
+  double min_abs_last_joint_deg = 0;  ///< min |theta_n| (theta_3 for the paper) [deg]
+  double min_sigma = 0;               ///< min smallest singular value [m]
+  double momentum_drift = 0;          ///< max |L_total - L_total(0)| [N m s]
+  long steps = 0, rhs_evals = 0;
+  double wall_time = 0;               ///< [s]
+  bool constraint_violated = false;
+  std::string constraint_message;
+};
+
+/// Result of a run.
+struct SimResult {
+  std::vector<PhaseReport> phases;
+  IntegratorStats stats;
+  double wall_time = 0;
+  bool constraints_ok() const {
+    for (const auto& p : phases)
+      if (p.constraint_violated) return false;
+    return true;
+  }
+};
+
+/// Runs a sequence of phases. Samples are delivered to a callback at every multiple of
+/// output_dt and at the end of every phase. Errors: IntegrationError from CVODE,
+/// ControlError from a law (e.g. a singular split), both prefixed with phase and time.
+class Simulator {
+ public:
+  Simulator(Model model, SimOptions options);
+  ~Simulator();
+  /// Simulates from rest at theta0 (joint angles [rad]); dtheta0 is the initial joint
+  /// rate (dynamic mode; the base rate follows from zero angular momentum).
+  SimResult run(const Eigen::VectorXd& theta0, const Eigen::VectorXd& dtheta0, std::vector<Phase>& phases,
+                const std::function<void(const Sample&)>& on_sample = {});
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace rnsim

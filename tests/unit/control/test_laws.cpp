@@ -1,0 +1,132 @@
+// Quintic interpolation, wheel law, servo and the exact feed-forward derivative.
+#include <gtest/gtest.h>
+
+#include "fixtures.hpp"
+#include "rnsim/control/servo.hpp"
+#include "rnsim/control/wheel.hpp"
+#include "rnsim/sim/simulator.hpp"
+
+using namespace rnsim;
+
+TEST(Quintic, BoundaryConditionsExact) {
+  const Eigen::Vector3d x0(0.1, -2.0, 3.0), x1(1.7, 0.5, -1.0);
+  const Quintic q(x0, x1, 4.0);
+  Eigen::Vector3d p, v, a;
+  q.evaluate(0.0, p, v, a);
+  EXPECT_EQ(p, x0);
+  EXPECT_EQ(v, Eigen::Vector3d::Zero());
+  EXPECT_EQ(a, Eigen::Vector3d::Zero());
+  q.evaluate(4.0, p, v, a);
+  EXPECT_EQ(p, x1);
+  EXPECT_EQ(v, Eigen::Vector3d::Zero());
+  EXPECT_EQ(a, Eigen::Vector3d::Zero());
+  // the interior polynomial itself also meets the conditions at the ends
+  double s, ds, dds;
+  quinticBlend(1.0 - 1e-300, s, ds, dds);
+  EXPECT_DOUBLE_EQ(s, 1.0);
+  quinticBlend(0.5, s, ds, dds);
+  EXPECT_DOUBLE_EQ(s, 0.5);
+  EXPECT_DOUBLE_EQ(ds, 1.875);  // peak velocity 15/8
+  // velocity and acceleration are the derivatives of position (central differences)
+  const double h = 1e-5;
+  for (double t : {0.3, 1.1, 2.0, 3.7}) {
+    Eigen::Vector3d pp, pm, vp, vm, tmp;
+    q.evaluate(t, p, v, a);
+    q.evaluate(t + h, pp, vp, tmp);
+    q.evaluate(t - h, pm, vm, tmp);
+    EXPECT_LT((v - (pp - pm) / (2 * h)).norm(), 1e-8);
+    EXPECT_LT((a - (vp - vm) / (2 * h)).norm(), 1e-7);
+  }
+  EXPECT_EQ(quinticRamp(5.0, 2.0), 1.0);
+  EXPECT_EQ(quinticRamp(0.0, 2.0), 0.0);
+  EXPECT_EQ(quinticRamp(0.0, 0.0), 1.0);  // no ramp
+}
+
+TEST(Wheel, SaturatesAtLimitAndReportsIt) {
+  WheelParams p;
+  p.tau_max = 0.3;
+  for (double ff : {-5.0, -0.31, -0.1, 0.0, 0.2, 0.29, 0.5, 7.0}) {
+    const WheelCommand<double> c = wheelTorque(100.0, ff, 0.0, 0.0, p);
+    EXPECT_LE(std::abs(c.tau), 0.3);
+    EXPECT_EQ(c.saturated, std::abs(ff) > 0.3);
+    EXPECT_EQ(c.unsaturated, ff);
+  }
+  // PD part: tau = -m~w (Kp phi + Kd w)
+  const WheelCommand<double> c = wheelTorque(50.0, 0.0, 1e-3, -2e-3, WheelParams{});
+  EXPECT_NEAR(c.tau, -50.0 * (1.0 * 1e-3 + 2.0 * -2e-3), 1e-15);
+}
+
+TEST(Servo, ComputedTorqueRealisesTheAcceleration) {
+  const Model m = rnsim_test::paperModel();
+  Data d(m);
+  std::mt19937 rng(31);
+  const Eigen::VectorXd r = rnsim_test::randomVector(rng, 4, -2, 2), rd = rnsim_test::randomVector(rng, 4, -0.5, 0.5);
+  const Eigen::Vector3d a(0.3, -0.2, 0.7);
+  reducedDynamics(m, d, r, rd, Eigen::Vector2d::Zero());
+  Eigen::Vector3d tau;
+  const double dwb = computedTorque(d.Ht, d.ct, 0.4, a, tau);
+  reducedForwardDynamics(m, d, r, rd, Eigen::Vector2d::Zero(), 0.4, tau);
+  EXPECT_LT((d.rdd.tail(3) - a).norm(), 1e-10);
+  EXPECT_NEAR(d.rdd(0), dwb, 1e-12);
+  Eigen::Vector3d acc;
+  servoAcceleration(Eigen::Vector3d(1, 2, 3), Eigen::Vector3d(0.1, 0, 0), Eigen::Vector3d(1, 1, 1), 0.02, acc);
+  EXPECT_LT((acc - Eigen::Vector3d(0.1, 50, 100)).norm(), 1e-12);
+}
+
+namespace {
+// d/dt of a law's command along (w_b, dtheta) by Dual numbers and by central differences.
+void checkFeedForward(const std::shared_ptr<RateLaw>& law, const Eigen::Vector3d& theta, double t) {
+  const Model m = rnsim_test::paperModel();
+  const ModelTpl<DualD> md = m.cast<DualD>();
+  Data d(m);
+  DataTpl<DualD> dd(md);
+  const double wb = 0.013;
+  const Eigen::Vector3d thd(0.2, -0.1, 0.3);
+  LawInput<double> in;
+  in.t = 0.0;
+  in.theta = theta;
+  prepareLaw(m, d, in);
+  law->begin(m, d, theta);
+  LawInput<DualD> din;
+  din.t = DualD(t, 1.0);
+  din.phi_b = DualD(0.01, wb);
+  din.theta.resize(3);
+  for (int i = 0; i < 3; ++i) din.theta(i) = DualD(theta(i), thd(i));
+  VectorXdual out;
+  law->rates(md, dd, din, out);
+  const double h = 1e-6;
+  Eigen::VectorXd cp, cm;
+  in.t = t + h; in.phi_b = 0.01 + h * wb; in.theta = theta + h * thd;
+  law->rates(m, d, in, cp);
+  in.t = t - h; in.phi_b = 0.01 - h * wb; in.theta = theta - h * thd;
+  law->rates(m, d, in, cm);
+  const Eigen::VectorXd fd = (cp - cm) / (2 * h);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(out(i).d, fd(i), 1e-7 * (1 + fd.norm())) << law->kind() << " joint " << i;
+    EXPECT_NEAR(out(i).v, 0.5 * (cp(i) + cm(i)), 1e-6 * (1 + cp.norm()));
+  }
+}
+}  // namespace
+
+TEST(FeedForward, DualDerivativeMatchesFiniteDifferences) {
+  const Eigen::Vector3d th(0.2, 1.3, 0.8);
+  EndEffectorTarget tA{EndEffectorTarget::Frame::A, Eigen::Vector2d(-0.2, -0.2)};
+  EndEffectorTarget tI{EndEffectorTarget::Frame::Inertial, Eigen::Vector2d(-0.174, 2.69)};
+  SplitPtpLaw split;
+  split.target = tA;
+  checkFeedForward(makeLaw("split_ptp", split), th, 1.0);  // inside the alpha ramp
+  FarTransposeLaw far;
+  far.target = tI;
+  far.ramp_time = 2.0;
+  checkFeedForward(makeLaw("far_transpose", far), th, 0.7);
+  RnsPinvLaw pinv;
+  pinv.target = tI;
+  pinv.path_time = 5;
+  pinv.damping = 0.05;
+  checkFeedForward(makeLaw("rns_pinv", pinv), th, 2.0);
+  JointQuinticLaw pd;
+  pd.joints = {1, 2};
+  pd.trajectory = Quintic(Eigen::Vector2d::Zero(), Eigen::Vector2d(3.0, 0.0), 5.0);
+  pd.split_joint = 0;
+  checkFeedForward(makeLaw("joint_pd_quintic", pd), th, 1.5);
+}
