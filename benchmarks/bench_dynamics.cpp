@@ -1,0 +1,78 @@
+// Per-call cost of the dynamics algorithms: the paper's robot (n = 3, loaded from URDF)
+// and planar chains of 6, 12, 24 and 48 links. Run:
+//   build/benchmarks/rnsim_bench_dynamics --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "rnsim/io/urdf.hpp"
+#include "rnsim/rnsim.hpp"
+
+using namespace rnsim;
+
+namespace {
+
+Model modelFor(int n) { return n == 3 ? loadUrdf(RNSIM_MODELS_DIR "/paper_3r.urdf") : planarChain(n); }
+
+struct Fixture {
+  Model model;
+  Data data;
+  Eigen::VectorXd q, qd, r, rd, tau;
+  Eigen::Vector2d com{0.1, 0.2};
+  explicit Fixture(int n) : model(modelFor(n)), data(model) {
+    std::mt19937 rng(1);
+    std::uniform_real_distribution<double> u(-1, 1);
+    q = Eigen::VectorXd::NullaryExpr(model.nq(), [&](Eigen::Index) { return u(rng); });
+    qd = Eigen::VectorXd::NullaryExpr(model.nq(), [&](Eigen::Index) { return 0.1 * u(rng); });
+    tau = Eigen::VectorXd::NullaryExpr(model.nj(), [&](Eigen::Index) { return u(rng); });
+    r = q.tail(model.nj() + 1);
+    rd = qd.tail(model.nj() + 1);
+  }
+};
+
+void BM_MassMatrix(benchmark::State& st) {
+  Fixture f(static_cast<int>(st.range(0)));
+  for (auto _ : st) {
+    forwardKinematics(f.model, f.data, f.q);
+    benchmark::DoNotOptimize(massMatrix(f.model, f.data).data());
+  }
+}
+void BM_NonlinearEffects(benchmark::State& st) {
+  Fixture f(static_cast<int>(st.range(0)));
+  for (auto _ : st) {
+    forwardKinematics(f.model, f.data, f.q);
+    forwardVelocities(f.model, f.data, f.qd);
+    benchmark::DoNotOptimize(nonlinearEffects(f.model, f.data).data());
+  }
+}
+void BM_ForwardDynamics(benchmark::State& st) {
+  Fixture f(static_cast<int>(st.range(0)));
+  for (auto _ : st) benchmark::DoNotOptimize(forwardDynamics(f.model, f.data, f.q, f.qd, 0.1, f.tau).data());
+}
+void BM_ReducedDynamics(benchmark::State& st) {
+  Fixture f(static_cast<int>(st.range(0)));
+  for (auto _ : st) benchmark::DoNotOptimize(reducedDynamics(f.model, f.data, f.r, f.rd, f.com).data());
+}
+void BM_ReducedForwardDynamics(benchmark::State& st) {
+  Fixture f(static_cast<int>(st.range(0)));
+  for (auto _ : st)
+    benchmark::DoNotOptimize(reducedForwardDynamics(f.model, f.data, f.r, f.rd, f.com, 0.1, f.tau).data());
+}
+void BM_GeneralizedJacobian(benchmark::State& st) {
+  Fixture f(static_cast<int>(st.range(0)));
+  for (auto _ : st) {
+    reducedKinematics(f.model, f.data, f.r, f.com);
+    benchmark::DoNotOptimize(generalizedJacobian(f.model, f.data).data());
+  }
+}
+
+}  // namespace
+
+#define RNSIM_SIZES Arg(3)->Arg(6)->Arg(12)->Arg(24)->Arg(48)
+BENCHMARK(BM_MassMatrix)->RNSIM_SIZES;
+BENCHMARK(BM_NonlinearEffects)->RNSIM_SIZES;
+BENCHMARK(BM_ForwardDynamics)->RNSIM_SIZES;
+BENCHMARK(BM_ReducedDynamics)->RNSIM_SIZES;
+BENCHMARK(BM_ReducedForwardDynamics)->RNSIM_SIZES;
+BENCHMARK(BM_GeneralizedJacobian)->RNSIM_SIZES;
+BENCHMARK_MAIN();
