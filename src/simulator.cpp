@@ -320,7 +320,10 @@ SimResult Simulator::run(const Eigen::VectorXd& theta0, const Eigen::VectorXd& d
       if (ph.goal.kind == PhaseGoal::Kind::Joints) {
         rep.has_goal = true;
         rep.error_unit = "rad";
-        rep.final_error = (smp.theta - ph.goal.joints).cwiseAbs().maxCoeff();
+        rep.final_error = 0;  // over the joints the goal names (NaN entries are free)
+        for (int j = 0; j < n; ++j)
+          if (!std::isnan(ph.goal.joints(j)))
+            rep.final_error = std::max(rep.final_error, std::abs(smp.theta(j) - ph.goal.joints(j)));
         rep.goal_met = rep.final_error <= ph.goal.tolerance;
       } else if (ph.goal.kind == PhaseGoal::Kind::EndEffector || (ph.law && ph.law->target())) {
         rep.has_goal = true;

@@ -1,0 +1,71 @@
+// `rnsim run PLAN.yaml`: simulate, write the CSV, print the per-phase report.
+#include <memory>
+
+#include "commands.hpp"
+#include "rnsim/io/output.hpp"
+#include "rnsim/io/plan.hpp"
+
+namespace rnsim_cli {
+
+namespace {
+struct RunOptions {
+  std::string plan, csv, json, mode;
+  bool strict = false, quiet = false, no_csv = false;
+};
+}  // namespace
+
+void setupRun(CLI::App& app, std::function<int()>& action) {
+  auto opt = std::make_shared<RunOptions>();
+  CLI::App* run = app.add_subcommand("run", "Simulate a phase plan: CSV trajectory and per-phase report");
+  run->add_option("plan", opt->plan, "Phase plan (YAML, see docs/plan.md)")->required();
+  run->add_option("-o,--output", opt->csv, "Trajectory CSV to write (default: next to the plan, PLAN.csv)");
+  run->add_option("--report-json", opt->json, "Also write the per-phase report as JSON to this file");
+  run->add_option("--mode", opt->mode, "Override simulation.mode of the plan")->check(CLI::IsMember({"kinematic", "dynamic"}));
+  run->add_flag("--strict", opt->strict, "Exit 5 if a task constraint is violated or a phase goal is missed");
+  run->add_flag("--no-csv", opt->no_csv, "Do not write the trajectory CSV");
+  run->add_flag("-q,--quiet", opt->quiet, "Do not print the report table (warnings and errors still go to stderr)");
+  run->callback([&action, opt] {
+    action = [opt]() -> int {
+      rnsim::Plan plan = rnsim::loadPlan(opt->plan);
+      if (!opt->mode.empty())
+        plan.options.mode = opt->mode == "kinematic" ? rnsim::SimMode::Kinematic : rnsim::SimMode::Dynamic;
+      for (const auto& p : plan.phases)
+        if (!p.law && plan.options.mode == rnsim::SimMode::Kinematic)
+          throw rnsim::PlanError(opt->plan + ": phase '" + p.name + "': controller 'torque' needs --mode dynamic");
+      for (const std::string& w : plan.warnings) std::cerr << "rnsim: warning: " << opt->plan << ": " << w << "\n";
+      const std::string csv_path = opt->csv.empty() ? plan.defaultCsvPath() : opt->csv;
+      std::unique_ptr<rnsim::AtomicFile> csv_file;
+      std::unique_ptr<rnsim::CsvWriter> csv;
+      if (!opt->no_csv) {
+        csv_file = std::make_unique<rnsim::AtomicFile>(csv_path);
+        csv = std::make_unique<rnsim::CsvWriter>(*csv_file, plan.model, plan.phases);
+      }
+      std::unique_ptr<rnsim::AtomicFile> json_file;
+      if (!opt->json.empty()) json_file = std::make_unique<rnsim::AtomicFile>(opt->json);
+      rnsim::Simulator sim(plan.model, plan.options);
+      const rnsim::SimResult res = sim.run(plan.theta0, plan.dtheta0, plan.phases, [&](const rnsim::Sample& s) {
+        if (csv) csv->write(s);
+      });
+      if (csv_file) csv_file->commit();
+      if (json_file) {
+        const std::string j = rnsim::reportJson(plan, res, opt->no_csv ? "" : csv_path);
+        std::fputs(j.c_str(), json_file->get());
+        json_file->commit();
+      }
+      if (!opt->quiet) {
+        std::cout << rnsim::formatReport(plan, res);
+        if (csv) std::cout << "csv: " << csv_path << " (" << csv->rows() << " rows)\n";
+        if (json_file) std::cout << "json: " << opt->json << "\n";
+      }
+      bool failed = !res.constraints_ok();
+      for (const auto& p : res.phases) failed = failed || (p.has_goal && !p.goal_met);
+      if (failed && opt->strict) {
+        std::cerr << "rnsim: task failed (--strict): a constraint was violated or a goal missed\n";
+        return kTaskFailed;
+      }
+      return kOk;
+    };
+  });
+}
+
+}  // namespace rnsim_cli

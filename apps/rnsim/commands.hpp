@@ -1,0 +1,52 @@
+// The rnsim subcommands: each registers its options on a CLI11 subcommand and runs.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <iostream>
+#include <string>
+
+#include "rnsim/errors.hpp"
+
+namespace rnsim_cli {
+
+/// Documented exit codes (README, `rnsim --help`).
+enum ExitCode : int {
+  kOk = 0,
+  kUsage = 2,             ///< bad command line
+  kInputError = 3,        ///< plan, URDF or sweep file invalid
+  kSimulationFailed = 4,  ///< CVODE failure or a controller that cannot act (singular split)
+  kTaskFailed = 5,        ///< --strict: a task constraint violated or a goal not met
+  kOutputError = 6,       ///< output file not writable
+};
+
+/// Runs @p body, maps rnsim errors to exit codes and prints them as one line.
+inline int guarded(const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const rnsim::PlanError& e) {
+    std::cerr << "rnsim: error: " << e.what() << "\n";
+    return kInputError;
+  } catch (const rnsim::ModelError& e) {
+    std::cerr << "rnsim: error: " << e.what() << "\n";
+    return kInputError;
+  } catch (const rnsim::IntegrationError& e) {
+    std::cerr << "rnsim: integration failed: " << e.what() << "\n";
+    return kSimulationFailed;
+  } catch (const rnsim::ControlError& e) {
+    std::cerr << "rnsim: controller failed: " << e.what() << "\n";
+    return kSimulationFailed;
+  } catch (const rnsim::Error& e) {
+    std::cerr << "rnsim: error: " << e.what() << "\n";
+    return kOutputError;
+  } catch (const std::exception& e) {
+    std::cerr << "rnsim: internal error: " << e.what() << "\n";
+    return 70;
+  }
+}
+
+void setupRun(CLI::App& app, std::function<int()>& action);
+void setupCheck(CLI::App& app, std::function<int()>& action);
+void setupModel(CLI::App& app, std::function<int()>& action);
+
+}  // namespace rnsim_cli

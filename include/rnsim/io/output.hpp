@@ -1,0 +1,57 @@
+/// @file
+/// Output of a run: the trajectory CSV (units in every column name), the per-phase
+/// report as text and JSON, all written atomically (temporary file, then rename).
+#pragma once
+
+#include <cstdio>
+#include <string>
+
+#include "rnsim/io/plan.hpp"
+
+namespace rnsim {
+
+/// A file written to "PATH.tmp-XXXX" and renamed to PATH by commit(); destroyed without
+/// commit() (an error), the temporary is removed, so no partial output is left.
+class AtomicFile {
+ public:
+  /// Opens the temporary; throws Error if the directory is not writable.
+  explicit AtomicFile(std::string path);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+  std::FILE* get() { return f_; }
+  /// Flushes, closes and renames onto the final path.
+  void commit();
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_, tmp_;
+  std::FILE* f_ = nullptr;
+};
+
+/// Streams samples as CSV rows. Columns: t_s, phase, base_x_m, base_y_m, base_phi_deg,
+/// base_w_deg_s, <joint>_deg..., <joint>_rate_deg_s..., ee_x_m, ee_y_m, ee_A_x_m,
+/// ee_A_y_m, ee_error_m, tau_<joint>_Nm..., tau_rw_Nm, rw_saturated, h_w_Nms,
+/// L_total_Nms, L_drift_Nms, sigma_min_m (prismatic joints in m and m/s).
+class CsvWriter {
+ public:
+  CsvWriter(AtomicFile& file, const Model& model, const std::vector<Phase>& phases);
+  void write(const Sample& s);
+  long rows() const { return rows_; }
+
+ private:
+  AtomicFile& file_;
+  std::vector<std::string> phase_names_;
+  std::vector<bool> prismatic_;
+  double L0_ = 0;
+  bool first_ = true;
+  long rows_ = 0;
+};
+
+/// Human-readable per-phase report (a fixed-width table and notes).
+std::string formatReport(const Plan& plan, const SimResult& result);
+
+/// The same figures as JSON.
+std::string reportJson(const Plan& plan, const SimResult& result, const std::string& csv_path);
+
+}  // namespace rnsim

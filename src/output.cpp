@@ -1,0 +1,182 @@
+// CSV, text and JSON output, written atomically.
+#include "rnsim/io/output.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <sstream>
+
+#include "rnsim/version.hpp"
+
+namespace rnsim {
+
+namespace {
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+std::string num(double v, int prec = 6) {
+  if (std::isnan(v)) return "nan";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", prec, v);
+  return buf;
+}
+
+std::string jsonNum(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.12g", v);
+  return buf;
+}
+
+std::string jsonStr(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') o += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) {
+      char b[8];
+      std::snprintf(b, sizeof b, "\\u%04x", c);
+      o += b;
+      continue;
+    }
+    o += c;
+  }
+  return o + "\"";
+}
+}  // namespace
+
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
+  tmp_ = path_ + ".tmp-" + std::to_string(::getpid());
+  f_ = std::fopen(tmp_.c_str(), "wb");
+  if (!f_) throw Error(path_ + ": cannot write output: " + std::strerror(errno));
+}
+
+AtomicFile::~AtomicFile() {
+  if (f_) {
+    std::fclose(f_);
+    std::remove(tmp_.c_str());
+  }
+}
+
+void AtomicFile::commit() {
+  if (!f_) return;
+  const bool ok = std::fflush(f_) == 0 && !std::ferror(f_);
+  std::fclose(f_);
+  f_ = nullptr;
+  if (!ok || std::rename(tmp_.c_str(), path_.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    std::remove(tmp_.c_str());
+    throw Error(path_ + ": cannot write output: " + why);
+  }
+}
+
+CsvWriter::CsvWriter(AtomicFile& file, const Model& model, const std::vector<Phase>& phases) : file_(file) {
+  for (const Phase& p : phases) phase_names_.push_back(p.name);
+  std::string h = "t_s,phase,base_x_m,base_y_m,base_phi_deg,base_w_deg_s";
+  for (int k = 0; k < model.nj(); ++k) {
+    prismatic_.push_back(model.bodies[model.dof_body[k]].joint == JointType::Prismatic);
+    h += "," + model.jointName(k) + (prismatic_[k] ? "_m" : "_deg");
+  }
+  for (int k = 0; k < model.nj(); ++k) h += "," + model.jointName(k) + (prismatic_[k] ? "_rate_m_s" : "_rate_deg_s");
+  h += ",ee_x_m,ee_y_m,ee_A_x_m,ee_A_y_m,ee_error_m";
+  for (int k = 0; k < model.nj(); ++k) h += ",tau_" + model.jointName(k) + (prismatic_[k] ? "_N" : "_Nm");
+  h += ",tau_rw_Nm,rw_saturated,h_w_Nms,L_total_Nms,L_drift_Nms,sigma_min_m\n";
+  std::fputs(h.c_str(), file_.get());
+}
+
+void CsvWriter::write(const Sample& s) {
+  if (first_) {
+    L0_ = s.L_total;
+    first_ = false;
+  }
+  std::FILE* f = file_.get();
+  auto put = [f](double v) { std::fprintf(f, ",%.10g", v); };
+  std::fprintf(f, "%.10g,%s", s.t, phase_names_[s.phase].c_str());
+  put(s.base(0));
+  put(s.base(1));
+  put(s.phi_b * kRadToDeg);
+  put(s.w_b * kRadToDeg);
+  for (int k = 0; k < s.theta.size(); ++k) put(prismatic_[k] ? s.theta(k) : s.theta(k) * kRadToDeg);
+  for (int k = 0; k < s.dtheta.size(); ++k) put(prismatic_[k] ? s.dtheta(k) : s.dtheta(k) * kRadToDeg);
+  put(s.ee(0));
+  put(s.ee(1));
+  put(s.ee_A(0));
+  put(s.ee_A(1));
+  if (std::isnan(s.ee_error)) std::fputs(",", f); else put(s.ee_error);
+  for (int k = 0; k < s.tau.size(); ++k) put(s.tau(k));
+  put(s.tau_rw);
+  std::fprintf(f, ",%d", s.saturated ? 1 : 0);
+  put(s.h_w);
+  put(s.L_total);
+  put(s.L_total - L0_);
+  put(s.sigma_min);
+  std::fputc('\n', f);
+  ++rows_;
+}
+
+std::string formatReport(const Plan& plan, const SimResult& r) {
+  std::ostringstream o;
+  const auto& io = plan.options.integrator;
+  o << "rnsim " << RNSIM_VERSION_STRING << ": plan '" << plan.name << "' (" << plan.model.name << ", "
+    << simModeName(plan.options.mode) << " mode, " << methodName(io.method) << " rtol " << num(io.rtol) << " atol "
+    << num(io.atol) << ")\n";
+  char line[512];
+  std::snprintf(line, sizeof line, "%-8s %-16s %-11s %12s %10s %7s %-16s %-7s %11s %10s %7s %7s %8s\n", "phase",
+                "controller", "t [s]", "max|phi_b|", "peak|tRW|", "sat", "final error", "goal", "min|th_n|",
+                "L drift", "steps", "rhs", "wall");
+  o << line;
+  std::snprintf(line, sizeof line, "%-8s %-16s %-11s %12s %10s %7s %-16s %-7s %11s %10s %7s %7s %8s\n", "", "", "",
+                "[deg]", "[N m]", "[s]", "", "", "[deg]", "[N m s]", "", "", "[ms]");
+  o << line;
+  for (const PhaseReport& p : r.phases) {
+    const std::string span = num(p.t_start, 4) + "-" + num(p.t_end, 4);
+    const std::string err = p.has_goal ? num(p.final_error, 3) + " " + p.error_unit : "-";
+    const std::string goal = !p.has_goal ? "-" : p.goal_met ? "met" : p.stalled ? "STALLED" : "MISSED";
+    std::snprintf(line, sizeof line, "%-8s %-16s %-11s %12.3g %10.4f %7.2f %-16s %-7s %11.2f %10.2g %7ld %7ld %8.2f\n",
+                  p.name.c_str(), p.controller.c_str(), span.c_str(), p.max_attitude_deg, p.peak_wheel_torque,
+                  p.time_saturated, err.c_str(), goal.c_str(), p.min_abs_last_joint_deg, p.momentum_drift, p.steps,
+                  p.rhs_evals, p.wall_time * 1e3);
+    o << line;
+  }
+  for (const PhaseReport& p : r.phases) {
+    if (p.stalled)
+      o << "stall: phase '" << p.name << "' came to rest " << num(p.final_error, 4)
+        << " m short of its target with |J^T dx_e| = " << num(p.final_drive, 3)
+        << " (the error lies in the null space of J^T: an equilibrium of the law, not the goal)\n";
+    if (p.constraint_violated) o << "constraint violated: phase '" << p.name << "': " << p.constraint_message << "\n";
+  }
+  std::snprintf(line, sizeof line, "total: %ld steps, %ld rhs evaluations, %ld error-test failures, wall %.2f ms\n",
+                r.stats.steps, r.stats.rhs_evals, r.stats.error_test_failures, r.wall_time * 1e3);
+  o << line;
+  return o.str();
+}
+
+std::string reportJson(const Plan& plan, const SimResult& r, const std::string& csv_path) {
+  std::ostringstream o;
+  o << "{\n  \"rnsim_version\": " << jsonStr(RNSIM_VERSION_STRING) << ",\n  \"plan\": " << jsonStr(plan.path)
+    << ",\n  \"name\": " << jsonStr(plan.name) << ",\n  \"model\": " << jsonStr(plan.model.name)
+    << ",\n  \"mode\": " << jsonStr(simModeName(plan.options.mode)) << ",\n  \"csv\": " << jsonStr(csv_path)
+    << ",\n  \"constraints_ok\": " << (r.constraints_ok() ? "true" : "false") << ",\n  \"phases\": [";
+  for (size_t i = 0; i < r.phases.size(); ++i) {
+    const PhaseReport& p = r.phases[i];
+    o << (i ? "," : "") << "\n    {\"name\": " << jsonStr(p.name) << ", \"controller\": " << jsonStr(p.controller)
+      << ", \"t_start_s\": " << jsonNum(p.t_start) << ", \"t_end_s\": " << jsonNum(p.t_end)
+      << ", \"max_attitude_deg\": " << jsonNum(p.max_attitude_deg)
+      << ", \"max_attitude_change_deg\": " << jsonNum(p.max_attitude_change_deg)
+      << ", \"peak_wheel_torque_Nm\": " << jsonNum(p.peak_wheel_torque)
+      << ", \"time_saturated_s\": " << jsonNum(p.time_saturated) << ", \"final_error\": " << jsonNum(p.final_error)
+      << ", \"final_error_unit\": " << jsonStr(p.error_unit) << ", \"has_goal\": " << (p.has_goal ? "true" : "false")
+      << ", \"goal_met\": " << (p.goal_met ? "true" : "false") << ", \"stalled\": " << (p.stalled ? "true" : "false")
+      << ", \"final_drive\": " << jsonNum(p.final_drive)
+      << ", \"min_abs_last_joint_deg\": " << jsonNum(p.min_abs_last_joint_deg)
+      << ", \"min_sigma_m\": " << jsonNum(p.min_sigma) << ", \"momentum_drift_Nms\": " << jsonNum(p.momentum_drift)
+      << ", \"steps\": " << p.steps << ", \"rhs_evals\": " << p.rhs_evals << ", \"wall_time_s\": " << jsonNum(p.wall_time)
+      << ", \"constraint_violated\": " << (p.constraint_violated ? "true" : "false")
+      << ", \"constraint_message\": " << jsonStr(p.constraint_message) << "}";
+  }
+  o << "\n  ],\n  \"steps\": " << r.stats.steps << ",\n  \"rhs_evals\": " << r.stats.rhs_evals
+    << ",\n  \"wall_time_s\": " << jsonNum(r.wall_time) << "\n}\n";
+  return o.str();
+}
+
+}  // namespace rnsim

@@ -1,0 +1,491 @@
+// Phase-plan YAML parsing. Only this file includes yaml-cpp.
+#include "rnsim/io/plan.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "rnsim/io/urdf.hpp"
+
+namespace fs = std::filesystem;
+
+namespace rnsim {
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+std::string fmt(double v) {
+  std::ostringstream os;
+  os.precision(10);
+  os << v;
+  return os.str();
+}
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + v[i];
+  return s;
+}
+
+/// A YAML node with the dotted key path that leads to it, for messages.
+class Field {
+ public:
+  Field(const std::string& file, YAML::Node node, std::string key, YAML::Mark mark)
+      : file_(file), node_(std::move(node)), key_(std::move(key)), mark_(mark) {}
+
+  [[noreturn]] void fail(const std::string& what) const {
+    std::ostringstream os;
+    os << file_ << ":" << mark_.line + 1 << ":" << mark_.column + 1 << ": " << (key_.empty() ? "(top level)" : key_)
+       << ": " << what;
+    throw PlanError(os.str());
+  }
+  std::string shown() const {
+    if (!node_ || node_.IsNull()) return "nothing";
+    if (node_.IsScalar()) return "'" + node_.Scalar() + "'";
+    if (node_.IsSequence()) return "a list";
+    return "a mapping";
+  }
+  const std::string& key() const { return key_; }
+  const YAML::Node& node() const { return node_; }
+
+  bool has(const std::string& k) const { return node_.IsMap() && node_[k]; }
+
+  /// Child k of a mapping (must exist).
+  Field operator[](const std::string& k) const {
+    requireMap();
+    const YAML::Node c = node_[k];
+    if (!c) fail("missing required key '" + k + "'");
+    return Field(file_, c, key_.empty() ? k : key_ + "." + k, c.Mark());
+  }
+  /// Child i of a sequence.
+  Field at(size_t i) const {
+    return Field(file_, node_[i], key_ + "[" + std::to_string(i) + "]", node_[i].Mark());
+  }
+  size_t size() const { return node_.size(); }
+
+  void requireMap() const {
+    if (!node_.IsMap()) fail("expected a mapping of keys, got " + shown());
+  }
+  /// Every key must be one of @p allowed (catches typos).
+  void allowOnly(const std::vector<std::string>& allowed) const {
+    requireMap();
+    for (auto it = node_.begin(); it != node_.end(); ++it) {
+      const std::string k = it->first.as<std::string>();
+      if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) {
+        Field(file_, it->first, key_.empty() ? k : key_ + "." + k, it->first.Mark())
+            .fail("unknown key '" + k + "' (allowed here: " + join(allowed) + ")");
+      }
+    }
+  }
+  double number() const {
+    if (!node_.IsScalar()) fail("expected a number, got " + shown());
+    double v;
+    try {
+      v = node_.as<double>();
+    } catch (const YAML::Exception&) {
+      fail("expected a number, got " + shown());
+    }
+    if (!std::isfinite(v)) fail("expected a finite number, got " + shown());
+    return v;
+  }
+  double positive() const {
+    const double v = number();
+    if (!(v > 0)) fail("must be > 0, got " + shown());
+    return v;
+  }
+  double nonNegative() const {
+    const double v = number();
+    if (v < 0) fail("must be >= 0, got " + shown());
+    return v;
+  }
+  std::string text() const {
+    if (!node_.IsScalar()) fail("expected a string, got " + shown());
+    return node_.Scalar();
+  }
+  bool boolean() const {
+    if (!node_.IsScalar()) fail("expected true or false, got " + shown());
+    try {
+      return node_.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail("expected true or false, got " + shown());
+    }
+  }
+  Eigen::VectorXd vector(int n = -1) const {
+    if (!node_.IsSequence()) fail("expected a list of numbers, got " + shown());
+    if (n >= 0 && static_cast<int>(node_.size()) != n)
+      fail("expected " + std::to_string(n) + " numbers, got " + std::to_string(node_.size()));
+    Eigen::VectorXd v(node_.size());
+    for (size_t i = 0; i < node_.size(); ++i) v(i) = at(i).number();
+    return v;
+  }
+  std::string choice(const std::vector<std::string>& options) const {
+    const std::string s = text();
+    if (std::find(options.begin(), options.end(), s) == options.end())
+      fail("unknown value " + shown() + " (expected one of: " + join(options) + ")");
+    return s;
+  }
+
+ private:
+  std::string file_;
+  YAML::Node node_;
+  std::string key_;
+  YAML::Mark mark_;
+};
+
+double numberOr(const Field& f, const std::string& k, double def) { return f.has(k) ? f[k].number() : def; }
+double positiveOr(const Field& f, const std::string& k, double def) { return f.has(k) ? f[k].positive() : def; }
+double nonNegativeOr(const Field& f, const std::string& k, double def) { return f.has(k) ? f[k].nonNegative() : def; }
+
+/// A joint reference: 1-based number or joint name. Returns the 0-based index.
+int jointRef(const Field& f, const Model& m) {
+  const YAML::Node& n = f.node();
+  if (!n.IsScalar()) f.fail("expected a joint number (1.." + std::to_string(m.nj()) + ") or name, got " + f.shown());
+  int idx = -1;
+  try {
+    idx = n.as<int>();
+  } catch (const YAML::Exception&) {
+    for (int k = 0; k < m.nj(); ++k)
+      if (m.jointName(k) == n.Scalar()) return k;
+    std::vector<std::string> names;
+    for (int k = 0; k < m.nj(); ++k) names.push_back(m.jointName(k));
+    f.fail("unknown joint " + f.shown() + " (joints: " + join(names) + ", or 1.." + std::to_string(m.nj()) + ")");
+  }
+  if (idx < 1 || idx > m.nj()) f.fail("joint number must be in 1.." + std::to_string(m.nj()) + ", got " + f.shown());
+  return idx - 1;
+}
+
+const std::vector<std::string> kControllers = {"hold", "joint_pd_quintic", "rw_attitude", "far_transpose",
+                                               "rns_pinv", "split_ptp", "torque"};
+
+struct Context {
+  const Model* model;
+  double reach;              // sum of the end-effector chain's link lengths [m]
+  bool have_area;
+  AccessibleArea area;
+  Eigen::Vector2d joint1_0;  // frame {A} origin at t = 0
+  std::vector<std::string>* warnings;
+};
+
+EndEffectorTarget parseTarget(const Field& goal, const Context& cx, bool allow_A) {
+  goal.allowOnly({"ee", "frame", "tolerance"});
+  EndEffectorTarget t;
+  t.position = goal["ee"].vector(2);
+  if (goal.has("frame")) {
+    const std::string fr = goal["frame"].choice({"inertial", "A"});
+    t.frame = fr == "A" ? EndEffectorTarget::Frame::A : EndEffectorTarget::Frame::Inertial;
+  }
+  if (t.frame == EndEffectorTarget::Frame::A && !allow_A) goal["frame"].fail("this controller takes inertial targets only");
+  // reachability, from joint 1 (frame {A} origin; its t = 0 position for inertial targets)
+  const double dist = t.frame == EndEffectorTarget::Frame::A ? t.position.norm() : (t.position - cx.joint1_0).norm();
+  if (dist > cx.reach)
+    goal["ee"].fail("target [" + fmt(t.position(0)) + ", " + fmt(t.position(1)) + "] m is " + fmt(dist) +
+                    " m from joint 1, beyond the arm's reach of " + fmt(cx.reach) + " m");
+  return t;
+}
+
+std::shared_ptr<RateLaw> parsePhaseLaw(const Field& f, Phase& ph, const std::string& controller, const Context& cx,
+                                       int& attitude_joint_out) {
+  const Model& m = *cx.model;
+  const int n = m.nj();
+  auto attitudeJoint = [&]() { return f.has("attitude_joint") ? jointRef(f["attitude_joint"], m) : 0; };
+  auto addAreaWarning = [&](const EndEffectorTarget& t, const Field& goal) {
+    if (cx.have_area && t.frame == EndEffectorTarget::Frame::A && t.position.norm() >= cx.area.radius)
+      cx.warnings->push_back(goal["ee"].key() + ": target {A} [" + fmt(t.position(0)) + ", " + fmt(t.position(1)) +
+                             "] m lies outside the accessible area (R_ex = " + fmt(cx.area.radius) +
+                             " m, eq. 10): reaching it is not guaranteed and the PTP law may stall");
+    if (cx.have_area && t.frame == EndEffectorTarget::Frame::Inertial && (t.position - cx.joint1_0).norm() >= cx.area.radius)
+      cx.warnings->push_back(goal["ee"].key() + ": target is " + fmt((t.position - cx.joint1_0).norm()) +
+                             " m from joint 1, outside the accessible area (R_ex = " + fmt(cx.area.radius) +
+                             " m, eq. 10): reaching it is not guaranteed and the PTP law may stall");
+  };
+  const std::vector<std::string> common = {"name", "duration", "controller", "payload", "constraints", "wheel"};
+  auto allow = [&](std::vector<std::string> extra) {
+    extra.insert(extra.end(), common.begin(), common.end());
+    f.allowOnly(extra);
+  };
+  attitude_joint_out = -1;
+  if (controller == "hold") {
+    allow({});
+    return makeLaw(controller, HoldLaw{});
+  }
+  if (controller == "joint_pd_quintic" || controller == "rw_attitude") {
+    allow({"goal", "gain", "joints", "attitude_joint"});
+    JointQuinticLaw law;
+    law.gain = positiveOr(f, "gain", 3.0);
+    if (f.has("joints")) {
+      const Field js = f["joints"];
+      if (!js.node().IsSequence() || js.size() == 0) js.fail("expected a non-empty list of joints, got " + js.shown());
+      for (size_t i = 0; i < js.size(); ++i) {
+        const int k = jointRef(js.at(i), m);
+        if (std::find(law.joints.begin(), law.joints.end(), k) != law.joints.end()) js.at(i).fail("joint listed twice");
+        law.joints.push_back(k);
+      }
+    }
+    if (f.has("attitude_joint")) {
+      if (controller == "rw_attitude") f["attitude_joint"].fail("rw_attitude moves every joint; the wheel holds the attitude");
+      law.split_joint = attitudeJoint();
+      attitude_joint_out = law.split_joint;
+      if (law.joints.empty())
+        for (int k = 0; k < n; ++k)
+          if (k != law.split_joint) law.joints.push_back(k);
+      if (std::find(law.joints.begin(), law.joints.end(), law.split_joint) != law.joints.end())
+        f["attitude_joint"].fail("the attitude joint cannot also be in 'joints'");
+    }
+    if (law.joints.empty())
+      for (int k = 0; k < n; ++k) law.joints.push_back(k);
+    const Field goal = f["goal"];
+    goal.allowOnly({"joints_deg", "tolerance_deg"});
+    law.trajectory.x1 = goal["joints_deg"].vector(static_cast<int>(law.joints.size())) * kDeg;
+    law.trajectory.duration = ph.duration;
+    ph.goal.kind = PhaseGoal::Kind::Joints;
+    ph.goal.tolerance = positiveOr(goal, "tolerance_deg", 0.1) * kDeg;
+    ph.goal.joints = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
+    for (size_t i = 0; i < law.joints.size(); ++i) ph.goal.joints(law.joints[i]) = law.trajectory.x1(i);
+    if (controller == "rw_attitude") ph.wheel = true;
+    return makeLaw(controller, law);
+  }
+  if (controller == "far_transpose") {
+    allow({"goal", "kv", "ramp_time"});
+    FarTransposeLaw law;
+    const Field goal = f["goal"];
+    law.target = parseTarget(goal, cx, true);
+    addAreaWarning(law.target, goal);
+    if (f.has("kv")) {
+      const Field kv = f["kv"];
+      if (kv.node().IsSequence()) {
+        const Eigen::Vector2d d = kv.vector(2);
+        if ((d.array() <= 0).any()) kv.fail("gains must be > 0");
+        law.K_v = d.asDiagonal();
+      } else {
+        law.K_v = Eigen::Matrix2d::Identity() * kv.positive();
+      }
+    }
+    law.ramp_time = nonNegativeOr(f, "ramp_time", 0.0);
+    ph.goal.kind = PhaseGoal::Kind::EndEffector;
+    ph.goal.target = law.target;
+    ph.goal.tolerance = positiveOr(goal, "tolerance", 1e-3);
+    return makeLaw(controller, law);
+  }
+  if (controller == "rns_pinv") {
+    allow({"goal", "gain", "path_time", "damping"});
+    RnsPinvLaw law;
+    const Field goal = f["goal"];
+    law.target = parseTarget(goal, cx, false);
+    law.gain = nonNegativeOr(f, "gain", 5.0);
+    law.path_time = positiveOr(f, "path_time", ph.duration);
+    law.damping = nonNegativeOr(f, "damping", 0.0);
+    ph.goal.kind = PhaseGoal::Kind::EndEffector;
+    ph.goal.target = law.target;
+    ph.goal.tolerance = positiveOr(goal, "tolerance", 1e-3);
+    return makeLaw(controller, law);
+  }
+  if (controller == "split_ptp") {
+    allow({"goal", "kp", "ramp_time", "attitude_joint"});
+    SplitPtpLaw law;
+    const Field goal = f["goal"];
+    law.target = parseTarget(goal, cx, true);
+    addAreaWarning(law.target, goal);
+    law.K_p = positiveOr(f, "kp", 10.0);
+    law.ramp_time = nonNegativeOr(f, "ramp_time", 2.0);
+    law.attitude_joint = attitudeJoint();
+    attitude_joint_out = law.attitude_joint;
+    ph.goal.kind = PhaseGoal::Kind::EndEffector;
+    ph.goal.target = law.target;
+    ph.goal.tolerance = positiveOr(goal, "tolerance", 1e-3);
+    return makeLaw(controller, law);
+  }
+  // torque
+  allow({"torques"});
+  ph.torque = f["torques"].vector(n);
+  return nullptr;
+}
+
+}  // namespace
+
+const std::vector<std::string>& controllerNames() { return kControllers; }
+
+std::string Plan::defaultCsvPath() const {
+  fs::path p(path);
+  p.replace_extension(".csv");
+  return p.string();
+}
+
+Plan loadPlanString(const std::string& yaml, const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::ParserException& e) {
+    std::ostringstream os;
+    os << path << ":" << e.mark.line + 1 << ":" << e.mark.column + 1 << ": YAML syntax error: " << e.msg;
+    throw PlanError(os.str());
+  }
+  const Field top(path, root, "", root.Mark());
+  if (!root.IsMap()) top.fail("a plan must be a mapping with keys model, initial, phases, ...");
+  top.allowOnly({"name", "model", "initial", "simulation", "integrator", "constraints", "phases"});
+
+  Plan plan;
+  plan.path = path;
+  plan.name = top.has("name") ? top["name"].text() : fs::path(path).stem().string();
+
+  // model
+  const Field mf = top["model"];
+  mf.allowOnly({"urdf", "end_effector"});
+  const fs::path base_dir = fs::path(path).parent_path();
+  fs::path urdf = mf["urdf"].text();
+  if (urdf.is_relative()) urdf = base_dir / urdf;
+  plan.urdf_path = urdf.lexically_normal().string();
+  UrdfOptions uo;
+  if (mf.has("end_effector")) {
+    const Field ee = mf["end_effector"];
+    ee.allowOnly({"link", "offset"});
+    uo.end_effector_link = ee["link"].text();
+    if (ee.has("offset")) uo.end_effector_offset = ee["offset"].vector(2);
+  }
+  if (!fs::exists(urdf)) mf["urdf"].fail("URDF file '" + plan.urdf_path + "' does not exist");
+  try {
+    plan.model = loadUrdf(plan.urdf_path, uo);
+  } catch (const ModelError& e) {
+    mf["urdf"].fail(e.what());
+  }
+  const Model& m = plan.model;
+  const int n = m.nj();
+  if (n < 1) mf["urdf"].fail("the robot has no moving joint");
+
+  // initial state
+  const Field in = top["initial"];
+  in.allowOnly({"joints_deg", "rates_deg_s"});
+  plan.theta0 = in["joints_deg"].vector(n) * kDeg;
+  plan.dtheta0 = in.has("rates_deg_s") ? Eigen::VectorXd(in["rates_deg_s"].vector(n) * kDeg) : Eigen::VectorXd::Zero(n);
+
+  // simulation and integrator
+  if (top.has("simulation")) {
+    const Field s = top["simulation"];
+    s.allowOnly({"mode", "servo_time_constant", "output_dt"});
+    if (s.has("mode")) plan.options.mode = s["mode"].choice({"dynamic", "kinematic"}) == "dynamic" ? SimMode::Dynamic : SimMode::Kinematic;
+    plan.options.servo_time_constant = positiveOr(s, "servo_time_constant", 0.02);
+    plan.options.output_dt = positiveOr(s, "output_dt", 0.01);
+  }
+  if (top.has("integrator")) {
+    const Field s = top["integrator"];
+    s.allowOnly({"method", "rtol", "atol", "max_step", "max_num_steps"});
+    if (s.has("method")) plan.options.integrator.method = s["method"].choice({"adams", "bdf"}) == "adams" ? Method::Adams : Method::Bdf;
+    plan.options.integrator.rtol = positiveOr(s, "rtol", plan.options.integrator.rtol);
+    plan.options.integrator.atol = positiveOr(s, "atol", plan.options.integrator.atol);
+    plan.options.integrator.max_step = nonNegativeOr(s, "max_step", 0.0);
+    if (s.has("max_num_steps")) {
+      const double v = s["max_num_steps"].positive();
+      if (v != std::floor(v)) s["max_num_steps"].fail("must be a whole number, got " + s["max_num_steps"].shown());
+      plan.options.integrator.max_num_steps = static_cast<long>(v);
+    }
+    if (s.has("rtol") && plan.options.integrator.rtol >= 1) s["rtol"].fail("must be < 1, got " + s["rtol"].shown());
+  }
+
+  // global constraints
+  double max_att = std::numeric_limits<double>::infinity(), max_tau = std::numeric_limits<double>::infinity();
+  auto parseConstraints = [](const Field& c, double& att, double& tau) {
+    c.allowOnly({"max_attitude_error_deg", "max_wheel_torque"});
+    att = positiveOr(c, "max_attitude_error_deg", att);
+    tau = positiveOr(c, "max_wheel_torque", tau);
+  };
+  if (top.has("constraints")) parseConstraints(top["constraints"], max_att, max_tau);
+
+  // geometry for target checks
+  Context cx;
+  cx.model = &m;
+  cx.warnings = &plan.warnings;
+  {
+    Data d(m);
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(m.nq());
+    q.tail(n) = plan.theta0;
+    forwardKinematics(m, d, q);
+    cx.joint1_0 = d.origin.col(frameABody(m));
+    cx.reach = 0;
+    std::vector<int> chain;
+    for (int b = m.ee_body; b > 0; b = m.bodies[b].parent)
+      if (m.bodies[b].joint != JointType::Fixed) chain.insert(chain.begin(), b);
+    for (size_t k = 0; k < chain.size(); ++k) {
+      const Eigen::Vector2d to = k + 1 < chain.size() ? Eigen::Vector2d(d.origin.col(chain[k + 1])) : Eigen::Vector2d(d.ee);
+      cx.reach += (to - d.origin.col(chain[k])).norm();
+    }
+    try {
+      cx.area = accessibleArea(m);
+      cx.have_area = cx.area.valid;
+    } catch (const ModelError&) {
+      cx.have_area = false;
+    }
+  }
+
+  // phases
+  const Field phs = top["phases"];
+  if (!phs.node().IsSequence() || phs.size() == 0) phs.fail("expected a non-empty list of phases, got " + phs.shown());
+  std::set<std::string> names;
+  for (size_t i = 0; i < phs.size(); ++i) {
+    const Field f = phs.at(i);
+    f.requireMap();
+    Phase ph;
+    ph.name = f.has("name") ? f["name"].text() : "phase" + std::to_string(i + 1);
+    if (!names.insert(ph.name).second) f["name"].fail("duplicate phase name '" + ph.name + "'");
+    ph.duration = f["duration"].positive();
+    const std::string controller = f["controller"].choice(kControllers);
+    if (controller == "torque" && plan.options.mode == SimMode::Kinematic)
+      f["controller"].fail("'torque' (open-loop joint torques) needs simulation.mode: dynamic");
+    int attitude_joint = -1;
+    ph.law = parsePhaseLaw(f, ph, controller, cx, attitude_joint);
+    if (f.has("payload")) {
+      const Field p = f["payload"];
+      p.allowOnly({"mass"});
+      ph.payload_mass = p["mass"].number();
+      if (ph.payload_mass == 0) p["mass"].fail("must be nonzero (omit the payload key for none)");
+    }
+    if (f.has("wheel")) {
+      const Field w = f["wheel"];
+      w.allowOnly({"enabled", "kp", "kd", "tau_max"});
+      ph.wheel = w.has("enabled") ? w["enabled"].boolean() : true;
+      ph.wheel_params.kp = nonNegativeOr(w, "kp", ph.wheel_params.kp);
+      ph.wheel_params.kd = nonNegativeOr(w, "kd", ph.wheel_params.kd);
+      ph.wheel_params.tau_max = positiveOr(w, "tau_max", ph.wheel_params.tau_max);
+    }
+    double att = max_att, tau = max_tau;
+    if (f.has("constraints")) parseConstraints(f["constraints"], att, tau);
+    ph.max_attitude_deg = att;
+    ph.max_wheel_torque = tau;
+    // start-posture checks for the first phase (later ones start wherever the last ended)
+    if (i == 0 && ph.law) {
+      Data d(m);
+      LawInput<double> li;
+      li.theta = plan.theta0;
+      prepareLaw(m, d, li);
+      try {
+        const Eigen::Matrix<double, 2, Eigen::Dynamic> J = ph.law->taskJacobian(m, d);
+        const double s = smallestSingularValue(J);
+        const bool ptp = controller == "split_ptp" || controller == "far_transpose" || controller == "rns_pinv";
+        if (ptp && s < 1e-9)
+          top["initial"]["joints_deg"].fail("the start posture is singular for '" + controller +
+                                            "' (smallest singular value " + fmt(s) + " m); move theta away from it");
+        if (ptp && s < 0.05)
+          plan.warnings.push_back("initial.joints_deg: the start posture is near-singular for '" + controller +
+                                  "' (smallest singular value " + fmt(s) + " m)");
+      } catch (const ControlError& e) {
+        top["initial"]["joints_deg"].fail(std::string("the start posture is singular: ") + e.what());
+      }
+    }
+    plan.phases.push_back(std::move(ph));
+  }
+  return plan;
+}
+
+Plan loadPlan(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw PlanError(path + ": cannot open plan file (does it exist?)");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return loadPlanString(ss.str(), path);
+}
+
+}  // namespace rnsim
