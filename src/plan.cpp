@@ -351,7 +351,9 @@ Plan loadPlanString(const std::string& yaml, const std::string& path) {
   try {
     plan.model = loadUrdf(plan.urdf_path, uo);
   } catch (const ModelError& e) {
-    mf["urdf"].fail(e.what());
+    const std::string what = e.what();
+    if (what.find("end-effector link") != std::string::npos) mf["end_effector"]["link"].fail(what);
+    mf["urdf"].fail(what);
   }
   const Model& m = plan.model;
   const int n = m.nj();

@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    std::cerr << "rnsim: usage error: " << e.what() << " (run 'rnsim --help')\n";
     return rnsim_cli::kUsage;
   }
   return rnsim_cli::guarded(action);

@@ -1,0 +1,67 @@
+# Command-line tests: bad input gives one line naming file:line:col and key, the
+# documented exit code, and no output file; good runs give the figures the paper reports.
+set(RNSIM $<TARGET_FILE:rnsim_cli>)
+set(EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh)
+set(CASES ${CMAKE_CURRENT_SOURCE_DIR}/cases)
+set(PLANS ${PROJECT_SOURCE_DIR}/models/plans)
+
+function(cli_case name code regex)
+  add_test(NAME cli.${name} COMMAND ${EXPECT} ${code} ${regex} -- ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+endfunction()
+function(bad_plan name code regex)
+  cli_case(${name} ${code} ${regex} ${RNSIM} ${CASES}/${name}.yaml -o out.csv --report-json out.json)
+endfunction()
+
+# exit 3: invalid input
+cli_case(missing_file 3 "nowhere.yaml: cannot open plan file" ${RNSIM} nowhere.yaml -o out.csv)
+bad_plan(bad_syntax 3 "bad_syntax.yaml:4:1: YAML syntax error")
+bad_plan(unknown_key 3 "unknown_key.yaml:10:5: phases\\[0\\]\\.kpp: unknown key 'kpp'")
+bad_plan(wrong_type 3 "wrong_type.yaml:8:15: phases\\[0\\]\\.duration: expected a number, got 'five'")
+bad_plan(missing_key 3 "missing_key.yaml:7:5: phases\\[0\\]: missing required key 'duration'")
+bad_plan(duration_negative 3 "duration_negative.yaml:8:15: phases\\[0\\]\\.duration: must be > 0, got '-5'")
+bad_plan(duration_zero 3 "duration_zero.yaml:8:15: phases\\[0\\]\\.duration: must be > 0, got '0'")
+bad_plan(nan_value 3 "nan_value.yaml:10:9: phases\\[0\\]\\.kp: expected a finite number, got '\\.nan'")
+bad_plan(inf_value 3 "inf_value.yaml:10:17: phases\\[0\\]\\.goal\\.ee\\[0\\]: expected a finite number, got '\\.inf'")
+bad_plan(unknown_controller 3 "unknown_controller.yaml:9:17: phases\\[0\\]\\.controller: unknown value 'split_pt'")
+bad_plan(unknown_link 3 "unknown_link.yaml:3:24: model\\.end_effector\\.link: .*end-effector link 'gripper' does not exist")
+bad_plan(urdf_missing 3 "urdf_missing.yaml:2:9: model\\.urdf: URDF file '.*no_such_robot\\.urdf' does not exist")
+bad_plan(urdf_nonplanar 3 "urdf_nonplanar.yaml:2:9: model\\.urdf: .*nonplanar\\.urdf: joint 'joint2': axis \\(0 1 0\\) is not \\+-z")
+bad_plan(target_unreachable 3 "target_unreachable.yaml:10:16: phases\\[0\\]\\.goal\\.ee: .*beyond the arm's reach")
+bad_plan(singular_start 3 "singular_start.yaml:4:15: initial\\.joints_deg: the start posture is singular")
+bad_plan(rtol_nonpositive 3 "rtol_nonpositive.yaml:6:20: integrator\\.rtol: must be > 0, got '0'")
+bad_plan(torque_kinematic 3 "torque_kinematic.yaml:7:.*controller: 'torque' .*needs simulation\\.mode: dynamic")
+bad_plan(wrong_length 3 "wrong_length.yaml:4:15: initial\\.joints_deg: expected 3 numbers, got 2")
+cli_case(model_nonplanar 3 "nonplanar\\.urdf: joint 'joint2': axis" ${RNSIM} model ${CASES}/nonplanar.urdf)
+cli_case(check_bad 3 "unknown_key.yaml:10:5: .*unknown key 'kpp'" ${RNSIM} check ${CASES}/unknown_key.yaml)
+# exit 4: CVODE gives up (absurd max step)
+bad_plan(cvode_failure 4 "integration failed: phase 'ptp' .*CV_TOO_MUCH_WORK")
+# exit 2: usage
+cli_case(usage_no_args 2 "usage error: A subcommand is required" ${RNSIM})
+cli_case(usage_bad_option 2 "--frobnicate" ${RNSIM} ${PLANS}/capture.yaml --frobnicate)
+cli_case(usage_bad_mode 2 "--mode" ${RNSIM} ${PLANS}/capture.yaml --mode sideways)
+# exit 5: --strict and a goal missed (the stall plan)
+cli_case(strict_stall 5 "task failed \\(--strict\\)" ${RNSIM} ${PLANS}/stall.yaml -o out.csv --strict)
+set_tests_properties(cli.strict_stall PROPERTIES ENVIRONMENT KEEP_OUTPUT=1)
+# exit 6: output not writable
+cli_case(output_unwritable 6 "/nonexistent/dir/out\\.csv: cannot write output" ${RNSIM} ${PLANS}/capture.yaml -o /nonexistent/dir/out.csv)
+
+# exit 0
+cli_case(help 0 "Exit codes: 0 ok, 2 usage, 3 invalid input" ${RNSIM} --help)
+cli_case(run_help 0 "--report-json" ${RNSIM} run --help)
+cli_case(version 0 "rnsim [0-9]+\\.[0-9]+\\.[0-9]+" ${RNSIM} --version)
+cli_case(model_paper 0 "R_ex = -l_1 \\+ sum l_free = -1 \\+ 2 = 1 m" ${RNSIM} model ${PROJECT_SOURCE_DIR}/models/paper_3r.urdf)
+cli_case(check_capture 0 "ok: plan 'capture', robot 'paper_3r' \\(3 joints\\), 4 phases, 45 s" ${RNSIM} check ${PLANS}/capture.yaml)
+cli_case(check_outside_area 0 "warning: .*outside the accessible area" ${RNSIM} check ${CASES}/outside_area.yaml)
+cli_case(stall_reported 0 "STALLED" ${RNSIM} ${PLANS}/stall.yaml -o out.csv)
+cli_case(torque_open_loop 0 "push +torque" ${RNSIM} ${CASES}/torque_ok.yaml -o out.csv)
+foreach(p compare_far compare_split awkward_start rns_pinv)
+  cli_case(plan_${p} 0 "ptp|line" ${RNSIM} ${PLANS}/${p}.yaml -o out.csv --strict)
+endforeach()
+
+# The capture plan's report against the paper's figures, in both modes.
+foreach(mode kinematic dynamic)
+  add_test(NAME cli.capture_${mode}
+    COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_capture.py ${RNSIM} ${PLANS}/capture.yaml ${mode})
+  set_tests_properties(cli.capture_${mode} PROPERTIES LABELS cli)
+endforeach()
