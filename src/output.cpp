@@ -80,7 +80,9 @@ CsvWriter::CsvWriter(AtomicFile& file, const Model& model, const std::vector<Pha
   for (int k = 0; k < model.nj(); ++k) h += "," + model.jointName(k) + (prismatic_[k] ? "_rate_m_s" : "_rate_deg_s");
   h += ",ee_x_m,ee_y_m,ee_A_x_m,ee_A_y_m,ee_error_m";
   for (int k = 0; k < model.nj(); ++k) h += ",tau_" + model.jointName(k) + (prismatic_[k] ? "_N" : "_Nm");
-  h += ",tau_rw_Nm,rw_saturated,h_w_Nms,L_total_Nms,L_drift_Nms,sigma_min_m\n";
+  h += ",tau_rw_Nm,rw_saturated,h_w_Nms,L_total_Nms,L_drift_Nms,sigma_min_m,target_x_m,target_y_m";
+  for (int k = 0; k < model.nj(); ++k) h += "," + model.jointName(k) + "_x_m," + model.jointName(k) + "_y_m";
+  h += "\n";
   std::fputs(h.c_str(), file_.get());
 }
 
@@ -110,6 +112,8 @@ void CsvWriter::write(const Sample& s) {
   put(s.L_total);
   put(s.L_total - L0_);
   put(s.sigma_min);
+  if (std::isnan(s.target(0))) std::fputs(",,", f); else put(s.target(0)), put(s.target(1));
+  for (int k = 0; k < s.joint_positions.cols(); ++k) put(s.joint_positions(0, k)), put(s.joint_positions(1, k));
   std::fputc('\n', f);
   ++rows_;
 }

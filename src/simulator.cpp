@@ -170,7 +170,16 @@ struct Simulator::Impl {
     s->sigma_min = smallestSingularValue(J);
     const EndEffectorTarget* tg = phase->law ? phase->law->target() : nullptr;
     if (!tg && phase->goal.kind == PhaseGoal::Kind::EndEffector) tg = &phase->goal.target;
-    s->ee_error = tg ? tg->error(model, *data).norm() : std::numeric_limits<double>::quiet_NaN();
+    if (tg) {
+      const Eigen::Vector2d e = tg->error(model, *data);
+      s->ee_error = e.norm();
+      s->target = data->ee + e;
+    } else {
+      s->ee_error = std::numeric_limits<double>::quiet_NaN();
+      s->target.setConstant(std::numeric_limits<double>::quiet_NaN());
+    }
+    s->joint_positions.resize(2, n);
+    for (int k = 0; k < n; ++k) s->joint_positions.col(k) = data->origin.col(model.dof_body[k]);
   }
 
   // Point mass captured at the end-effector: new model, new CoM, and in dynamic mode the

@@ -65,3 +65,9 @@ foreach(mode kinematic dynamic)
     COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_capture.py ${RNSIM} ${PLANS}/capture.yaml ${mode})
   set_tests_properties(cli.capture_${mode} PROPERTIES LABELS cli)
 endforeach()
+
+# tools/plot turns a CSV into the two figures (Debian's python3 + matplotlib)
+add_test(NAME tools.plot
+  COMMAND bash -c "d=$(mktemp -d) && '${RNSIM}' '${PLANS}/compare_split.yaml' -q -o \"$d/run.csv\" && \
+'${PROJECT_SOURCE_DIR}/tools/plot' \"$d/run.csv\" && test -s \"$d/run-timeline.png\" && test -s \"$d/run-plane.png\"; s=$?; rm -rf \"$d\"; exit $s")
+set_tests_properties(tools.plot PROPERTIES LABELS cli)

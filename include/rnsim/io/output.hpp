@@ -32,7 +32,8 @@ class AtomicFile {
 /// Streams samples as CSV rows. Columns: t_s, phase, base_x_m, base_y_m, base_phi_deg,
 /// base_w_deg_s, <joint>_deg..., <joint>_rate_deg_s..., ee_x_m, ee_y_m, ee_A_x_m,
 /// ee_A_y_m, ee_error_m, tau_<joint>_Nm..., tau_rw_Nm, rw_saturated, h_w_Nms,
-/// L_total_Nms, L_drift_Nms, sigma_min_m (prismatic joints in m and m/s).
+/// L_total_Nms, L_drift_Nms, sigma_min_m, target_x_m, target_y_m, <joint>_x_m,
+/// <joint>_y_m... (prismatic joints in m and m/s; target empty without one).
 class CsvWriter {
  public:
   CsvWriter(AtomicFile& file, const Model& model, const std::vector<Phase>& phases);

@@ -130,6 +130,8 @@ struct Sample {
   Eigen::VectorXd theta, dtheta, tau;
   Eigen::Vector2d ee = Eigen::Vector2d::Zero(), ee_A = Eigen::Vector2d::Zero();
   double ee_error = std::numeric_limits<double>::quiet_NaN();  ///< |x_des - x_e| [m], NaN without target
+  Eigen::Vector2d target = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());  ///< inertial [m]
+  Eigen::Matrix2Xd joint_positions;  ///< inertial position of each moving joint's axis (2 x n) [m]
   double tau_rw = 0;
   bool saturated = false;
   double h_w = 0;        ///< wheel stored momentum [N m s]
