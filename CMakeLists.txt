@@ -57,9 +57,10 @@ target_link_libraries(rnsim_cvode PUBLIC rnsim_core
 set_target_properties(rnsim_cvode PROPERTIES EXPORT_NAME cvode POSITION_INDEPENDENT_CODE ON)
 
 # --- phase simulation (double only, over rnsim_cvode) ---
-add_library(rnsim_sim src/simulator.cpp)
+add_library(rnsim_sim src/simulator.cpp src/sweep.cpp)
+find_package(Threads REQUIRED)
 add_library(rnsim::sim ALIAS rnsim_sim)
-target_link_libraries(rnsim_sim PUBLIC rnsim_core rnsim_cvode)
+target_link_libraries(rnsim_sim PUBLIC rnsim_core rnsim_cvode Threads::Threads)
 set_target_properties(rnsim_sim PROPERTIES EXPORT_NAME sim POSITION_INDEPENDENT_CODE ON)
 
 set(RNSIM_COMPILED_TARGETS rnsim_urdf rnsim_cvode rnsim_sim)

@@ -311,21 +311,29 @@ SimResult Simulator::run(const Eigen::VectorXd& theta0, const Eigen::VectorXd& d
       record(t);  // the phase's start state (also the previous phase's end state)
       integ.reset(t, y);
       integ.setStopTime(t1);
+      bool stopped = false;
       for (; k * dt < t1 - 1e-9 * dt; ++k) {
         const double tk = k * dt;
         t = integ.advance(tk, y);
         record(tk);
+        if (s.opt.stop_error > 0 && smp.ee_error < s.opt.stop_error) {
+          stopped = true;
+          ++k;
+          break;
+        }
       }
-      t = integ.advance(t1, y);
-      t = t1;
-      if (std::abs(k * dt - t1) <= 1e-9 * dt) ++k;  // t1 is on the grid: recorded here
-      record(t1);
+      if (!stopped) {
+        integ.advance(t1, y);
+        t = t1;
+        if (std::abs(k * dt - t1) <= 1e-9 * dt) ++k;  // t1 is on the grid: recorded here
+        record(t1);
+      }
 
       // end-of-phase figures
       const IntegratorStats st1 = integ.stats();
       rep.steps = st1.steps - st0.steps;
       rep.rhs_evals = st1.rhs_evals - st0.rhs_evals;
-      rep.t_end = t1;
+      rep.t_end = t;
       if (ph.goal.kind == PhaseGoal::Kind::Joints) {
         rep.has_goal = true;
         rep.error_unit = "rad";

@@ -48,5 +48,6 @@ inline int guarded(const std::function<int()>& body) {
 void setupRun(CLI::App& app, std::function<int()>& action);
 void setupCheck(CLI::App& app, std::function<int()>& action);
 void setupModel(CLI::App& app, std::function<int()>& action);
+void setupSweep(CLI::App& app, std::function<int()>& action);
 
 }  // namespace rnsim_cli

@@ -11,7 +11,8 @@ int main(int argc, char** argv) {
   static char run[] = "run";
   for (int i = 1; i < argc; ++i) {
     if (argv[i][0] == '-') continue;
-    if (std::strcmp(argv[i], "run") && std::strcmp(argv[i], "check") && std::strcmp(argv[i], "model"))
+    if (std::strcmp(argv[i], "run") && std::strcmp(argv[i], "check") && std::strcmp(argv[i], "model") &&
+        std::strcmp(argv[i], "sweep") && std::strcmp(argv[i], "sweep-merge"))
       args.insert(args.begin() + 1, run);
     break;
   }
@@ -22,7 +23,9 @@ int main(int argc, char** argv) {
       "and a per-phase report.\n\n"
       "  rnsim PLAN.yaml [options]     same as: rnsim run PLAN.yaml [options]\n"
       "  rnsim check PLAN.yaml         validate a plan without simulating\n"
-      "  rnsim model ROBOT.urdf        print the parsed robot\n\n"
+      "  rnsim model ROBOT.urdf        print the parsed robot\n"
+      "  rnsim sweep SWEEP.yaml        many PTP cases in parallel (accessible-area sweeps)\n"
+      "  rnsim sweep-merge -o OUT SHARDS...   join sweep shards\n\n"
       "Exit codes: 0 ok, 2 usage, 3 invalid input (plan/URDF), 4 simulation failed (CVODE or\n"
       "controller), 5 task constraint violated or goal missed (with --strict), 6 output not writable.",
       "rnsim"};
@@ -33,6 +36,7 @@ int main(int argc, char** argv) {
   rnsim_cli::setupRun(app, action);
   rnsim_cli::setupCheck(app, action);
   rnsim_cli::setupModel(app, action);
+  rnsim_cli::setupSweep(app, action);
   try {
     app.parse(static_cast<int>(args.size()), args.data());
   } catch (const CLI::CallForHelp& e) {

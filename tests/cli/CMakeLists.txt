@@ -71,3 +71,13 @@ add_test(NAME tools.plot
   COMMAND bash -c "d=$(mktemp -d) && '${RNSIM}' '${PLANS}/compare_split.yaml' -q -o \"$d/run.csv\" && \
 '${PROJECT_SOURCE_DIR}/tools/plot' \"$d/run.csv\" && test -s \"$d/run-timeline.png\" && test -s \"$d/run-plane.png\"; s=$?; rm -rf \"$d\"; exit $s")
 set_tests_properties(tools.plot PROPERTIES LABELS cli)
+
+# Sweeps: deterministic for any thread count, shards merge to the unsharded run, and a
+# bad sweep file gets the same clear errors as plans.
+add_test(NAME cli.sweep_determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_determinism.sh ${RNSIM} ${CASES}/small_sweep.yaml)
+set_tests_properties(cli.sweep_determinism PROPERTIES LABELS cli)
+cli_case(sweep_unknown_key 3 "bad_sweep.yaml:5:29: laws\\[0\\]\\.kpp: unknown key 'kpp'" ${RNSIM} sweep ${CASES}/bad_sweep.yaml -o out.csv)
+cli_case(sweep_bad_region 3 "bad_sweep_region.yaml:5:47: targets\\.random\\.region: unknown value 'middle'" ${RNSIM} sweep ${CASES}/bad_sweep_region.yaml -o out.csv)
+cli_case(sweep_missing_file 3 "nope.yaml: cannot open sweep file" ${RNSIM} sweep nope.yaml -o out.csv)
+cli_case(sweep_bad_shard 3 "--shard '4/3': need 1 <= K <= N" ${RNSIM} sweep ${CASES}/small_sweep.yaml --shard 4/3 -o out.csv)
+cli_case(sweep_merge_not_csv 3 "small_sweep.yaml:1: not an rnsim sweep CSV" ${RNSIM} sweep-merge -o out.csv ${CASES}/small_sweep.yaml)

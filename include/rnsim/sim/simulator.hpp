@@ -119,6 +119,9 @@ struct SimOptions {
   IntegratorOptions integrator;
   double output_dt = 0.01;            ///< sample period of the output [s]
   double stall_rel_tol = 1e-3;        ///< isStalled() relative tolerance
+  /// If > 0: a phase with an end-effector target ends early at the first sample whose
+  /// error is below this [m] (sweeps stop a converged case there).
+  double stop_error = 0;
 };
 
 /// One output sample (inertial frame, SI units, radians).

@@ -1,0 +1,160 @@
+// `rnsim sweep SWEEP.yaml` and `rnsim sweep-merge`: accessible-area sweeps.
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <thread>
+
+#include "commands.hpp"
+#include "rnsim/io/output.hpp"
+#include "rnsim/io/sweep.hpp"
+
+namespace rnsim_cli {
+
+namespace {
+
+struct SweepOptions {
+  std::string sweep, csv, summary, shard;
+  int jobs = 0;
+  bool quiet = false;
+};
+
+struct MergeOptions {
+  std::vector<std::string> shards;
+  std::string csv, summary, sweep;
+};
+
+// Progress on stderr: a redrawn bar on a terminal, else one line per 10 %.
+class Progress {
+ public:
+  explicit Progress(bool quiet) : tty_(!quiet && ::isatty(2)), quiet_(quiet), t0_(std::chrono::steady_clock::now()) {}
+  void operator()(long done, long total) {
+    if (quiet_ || total == 0) return;
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    const double rate = el > 0 ? done / el : 0;
+    const double eta = rate > 0 ? (total - done) / rate : 0;
+    if (tty_) {
+      const int w = 30, fill = static_cast<int>(w * done / total);
+      std::fprintf(stderr, "\r[%s%s] %ld/%ld cases, %.0f cases/s, ETA %.0f s ", std::string(fill, '#').c_str(),
+                   std::string(w - fill, ' ').c_str(), done, total, rate, eta);
+      if (done == total) std::fputc('\n', stderr);
+    } else {
+      const int decile = static_cast<int>(10 * done / total);
+      if (decile > last_) {
+        last_ = decile;
+        std::fprintf(stderr, "rnsim sweep: %d%% (%ld/%ld cases, %.0f cases/s, ETA %.0f s)\n", 10 * decile, done, total,
+                     rate, eta);
+      }
+    }
+  }
+
+ private:
+  bool tty_, quiet_;
+  int last_ = 0;
+  std::chrono::steady_clock::time_point t0_;
+};
+
+void parseShard(const std::string& s, int& k, int& n) {
+  const auto slash = s.find('/');
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("");
+    size_t p1 = 0, p2 = 0;
+    k = std::stoi(s.substr(0, slash), &p1);
+    n = std::stoi(s.substr(slash + 1), &p2);
+    if (p1 != slash || p2 != s.size() - slash - 1) throw std::invalid_argument("");
+  } catch (const std::exception&) {
+    throw rnsim::PlanError("--shard '" + s + "': expected K/N, e.g. 2/8");
+  }
+  if (n < 1 || k < 1 || k > n) throw rnsim::PlanError("--shard '" + s + "': need 1 <= K <= N");
+}
+
+void writeText(const std::string& path, const std::string& text) {
+  rnsim::AtomicFile f(path);
+  std::fputs(text.c_str(), f.get());
+  f.commit();
+}
+
+}  // namespace
+
+void setupSweep(CLI::App& app, std::function<int()>& action) {
+  auto opt = std::make_shared<SweepOptions>();
+  CLI::App* c = app.add_subcommand("sweep", "Run an accessible-area sweep: many PTP cases, in parallel (docs/sweeps.md)");
+  c->add_option("sweep", opt->sweep, "Sweep file (YAML)")->required();
+  c->add_option("-j,--jobs", opt->jobs, "Threads (default: all cores)")->check(CLI::PositiveNumber);
+  c->add_option("-o,--output", opt->csv, "Case CSV (default: next to the sweep file, SWEEP.csv or SWEEP.shard-K-of-N.csv)");
+  c->add_option("--shard", opt->shard, "Run only shard K of N (K/N): cases with id % N == K-1");
+  c->add_option("--summary", opt->summary, "Also write the summary table to this file");
+  c->add_flag("-q,--quiet", opt->quiet, "No progress, no table");
+  c->callback([&action, opt] {
+    action = [opt]() -> int {
+      const rnsim::SweepPlan plan = rnsim::loadSweep(opt->sweep);
+      int k = 1, n = 1;
+      if (!opt->shard.empty()) parseShard(opt->shard, k, n);
+      const std::vector<size_t> idx = rnsim::shardIndices(plan.cases.size(), k, n);
+      std::vector<rnsim::SweepCase> cases;
+      for (size_t i : idx) cases.push_back(plan.cases[i]);
+      std::string csv_path = opt->csv;
+      if (csv_path.empty()) {
+        std::filesystem::path p(opt->sweep);
+        p.replace_extension(n > 1 ? ".shard-" + std::to_string(k) + "-of-" + std::to_string(n) + ".csv" : ".csv");
+        csv_path = p.string();
+      }
+      rnsim::AtomicFile out(csv_path);
+      const int jobs = opt->jobs > 0 ? opt->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+      Progress progress(opt->quiet);
+      const auto t0 = std::chrono::steady_clock::now();
+      const std::vector<rnsim::CaseResult> res =
+          rnsim::runSweep(plan.spec, cases, jobs, [&](long d, long t) { progress(d, t); });
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::fprintf(out.get(), "%s\n", rnsim::sweepCsvHeader(plan).c_str());
+      std::vector<rnsim::SweepRecord> records;
+      for (size_t i = 0; i < cases.size(); ++i) {
+        std::fprintf(out.get(), "%s\n", rnsim::sweepCsvRow(plan, cases[i], res[i]).c_str());
+        records.push_back(rnsim::sweepRecord(plan, cases[i], res[i]));
+      }
+      out.commit();
+      const std::string table = rnsim::formatSummary(rnsim::summarize(plan.lawNames(), records));
+      if (!opt->summary.empty()) writeText(opt->summary, table);
+      if (!opt->quiet) {
+        std::printf("sweep '%s': %zu of %zu cases%s, %d threads, %.2f s (%.0f cases/s)\n", plan.spec.name.c_str(),
+                    cases.size(), plan.cases.size(), n > 1 ? (" (shard " + opt->shard + ")").c_str() : "", jobs, wall,
+                    cases.size() / std::max(wall, 1e-9));
+        std::fputs(table.c_str(), stdout);
+        std::printf("csv: %s\n", csv_path.c_str());
+      }
+      return kOk;
+    };
+  });
+
+  auto mo = std::make_shared<MergeOptions>();
+  CLI::App* m = app.add_subcommand("sweep-merge", "Join sweep shard CSVs into the CSV and summary of one run");
+  m->add_option("shards", mo->shards, "Shard CSVs (from rnsim sweep --shard K/N)")->required();
+  m->add_option("-o,--output", mo->csv, "Merged CSV")->required();
+  m->add_option("--sweep", mo->sweep, "The sweep file: also check that no case is missing");
+  m->add_option("--summary", mo->summary, "Also write the summary table to this file");
+  m->callback([&action, mo] {
+    action = [mo]() -> int {
+      long total = 0;
+      if (!mo->sweep.empty()) total = static_cast<long>(rnsim::loadSweep(mo->sweep).cases.size());
+      const rnsim::SweepCsv merged = rnsim::mergeSweepCsvs(mo->shards, total);
+      rnsim::AtomicFile out(mo->csv);
+      std::fprintf(out.get(), "%s\n", merged.header.c_str());
+      for (const std::string& l : merged.lines) std::fprintf(out.get(), "%s\n", l.c_str());
+      out.commit();
+      std::vector<std::string> laws;
+      for (const auto& r : merged.records)
+        if (std::find(laws.begin(), laws.end(), r.law) == laws.end()) laws.push_back(r.law);
+      const std::string table = rnsim::formatSummary(rnsim::summarize(laws, merged.records));
+      if (!mo->summary.empty()) writeText(mo->summary, table);
+      std::printf("merged %zu shards, %zu cases\n", mo->shards.size(), merged.lines.size());
+      std::fputs(table.c_str(), stdout);
+      std::printf("csv: %s\n", mo->csv.c_str());
+      return kOk;
+    };
+  });
+}
+
+}  // namespace rnsim_cli

@@ -1,0 +1,103 @@
+/// @file
+/// Accessible-area sweeps: many (start, target, law) PTP cases simulated independently,
+/// in parallel, with a deterministic result whatever the thread count. Tests the
+/// paper's claim for eq. (10) at scale (docs/sweeps.md).
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "rnsim/sim/simulator.hpp"
+
+namespace rnsim {
+
+/// One PTP law of a sweep with its parameters.
+struct SweepLaw {
+  std::string kind = "split_ptp";  ///< "split_ptp" (eq. 8) or "far_transpose" (eq. 6)
+  double gain = 10.0;              ///< K_p or K_v [m^-2 s^-1]
+  double ramp_time = 2.0;          ///< alpha ramp [s]
+  int attitude_joint = 0;          ///< split_ptp only
+};
+
+/// Where a target lies relative to the accessible disc of eq. (10).
+enum class Region { Inside, Between, OutsideReach };
+const char* regionName(Region r);
+
+/// Outcome of one case.
+enum class Outcome { Reached, Stalled, TimedOut, Failed };
+const char* outcomeName(Outcome o);
+
+/// One case: start posture, target in frame {A}, law index.
+struct SweepCase {
+  long id = 0;
+  Eigen::VectorXd theta0;           ///< [rad]
+  Eigen::Vector2d target_A = Eigen::Vector2d::Zero();  ///< [m], frame {A}
+  int law = 0;                      ///< index into SweepSpec::laws
+  Region region = Region::Inside;
+};
+
+/// Result of one case.
+struct CaseResult {
+  Outcome outcome = Outcome::Failed;
+  double final_error = 0;           ///< [m]
+  double time_to_tol = -1;          ///< first time the error fell below the tolerance [s], -1 never
+  double max_attitude_deg = 0;      ///< max |phi_b| [deg]
+  double min_sigma = 0;             ///< min smallest singular value of the law's Jacobian [m]
+  long steps = 0, rhs_evals = 0;
+  std::string message;              ///< for Failed: the error
+};
+
+/// Everything a sweep needs besides its cases.
+struct SweepSpec {
+  std::string name;
+  Model model;
+  std::vector<SweepLaw> laws;
+  SimOptions options;               ///< mode, integrator; output_dt is the sampling of time_to_tol
+  double time_limit = 60;           ///< [s]
+  double tolerance = 1e-3;          ///< success: final error below this [m]
+  double r_ex = 0, reach = 0;       ///< accessible radius and full reach [m] (filled by the parser)
+};
+
+/// Region of a target in frame {A} for the spec's R_ex and reach.
+Region classifyTarget(const SweepSpec& spec, const Eigen::Vector2d& target_A);
+
+/// Simulates one case (thread-safe: builds its own simulator).
+CaseResult runCase(const SweepSpec& spec, const SweepCase& c);
+
+/// Progress callback: cases done, total.
+using SweepProgress = std::function<void(long done, long total)>;
+
+/// Runs @p cases on @p threads threads (>= 1). results[i] belongs to cases[i], whatever
+/// the scheduling. @p progress is called from the calling thread.
+std::vector<CaseResult> runSweep(const SweepSpec& spec, const std::vector<SweepCase>& cases, int threads,
+                                 const SweepProgress& progress = {});
+
+/// The summary row of one (law, region) group.
+struct SweepSummaryRow {
+  std::string law;
+  Region region;
+  long cases = 0, reached = 0, stalled = 0, timed_out = 0, failed = 0;
+  double median_time = -1;          ///< median time_to_tol over reached cases [s]
+  double worst_attitude_deg = 0;
+};
+
+/// What the summary needs of one case (also recoverable from a sweep CSV row, so that
+/// merged shards summarize exactly like one run).
+struct SweepRecord {
+  long id = 0;
+  std::string law;
+  Region region = Region::Inside;
+  Outcome outcome = Outcome::Failed;
+  double time_to_tol = -1;
+  double max_attitude_deg = 0;
+};
+
+/// Groups records per law (in order of first appearance of @p law_names) and region.
+std::vector<SweepSummaryRow> summarize(const std::vector<std::string>& law_names,
+                                       const std::vector<SweepRecord>& records);
+
+/// Fixed-width text table of the summary.
+std::string formatSummary(const std::vector<SweepSummaryRow>& rows);
+
+}  // namespace rnsim

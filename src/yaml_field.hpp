@@ -1,0 +1,173 @@
+// Internal (src/ only): strict YAML field access with file:line:col messages, shared by
+// the plan and sweep parsers. Includes yaml-cpp, so it must never be installed.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "rnsim/model/model.hpp"
+
+namespace rnsim {
+namespace yamlio {
+
+constexpr double kDeg = M_PI / 180.0;
+
+inline std::string fmt(double v) {
+  std::ostringstream os;
+  os.precision(10);
+  os << v;
+  return os.str();
+}
+
+inline std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + v[i];
+  return s;
+}
+
+/// A YAML node with the dotted key path that leads to it, for messages.
+class Field {
+ public:
+  Field(const std::string& file, YAML::Node node, std::string key, YAML::Mark mark)
+      : file_(file), node_(std::move(node)), key_(std::move(key)), mark_(mark) {}
+
+  [[noreturn]] void fail(const std::string& what) const {
+    std::ostringstream os;
+    os << file_ << ":" << mark_.line + 1 << ":" << mark_.column + 1 << ": " << (key_.empty() ? "(top level)" : key_)
+       << ": " << what;
+    throw PlanError(os.str());
+  }
+  std::string shown() const {
+    if (!node_ || node_.IsNull()) return "nothing";
+    if (node_.IsScalar()) return "'" + node_.Scalar() + "'";
+    if (node_.IsSequence()) return "a list";
+    return "a mapping";
+  }
+  const std::string& key() const { return key_; }
+  const YAML::Node& node() const { return node_; }
+
+  bool has(const std::string& k) const { return node_.IsMap() && node_[k]; }
+
+  /// Child k of a mapping (must exist).
+  Field operator[](const std::string& k) const {
+    requireMap();
+    const YAML::Node c = node_[k];
+    if (!c) fail("missing required key '" + k + "'");
+    return Field(file_, c, key_.empty() ? k : key_ + "." + k, c.Mark());
+  }
+  /// Child i of a sequence.
+  Field at(size_t i) const {
+    return Field(file_, node_[i], key_ + "[" + std::to_string(i) + "]", node_[i].Mark());
+  }
+  size_t size() const { return node_.size(); }
+
+  void requireMap() const {
+    if (!node_.IsMap()) fail("expected a mapping of keys, got " + shown());
+  }
+  /// Every key must be one of @p allowed (catches typos).
+  void allowOnly(const std::vector<std::string>& allowed) const {
+    requireMap();
+    for (auto it = node_.begin(); it != node_.end(); ++it) {
+      const std::string k = it->first.as<std::string>();
+      if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) {
+        Field(file_, it->first, key_.empty() ? k : key_ + "." + k, it->first.Mark())
+            .fail("unknown key '" + k + "' (allowed here: " + join(allowed) + ")");
+      }
+    }
+  }
+  double number() const {
+    if (!node_.IsScalar()) fail("expected a number, got " + shown());
+    double v;
+    try {
+      v = node_.as<double>();
+    } catch (const YAML::Exception&) {
+      fail("expected a number, got " + shown());
+    }
+    if (!std::isfinite(v)) fail("expected a finite number, got " + shown());
+    return v;
+  }
+  double positive() const {
+    const double v = number();
+    if (!(v > 0)) fail("must be > 0, got " + shown());
+    return v;
+  }
+  double nonNegative() const {
+    const double v = number();
+    if (v < 0) fail("must be >= 0, got " + shown());
+    return v;
+  }
+  std::string text() const {
+    if (!node_.IsScalar()) fail("expected a string, got " + shown());
+    return node_.Scalar();
+  }
+  bool boolean() const {
+    if (!node_.IsScalar()) fail("expected true or false, got " + shown());
+    try {
+      return node_.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail("expected true or false, got " + shown());
+    }
+  }
+  Eigen::VectorXd vector(int n = -1) const {
+    if (!node_.IsSequence()) fail("expected a list of numbers, got " + shown());
+    if (n >= 0 && static_cast<int>(node_.size()) != n)
+      fail("expected " + std::to_string(n) + " numbers, got " + std::to_string(node_.size()));
+    Eigen::VectorXd v(node_.size());
+    for (size_t i = 0; i < node_.size(); ++i) v(i) = at(i).number();
+    return v;
+  }
+  std::string choice(const std::vector<std::string>& options) const {
+    const std::string s = text();
+    if (std::find(options.begin(), options.end(), s) == options.end())
+      fail("unknown value " + shown() + " (expected one of: " + join(options) + ")");
+    return s;
+  }
+
+ private:
+  std::string file_;
+  YAML::Node node_;
+  std::string key_;
+  YAML::Mark mark_;
+};
+
+inline double numberOr(const Field& f, const std::string& k, double def) { return f.has(k) ? f[k].number() : def; }
+inline double positiveOr(const Field& f, const std::string& k, double def) { return f.has(k) ? f[k].positive() : def; }
+inline double nonNegativeOr(const Field& f, const std::string& k, double def) { return f.has(k) ? f[k].nonNegative() : def; }
+
+/// A joint reference: 1-based number or joint name. Returns the 0-based index.
+inline int jointRef(const Field& f, const Model& m) {
+  const YAML::Node& n = f.node();
+  if (!n.IsScalar()) f.fail("expected a joint number (1.." + std::to_string(m.nj()) + ") or name, got " + f.shown());
+  int idx = -1;
+  try {
+    idx = n.as<int>();
+  } catch (const YAML::Exception&) {
+    for (int k = 0; k < m.nj(); ++k)
+      if (m.jointName(k) == n.Scalar()) return k;
+    std::vector<std::string> names;
+    for (int k = 0; k < m.nj(); ++k) names.push_back(m.jointName(k));
+    f.fail("unknown joint " + f.shown() + " (joints: " + join(names) + ", or 1.." + std::to_string(m.nj()) + ")");
+  }
+  if (idx < 1 || idx > m.nj()) f.fail("joint number must be in 1.." + std::to_string(m.nj()) + ", got " + f.shown());
+  return idx - 1;
+}
+
+
+/// Parses YAML text, turning syntax errors into PlanError "FILE:LINE:COL: YAML syntax error: ...".
+inline YAML::Node parseYaml(const std::string& text, const std::string& path) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    std::ostringstream os;
+    os << path << ":" << e.mark.line + 1 << ":" << e.mark.column + 1 << ": YAML syntax error: " << e.msg;
+    throw PlanError(os.str());
+  }
+}
+
+}  // namespace yamlio
+}  // namespace rnsim
