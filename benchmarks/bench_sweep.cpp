@@ -1,0 +1,22 @@
+// Sweep throughput: PTP cases per second of models/sweeps/paper-area.yaml (kinematic
+// mode, paper's robot) with 1 and 2 threads. The first 400 cases (both laws, targets of
+// every region) are run per iteration; items_per_second is cases/s (wall clock).
+//   build/benchmarks/rnsim_bench_sweep --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include "rnsim/io/sweep.hpp"
+
+namespace {
+
+void BM_SweepCases(benchmark::State& st) {
+  static const rnsim::SweepPlan plan = rnsim::loadSweep(RNSIM_MODELS_DIR "/sweeps/paper-area.yaml");
+  const std::vector<rnsim::SweepCase> cases(plan.cases.begin(), plan.cases.begin() + 400);
+  const int threads = static_cast<int>(st.range(0));
+  for (auto _ : st) benchmark::DoNotOptimize(rnsim::runSweep(plan.spec, cases, threads).data());
+  st.SetItemsProcessed(st.iterations() * static_cast<int64_t>(cases.size()));
+}
+
+}  // namespace
+
+BENCHMARK(BM_SweepCases)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_MAIN();
