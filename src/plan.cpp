@@ -51,6 +51,12 @@ EndEffectorTarget parseTarget(const Field& goal, const Context& cx, bool allow_A
   return t;
 }
 
+void setEndEffectorGoal(Phase& ph, const EndEffectorTarget& target, const Field& goal) {
+  ph.goal.kind = PhaseGoal::Kind::EndEffector;
+  ph.goal.target = target;
+  ph.goal.tolerance = positiveOr(goal, "tolerance", 1e-3);
+}
+
 std::shared_ptr<RateLaw> parsePhaseLaw(const Field& f, Phase& ph, const std::string& controller, const Context& cx,
                                        int& attitude_joint_out) {
   const Model& m = *cx.model;
@@ -129,9 +135,7 @@ std::shared_ptr<RateLaw> parsePhaseLaw(const Field& f, Phase& ph, const std::str
       }
     }
     law.ramp_time = nonNegativeOr(f, "ramp_time", 0.0);
-    ph.goal.kind = PhaseGoal::Kind::EndEffector;
-    ph.goal.target = law.target;
-    ph.goal.tolerance = positiveOr(goal, "tolerance", 1e-3);
+    setEndEffectorGoal(ph, law.target, goal);
     return makeLaw(controller, law);
   }
   if (controller == "rns_pinv") {
@@ -142,9 +146,7 @@ std::shared_ptr<RateLaw> parsePhaseLaw(const Field& f, Phase& ph, const std::str
     law.gain = nonNegativeOr(f, "gain", 5.0);
     law.path_time = positiveOr(f, "path_time", ph.duration);
     law.damping = nonNegativeOr(f, "damping", 0.0);
-    ph.goal.kind = PhaseGoal::Kind::EndEffector;
-    ph.goal.target = law.target;
-    ph.goal.tolerance = positiveOr(goal, "tolerance", 1e-3);
+    setEndEffectorGoal(ph, law.target, goal);
     return makeLaw(controller, law);
   }
   if (controller == "split_ptp") {
@@ -157,9 +159,7 @@ std::shared_ptr<RateLaw> parsePhaseLaw(const Field& f, Phase& ph, const std::str
     law.ramp_time = nonNegativeOr(f, "ramp_time", 2.0);
     law.attitude_joint = attitudeJoint();
     attitude_joint_out = law.attitude_joint;
-    ph.goal.kind = PhaseGoal::Kind::EndEffector;
-    ph.goal.target = law.target;
-    ph.goal.tolerance = positiveOr(goal, "tolerance", 1e-3);
+    setEndEffectorGoal(ph, law.target, goal);
     return makeLaw(controller, law);
   }
   // torque
@@ -190,26 +190,7 @@ Plan loadPlanString(const std::string& yaml, const std::string& path) {
 
   // model
   const Field mf = top["model"];
-  mf.allowOnly({"urdf", "end_effector"});
-  const fs::path base_dir = fs::path(path).parent_path();
-  fs::path urdf = mf["urdf"].text();
-  if (urdf.is_relative()) urdf = base_dir / urdf;
-  plan.urdf_path = urdf.lexically_normal().string();
-  UrdfOptions uo;
-  if (mf.has("end_effector")) {
-    const Field ee = mf["end_effector"];
-    ee.allowOnly({"link", "offset"});
-    uo.end_effector_link = ee["link"].text();
-    if (ee.has("offset")) uo.end_effector_offset = ee["offset"].vector(2);
-  }
-  if (!fs::exists(urdf)) mf["urdf"].fail("URDF file '" + plan.urdf_path + "' does not exist");
-  try {
-    plan.model = loadUrdf(plan.urdf_path, uo);
-  } catch (const ModelError& e) {
-    const std::string what = e.what();
-    if (what.find("end-effector link") != std::string::npos) mf["end_effector"]["link"].fail(what);
-    mf["urdf"].fail(what);
-  }
+  plan.model = parseModel(mf, path, plan.urdf_path);
   const Model& m = plan.model;
   const int n = m.nj();
   if (n < 1) mf["urdf"].fail("the robot has no moving joint");
@@ -228,20 +209,7 @@ Plan loadPlanString(const std::string& yaml, const std::string& path) {
     plan.options.servo_time_constant = positiveOr(s, "servo_time_constant", 0.02);
     plan.options.output_dt = positiveOr(s, "output_dt", 0.01);
   }
-  if (top.has("integrator")) {
-    const Field s = top["integrator"];
-    s.allowOnly({"method", "rtol", "atol", "max_step", "max_num_steps"});
-    if (s.has("method")) plan.options.integrator.method = s["method"].choice({"adams", "bdf"}) == "adams" ? Method::Adams : Method::Bdf;
-    plan.options.integrator.rtol = positiveOr(s, "rtol", plan.options.integrator.rtol);
-    plan.options.integrator.atol = positiveOr(s, "atol", plan.options.integrator.atol);
-    plan.options.integrator.max_step = nonNegativeOr(s, "max_step", 0.0);
-    if (s.has("max_num_steps")) {
-      const double v = s["max_num_steps"].positive();
-      if (v != std::floor(v)) s["max_num_steps"].fail("must be a whole number, got " + s["max_num_steps"].shown());
-      plan.options.integrator.max_num_steps = static_cast<long>(v);
-    }
-    if (s.has("rtol") && plan.options.integrator.rtol >= 1) s["rtol"].fail("must be < 1, got " + s["rtol"].shown());
-  }
+  if (top.has("integrator")) parseIntegrator(top["integrator"], plan.options.integrator);
 
   // global constraints
   double max_att = std::numeric_limits<double>::infinity(), max_tau = std::numeric_limits<double>::infinity();
@@ -337,12 +305,6 @@ Plan loadPlanString(const std::string& yaml, const std::string& path) {
   return plan;
 }
 
-Plan loadPlan(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw PlanError(path + ": cannot open plan file (does it exist?)");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return loadPlanString(ss.str(), path);
-}
+Plan loadPlan(const std::string& path) { return loadPlanString(readTextFile(path, "plan"), path); }
 
 }  // namespace rnsim

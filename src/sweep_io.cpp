@@ -52,19 +52,9 @@ SweepPlan loadSweepString(const std::string& yaml, const std::string& path) {
   spec.name = top.has("name") ? top["name"].text() : fs::path(path).stem().string();
 
   const Field mf = top["model"];
-  mf.allowOnly({"urdf", "end_effector"});
-  fs::path urdf = mf["urdf"].text();
-  if (urdf.is_relative()) urdf = fs::path(path).parent_path() / urdf;
-  if (!fs::exists(urdf)) mf["urdf"].fail("URDF file '" + urdf.lexically_normal().string() + "' does not exist");
-  UrdfOptions uo;
-  if (mf.has("end_effector")) {
-    const Field ee = mf["end_effector"];
-    ee.allowOnly({"link", "offset"});
-    uo.end_effector_link = ee["link"].text();
-    if (ee.has("offset")) uo.end_effector_offset = ee["offset"].vector(2);
-  }
+  std::string urdf_path;
+  spec.model = parseModel(mf, path, urdf_path);
   try {
-    spec.model = loadUrdf(urdf.lexically_normal().string(), uo);
     chainGeometry(spec.model, spec.r_ex, spec.reach);
   } catch (const ModelError& e) {
     mf["urdf"].fail(e.what());
@@ -77,16 +67,7 @@ SweepPlan loadSweepString(const std::string& yaml, const std::string& path) {
   spec.options.integrator.method = Method::Bdf;  // converged PTP cases are mildly stiff
   spec.options.integrator.rtol = 1e-10;
   spec.options.integrator.atol = 1e-12;
-  if (top.has("integrator")) {
-    const Field s = top["integrator"];
-    s.allowOnly({"method", "rtol", "atol", "max_step", "max_num_steps"});
-    if (s.has("method")) spec.options.integrator.method = s["method"].choice({"adams", "bdf"}) == "adams" ? Method::Adams : Method::Bdf;
-    spec.options.integrator.rtol = positiveOr(s, "rtol", spec.options.integrator.rtol);
-    spec.options.integrator.atol = positiveOr(s, "atol", spec.options.integrator.atol);
-    spec.options.integrator.max_step = nonNegativeOr(s, "max_step", 0);
-    if (s.has("max_num_steps")) spec.options.integrator.max_num_steps = static_cast<long>(s["max_num_steps"].positive());
-    if (s.has("rtol") && spec.options.integrator.rtol >= 1) s["rtol"].fail("must be < 1, got " + s["rtol"].shown());
-  }
+  if (top.has("integrator")) parseIntegrator(top["integrator"], spec.options.integrator);
   spec.time_limit = positiveOr(top, "time_limit", 60);
   spec.tolerance = positiveOr(top, "tolerance", 1e-3);
   spec.options.output_dt = positiveOr(top, "sample_dt", 0.1);
@@ -245,13 +226,7 @@ SweepPlan loadSweepString(const std::string& yaml, const std::string& path) {
   return sp;
 }
 
-SweepPlan loadSweep(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw PlanError(path + ": cannot open sweep file (does it exist?)");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return loadSweepString(ss.str(), path);
-}
+SweepPlan loadSweep(const std::string& path) { return loadSweepString(readTextFile(path, "sweep"), path); }
 
 std::vector<size_t> shardIndices(size_t total, int k, int n) {
   std::vector<size_t> v;

@@ -6,11 +6,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "rnsim/io/urdf.hpp"
 #include "rnsim/model/model.hpp"
+#include "rnsim/sim/integrator.hpp"
 
 namespace rnsim {
 namespace yamlio {
@@ -166,6 +170,55 @@ inline YAML::Node parseYaml(const std::string& text, const std::string& path) {
     std::ostringstream os;
     os << path << ":" << e.mark.line + 1 << ":" << e.mark.column + 1 << ": YAML syntax error: " << e.msg;
     throw PlanError(os.str());
+  }
+}
+
+/// The whole of a text file; PlanError "PATH: cannot open WHAT file" if it cannot be read.
+inline std::string readTextFile(const std::string& path, const std::string& what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw PlanError(path + ": cannot open " + what + " file (does it exist?)");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// The `model` mapping {urdf, end_effector: {link, offset}} of a plan or sweep: loads the
+/// URDF (relative to the directory of @p source_path). Sets @p urdf_out to its path.
+inline Model parseModel(const Field& mf, const std::string& source_path, std::string& urdf_out) {
+  mf.allowOnly({"urdf", "end_effector"});
+  std::filesystem::path urdf = mf["urdf"].text();
+  if (urdf.is_relative()) urdf = std::filesystem::path(source_path).parent_path() / urdf;
+  urdf_out = urdf.lexically_normal().string();
+  UrdfOptions uo;
+  if (mf.has("end_effector")) {
+    const Field ee = mf["end_effector"];
+    ee.allowOnly({"link", "offset"});
+    uo.end_effector_link = ee["link"].text();
+    if (ee.has("offset")) uo.end_effector_offset = ee["offset"].vector(2);
+  }
+  if (!std::filesystem::exists(urdf)) mf["urdf"].fail("URDF file '" + urdf_out + "' does not exist");
+  try {
+    return loadUrdf(urdf_out, uo);
+  } catch (const ModelError& e) {
+    const std::string what = e.what();
+    if (what.find("end-effector link") != std::string::npos) mf["end_effector"]["link"].fail(what);
+    mf["urdf"].fail(what);
+  }
+}
+
+/// The `integrator` mapping {method, rtol, atol, max_step, max_num_steps} into @p o
+/// (keys not given keep o's values).
+inline void parseIntegrator(const Field& s, IntegratorOptions& o) {
+  s.allowOnly({"method", "rtol", "atol", "max_step", "max_num_steps"});
+  if (s.has("method")) o.method = s["method"].choice({"adams", "bdf"}) == "adams" ? Method::Adams : Method::Bdf;
+  o.rtol = positiveOr(s, "rtol", o.rtol);
+  if (s.has("rtol") && o.rtol >= 1) s["rtol"].fail("must be < 1, got " + s["rtol"].shown());
+  o.atol = positiveOr(s, "atol", o.atol);
+  o.max_step = nonNegativeOr(s, "max_step", o.max_step);
+  if (s.has("max_num_steps")) {
+    const double v = s["max_num_steps"].positive();
+    if (v != std::floor(v)) s["max_num_steps"].fail("must be a whole number, got " + s["max_num_steps"].shown());
+    o.max_num_steps = static_cast<long>(v);
   }
 }
 
