@@ -63,7 +63,9 @@ struct DataTpl {
   Eigen::Matrix<Scalar, 2, Eigen::Dynamic> J_gen;  ///< generalized Jacobian (2 x n)
 
   /// Allocates every buffer for @p model.
-  explicit DataTpl(const ModelTpl<Scalar>& model) {
+  // The LLTs are built in place: Eigen's LLT(Index) leaves its status unset, so copying
+  // one (as an assignment would) reads an uninitialized enum (UBSan reports it).
+  explicit DataTpl(const ModelTpl<Scalar>& model) : llt(model.nq()), llt_r(model.nj() + 1) {
     const int nb = model.nb(), nq = model.nq(), nr = 1 + model.nj(), n = model.nj();
     angle = VectorX::Zero(nb);
     origin = com = v_origin = v_com = a0_origin = a0_com = Matrix2X::Zero(2, nb);
@@ -73,10 +75,8 @@ struct DataTpl {
     sub_moment = sub_force = Matrix2X::Zero(2, nb);
     H = MatrixX::Zero(nq, nq);
     c = qdd = rhs = q = qd = VectorX::Zero(nq);
-    llt = Eigen::LLT<MatrixX>(nq);
     Ht = MatrixX::Zero(nr, nr);
     ct = rdd = rrhs = VectorX::Zero(nr);
-    llt_r = Eigen::LLT<MatrixX>(nr);
     J_ee = Eigen::Matrix<Scalar, 2, Eigen::Dynamic>::Zero(2, nq);
     J_body = Eigen::Matrix<Scalar, 3, Eigen::Dynamic>::Zero(3, nq);
     J_red = Eigen::Matrix<Scalar, 2, Eigen::Dynamic>::Zero(2, nr);
