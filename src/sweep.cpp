@@ -69,6 +69,7 @@ CaseResult runCase(const SweepSpec& spec, const SweepCase& c) {
       out.min_sigma = first ? s.sigma_min : std::min(out.min_sigma, s.sigma_min);
       first = false;
       if (out.time_to_tol < 0 && s.ee_error < spec.tolerance) out.time_to_tol = s.t;
+      out.theta_final = s.theta;
     });
     const PhaseReport& p = res.phases[0];
     out.final_error = p.final_error;

@@ -238,6 +238,7 @@ std::string sweepCsvHeader(const SweepPlan& plan) {
   std::string h = "case,law";
   for (int k = 0; k < plan.spec.model.nj(); ++k) h += ",start_" + plan.spec.model.jointName(k) + "_deg";
   h += ",target_A_x_m,target_A_y_m,region,outcome,final_error_m,time_to_tol_s,max_attitude_deg,min_sigma_m,steps,rhs_evals";
+  for (int k = 0; k < plan.spec.model.nj(); ++k) h += ",final_" + plan.spec.model.jointName(k) + "_deg";
   return h;
 }
 
@@ -247,6 +248,8 @@ std::string sweepCsvRow(const SweepPlan& plan, const SweepCase& c, const CaseRes
   s += "," + num(c.target_A(0)) + "," + num(c.target_A(1)) + "," + regionName(c.region) + "," + outcomeName(r.outcome);
   s += "," + num(r.final_error) + "," + (r.time_to_tol < 0 ? std::string("") : num(r.time_to_tol)) + "," +
        num(r.max_attitude_deg) + "," + num(r.min_sigma) + "," + std::to_string(r.steps) + "," + std::to_string(r.rhs_evals);
+  for (int k = 0; k < c.theta0.size(); ++k)
+    s += "," + (r.theta_final.size() == c.theta0.size() ? num(r.theta_final(k) / kDeg) : std::string(""));
   return s;
 }
 

@@ -45,6 +45,7 @@ struct CaseResult {
   double max_attitude_deg = 0;      ///< max |phi_b| [deg]
   double min_sigma = 0;             ///< min smallest singular value of the law's Jacobian [m]
   long steps = 0, rhs_evals = 0;
+  Eigen::VectorXd theta_final;      ///< joint angles where the case ended [rad]
   std::string message;              ///< for Failed: the error
 };
 
