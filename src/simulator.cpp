@@ -23,6 +23,7 @@ std::string fmt(double v) {
 
 struct Simulator::Impl {
   SimOptions opt;
+  Model initial_model;  // as given: every run starts from it (a capture changes `model`)
   Model model;
   ModelTpl<DualD> dmodel;
   std::unique_ptr<Data> data;
@@ -40,7 +41,7 @@ struct Simulator::Impl {
   Eigen::VectorXd cmd, dd, accel, tau, r, rd;
   VectorXdual dcmd;
 
-  explicit Impl(Model m, SimOptions o) : opt(std::move(o)) { setModel(std::move(m)); }
+  explicit Impl(Model m, SimOptions o) : opt(std::move(o)), initial_model(m) { setModel(std::move(m)); }
 
   void setModel(Model m) {
     model = std::move(m);
@@ -219,6 +220,7 @@ SimResult Simulator::run(const Eigen::VectorXd& theta0, const Eigen::VectorXd& d
                          const std::function<void(const Sample&)>& on_sample) {
   Impl& s = *impl_;
   const auto wall0 = std::chrono::steady_clock::now();
+  s.setModel(s.initial_model);
   s.kinematic = s.opt.mode == SimMode::Kinematic;
   const int n = s.n;
   if (theta0.size() != n)
@@ -299,7 +301,7 @@ SimResult Simulator::run(const Eigen::VectorXd& theta0, const Eigen::VectorXd& d
         rep.max_attitude_change_deg = std::max(rep.max_attitude_change_deg, std::abs(smp.phi_b - phi_start) * kRadToDeg);
         rep.peak_wheel_torque = std::max(rep.peak_wheel_torque, std::abs(smp.tau_rw));
         if (!first && sat_prev && smp.saturated) rep.time_saturated += tt - t_prev;
-        const double last = std::abs(smp.theta(n - 1)) * kRadToDeg;
+        const double last = std::abs(std::remainder(smp.theta(n - 1), 2 * M_PI)) * kRadToDeg;
         rep.min_abs_last_joint_deg = first ? last : std::min(rep.min_abs_last_joint_deg, last);
         rep.min_sigma = first ? smp.sigma_min : std::min(rep.min_sigma, smp.sigma_min);
         rep.momentum_drift = std::max(rep.momentum_drift, std::abs(smp.L_total - s.L0));

@@ -154,7 +154,7 @@ struct PhaseReport {
   std::string error_unit;             ///< "m", "rad" or ""
   bool has_goal = false, goal_met = false, stalled = false;
   double final_drive = 0;             ///< |J^T dx_e| at the end (stall measure)
-  double min_abs_last_joint_deg = 0;  ///< min |theta_n| (theta_3 for the paper) [deg]
+  double min_abs_last_joint_deg = 0;  ///< min |theta_n| wrapped to [-180, 180] (theta_3 for the paper) [deg]
   double min_sigma = 0;               ///< min smallest singular value [m]
   double momentum_drift = 0;          ///< max |L_total - L_total(0)| [N m s]
   long steps = 0, rhs_evals = 0;

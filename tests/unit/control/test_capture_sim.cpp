@@ -102,3 +102,20 @@ TEST(Capture, WheelSaturatesWhenTheLimitIsLowAndNeverExceedsIt) {
 
 INSTANTIATE_TEST_SUITE_P(Modes, Capture, ::testing::Values(SimMode::Kinematic, SimMode::Dynamic),
                          [](const auto& info) { return std::string(simModeName(info.param)); });
+
+TEST(Capture, SimulatorRunsTwiceFromTheSameModel) {
+  // a capture adds the payload to the simulator's model; a second run must start from
+  // the model it was given, and give the same figures
+  SimOptions o;
+  o.mode = SimMode::Kinematic;
+  Simulator sim(rnsim_test::paperModel(), o);
+  std::vector<Phase> a = capturePhases(), b = capturePhases();
+  const Eigen::Vector3d th0(0, 30 * kDeg, 30 * kDeg);
+  const SimResult r1 = sim.run(th0, Eigen::Vector3d::Zero(), a);
+  const SimResult r2 = sim.run(th0, Eigen::Vector3d::Zero(), b);
+  for (size_t i = 0; i < r1.phases.size(); ++i) {
+    const double e1 = r1.phases[i].final_error, e2 = r2.phases[i].final_error;
+    EXPECT_TRUE(e1 == e2 || (std::isnan(e1) && std::isnan(e2))) << i << ": " << e1 << " vs " << e2;
+    EXPECT_EQ(r1.phases[i].max_attitude_deg, r2.phases[i].max_attitude_deg) << i;
+  }
+}
