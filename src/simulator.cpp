@@ -61,13 +61,17 @@ struct Simulator::Impl {
 
   // Joint-rate command and (if wanted) its time derivative along the motion with base
   // rate wb and joint rates thd. Leaves the position-level terms in *data.
+  // With dual_only, the command comes from the value part of the Dual evaluation (the
+  // same arithmetic), and *data is left unprepared.
   void command(double tp, double phi, const Eigen::Ref<const Eigen::VectorXd>& theta, bool derivative,
-               double wb, const Eigen::Ref<const Eigen::VectorXd>& thd) {
-    in.t = tp;
-    in.phi_b = phi;
-    in.theta = theta;
-    in.com = com;
-    phase->law->rates(model, *data, in, cmd);
+               double wb, const Eigen::Ref<const Eigen::VectorXd>& thd, bool dual_only = false) {
+    if (!dual_only) {
+      in.t = tp;
+      in.phi_b = phi;
+      in.theta = theta;
+      in.com = com;
+      phase->law->rates(model, *data, in, cmd);
+    }
     if (!derivative) return;
     din.t = DualD(tp, 1.0);
     din.phi_b = DualD(phi, wb);
@@ -75,6 +79,8 @@ struct Simulator::Impl {
     din.com = Eigen::Matrix<DualD, 2, 1>(DualD(com.x()), DualD(com.y()));
     phase->law->rates(dmodel, *ddata, din, dcmd);
     for (int i = 0; i < n; ++i) dd(i) = dcmd(i).d;
+    if (dual_only)
+      for (int i = 0; i < n; ++i) cmd(i) = dcmd(i).v;
   }
 
   // y' = f(t, y) (ydot may be null) and, if s is given, the full sample.
@@ -121,7 +127,7 @@ struct Simulator::Impl {
       rd(0) = wb;
       rd.tail(n) = thd;
       if (phase->law) {
-        command(tp, phi, theta, true, wb, thd);
+        command(tp, phi, theta, true, wb, thd, /*dual_only=*/true);
         reducedDynamics(model, *data, r, rd, com);
         servoAcceleration(cmd, dd, thd, opt.servo_time_constant, accel);
         if (phase->wheel) {

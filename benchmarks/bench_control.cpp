@@ -1,0 +1,116 @@
+// Controller laws (one evaluation, double and Dual for the servo feed-forward), one CVODE
+// right-hand side in each mode, and the capture plan end to end (45 s simulated, CSV
+// written), for the paper's robot.
+//   build/benchmarks/rnsim_bench_control --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <unistd.h>
+
+#include <cstdio>
+
+#include "rnsim/io/output.hpp"
+#include "rnsim/io/plan.hpp"
+#include "rnsim/io/urdf.hpp"
+
+using namespace rnsim;
+
+namespace {
+
+const Model& paper() {
+  static const Model m = loadUrdf(RNSIM_MODELS_DIR "/paper_3r.urdf");
+  return m;
+}
+
+std::shared_ptr<RateLaw> lawFor(int which) {
+  const EndEffectorTarget tA{EndEffectorTarget::Frame::A, Eigen::Vector2d(-0.2, -0.2)};
+  switch (which) {
+    case 0: {
+      SplitPtpLaw l;
+      l.target = tA;
+      return makeLaw("split_ptp", l);
+    }
+    case 1: {
+      FarTransposeLaw l;
+      l.target = tA;
+      return makeLaw("far_transpose", l);
+    }
+    case 2: {
+      RnsPinvLaw l;
+      l.target = {EndEffectorTarget::Frame::Inertial, Eigen::Vector2d(-1.2, 1.6)};
+      l.path_time = 8;
+      return makeLaw("rns_pinv", l);
+    }
+    default: {
+      JointQuinticLaw l;
+      l.joints = {1, 2};
+      l.trajectory = Quintic(Eigen::Vector2d(0.5, 0.5), Eigen::Vector2d(3.0, 0.0), 5.0);
+      l.split_joint = 0;
+      return makeLaw("joint_pd_quintic", l);
+    }
+  }
+}
+
+const char* kLawNames[] = {"split_ptp", "far_transpose", "rns_pinv", "joint_pd_quintic"};
+
+void BM_Law(benchmark::State& st) {
+  const Model& m = paper();
+  Data d(m);
+  auto law = lawFor(static_cast<int>(st.range(0)));
+  LawInput<double> in;
+  in.t = 1.0;
+  in.theta = Eigen::Vector3d(0.2, 1.3, 0.8);
+  Eigen::VectorXd out;
+  for (auto _ : st) {
+    law->rates(m, d, in, out);
+    benchmark::DoNotOptimize(out.data());
+  }
+  st.SetLabel(kLawNames[st.range(0)]);
+}
+
+void BM_LawDual(benchmark::State& st) {
+  const ModelTpl<DualD> m = paper().cast<DualD>();
+  DataTpl<DualD> d(m);
+  auto law = lawFor(static_cast<int>(st.range(0)));
+  LawInput<DualD> in;
+  in.t = DualD(1.0, 1.0);
+  in.phi_b = DualD(0.0, 0.01);
+  in.theta.resize(3);
+  for (int i = 0; i < 3; ++i) in.theta(i) = DualD(0.2 + i, 0.1);
+  VectorXdual out;
+  for (auto _ : st) {
+    law->rates(m, d, in, out);
+    benchmark::DoNotOptimize(out.data());
+  }
+  st.SetLabel(std::string(kLawNames[st.range(0)]) + " + d/dt");
+}
+
+// The capture plan end to end, CSV written to a temporary file; real-time factor reported.
+void BM_CapturePlan(benchmark::State& st) {
+  const bool kinematic = st.range(0) == 0;
+  Plan plan = loadPlan(RNSIM_MODELS_DIR "/plans/capture.yaml");
+  plan.options.mode = kinematic ? SimMode::Kinematic : SimMode::Dynamic;
+  long steps = 0, rhs = 0;
+  const std::string csv = "/tmp/rnsim_bench_capture." + std::to_string(::getpid()) + ".csv";
+  for (auto _ : st) {
+    AtomicFile f(csv);
+    CsvWriter w(f, plan.model, plan.phases);
+    Simulator sim(plan.model, plan.options);
+    const SimResult r = sim.run(plan.theta0, plan.dtheta0, plan.phases, [&](const Sample& s) { w.write(s); });
+    f.commit();
+    steps = r.stats.steps;
+    rhs = r.stats.rhs_evals;
+  }
+  std::remove(csv.c_str());
+  st.counters["steps"] = static_cast<double>(steps);
+  st.counters["rhs"] = static_cast<double>(rhs);
+  st.counters["real_time_factor"] =
+      benchmark::Counter(45.0 * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+  st.SetLabel(kinematic ? "kinematic" : "dynamic");
+}
+
+}  // namespace
+
+BENCHMARK(BM_Law)->DenseRange(0, 3);
+BENCHMARK(BM_LawDual)->DenseRange(0, 3);
+BENCHMARK(BM_CapturePlan)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_MAIN();
