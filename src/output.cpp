@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -86,14 +87,26 @@ CsvWriter::CsvWriter(AtomicFile& file, const Model& model, const std::vector<Pha
   std::fputs(h.c_str(), file_.get());
 }
 
+void appendNumber(std::string& out, double v) {
+  char buf[40];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 10);
+  out.append(buf, r.ptr);
+}
+
 void CsvWriter::write(const Sample& s) {
   if (first_) {
     L0_ = s.L_total;
     first_ = false;
   }
-  std::FILE* f = file_.get();
-  auto put = [f](double v) { std::fprintf(f, ",%.10g", v); };
-  std::fprintf(f, "%.10g,%s", s.t, phase_names_[s.phase].c_str());
+  std::string& o = line_;
+  o.clear();
+  auto put = [&o](double v) {
+    o += ',';
+    appendNumber(o, v);
+  };
+  appendNumber(o, s.t);
+  o += ',';
+  o += phase_names_[s.phase];
   put(s.base(0));
   put(s.base(1));
   put(s.phi_b * kRadToDeg);
@@ -104,17 +117,26 @@ void CsvWriter::write(const Sample& s) {
   put(s.ee(1));
   put(s.ee_A(0));
   put(s.ee_A(1));
-  if (std::isnan(s.ee_error)) std::fputs(",", f); else put(s.ee_error);
+  if (std::isnan(s.ee_error)) o += ','; else put(s.ee_error);
   for (int k = 0; k < s.tau.size(); ++k) put(s.tau(k));
   put(s.tau_rw);
-  std::fprintf(f, ",%d", s.saturated ? 1 : 0);
+  o += s.saturated ? ",1" : ",0";
   put(s.h_w);
   put(s.L_total);
   put(s.L_total - L0_);
   put(s.sigma_min);
-  if (std::isnan(s.target(0))) std::fputs(",,", f); else put(s.target(0)), put(s.target(1));
-  for (int k = 0; k < s.joint_positions.cols(); ++k) put(s.joint_positions(0, k)), put(s.joint_positions(1, k));
-  std::fputc('\n', f);
+  if (std::isnan(s.target(0))) {
+    o += ",,";
+  } else {
+    put(s.target(0));
+    put(s.target(1));
+  }
+  for (int k = 0; k < s.joint_positions.cols(); ++k) {
+    put(s.joint_positions(0, k));
+    put(s.joint_positions(1, k));
+  }
+  o += '\n';
+  std::fwrite(o.data(), 1, o.size(), file_.get());
   ++rows_;
 }
 

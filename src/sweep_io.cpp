@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "rnsim/io/output.hpp"
 #include "rnsim/io/sweep.hpp"
 #include "rnsim/io/urdf.hpp"
 #include "yaml_field.hpp"
@@ -33,9 +34,9 @@ void chainGeometry(const Model& m, double& r_ex, double& reach) {
 }
 
 std::string num(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.10g", v);
-  return b;
+  std::string s;
+  appendNumber(s, v);
+  return s;
 }
 
 }  // namespace

@@ -42,12 +42,17 @@ class CsvWriter {
 
  private:
   AtomicFile& file_;
+  std::string line_;  // reused row buffer
   std::vector<std::string> phase_names_;
   std::vector<bool> prismatic_;
   double L0_ = 0;
   bool first_ = true;
   long rows_ = 0;
 };
+
+/// Appends @p v as printf's "%.10g" would write it (std::to_chars: the same text, several
+/// times faster; CSV formatting was the largest cost of a run). NaN/inf as "nan"/"inf".
+void appendNumber(std::string& out, double v);
 
 /// Human-readable per-phase report (a fixed-width table and notes).
 std::string formatReport(const Plan& plan, const SimResult& result);
