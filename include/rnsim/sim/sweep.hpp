@@ -20,6 +20,9 @@ struct SweepLaw {
   int attitude_joint = 0;          ///< split_ptp only
 };
 
+/// The phase law for @p law driving to @p target (split_ptp or far_transpose).
+std::shared_ptr<RateLaw> makePtpLaw(const SweepLaw& law, const EndEffectorTarget& target);
+
 /// Where a target lies relative to the accessible disc of eq. (10).
 enum class Region { Inside, Between, OutsideReach };
 const char* regionName(Region r);

@@ -5,7 +5,7 @@
 #include <cstdlib>
 
 #include "fixtures.hpp"
-#include "rnsim/sim/simulator.hpp"
+#include "rnsim/sim/sweep.hpp"
 
 using namespace rnsim;
 
@@ -30,15 +30,10 @@ int main(int argc, char** argv) {
       ph[0].name = "ptp";
       ph[0].duration = 60;
       EndEffectorTarget tg{EndEffectorTarget::Frame::A, target};
-      if (std::string(kind) == "split_ptp") {
-        SplitPtpLaw l;
-        l.target = tg;
-        ph[0].law = makeLaw(kind, l);
-      } else {
-        FarTransposeLaw l;
-        l.target = tg;
-        ph[0].law = makeLaw(kind, l);
-      }
+      SweepLaw sl;
+      sl.kind = kind;  // K = 10, attitude joint 1; alpha ramp 2 s for (8), none for (6)
+      sl.ramp_time = sl.kind == "split_ptp" ? 2.0 : 0.0;
+      ph[0].law = makePtpLaw(sl, tg);
       Simulator sim(m, o);
       Eigen::Vector3d fin;
       const SimResult res = sim.run(th, Eigen::Vector3d::Zero(), ph, [&](const Sample& s) { fin = s.theta; });

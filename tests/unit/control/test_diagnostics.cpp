@@ -4,7 +4,7 @@
 #include <Eigen/SVD>
 
 #include "fixtures.hpp"
-#include "rnsim/sim/simulator.hpp"
+#include "rnsim/sim/sweep.hpp"
 
 using namespace rnsim;
 
@@ -140,15 +140,10 @@ TEST(Diagnostics, PinnedStallOfBothPtpLaws) {
     std::vector<Phase> ph(1);
     ph[0].name = kind;
     ph[0].duration = 60;
-    if (std::string(kind) == "split_ptp") {
-      SplitPtpLaw l;
-      l.target = target;
-      ph[0].law = makeLaw(kind, l);
-    } else {
-      FarTransposeLaw l;
-      l.target = target;
-      ph[0].law = makeLaw(kind, l);
-    }
+    SweepLaw sl;
+    sl.kind = kind;  // K = 10, attitude joint 1; alpha ramp 2 s for (8), none for (6)
+    sl.ramp_time = sl.kind == "split_ptp" ? 2.0 : 0.0;
+    ph[0].law = makePtpLaw(sl, target);
     Simulator sim(m, o);
     Eigen::Vector3d fin;
     double att = 0;
