@@ -100,7 +100,8 @@ struct Simulator::Impl {
       wb = (L0 - h - data->Ht.row(0).tail(n).dot(cmd)) / mw;
       const bool need_dd = phase->wheel || s;
       if (need_dd) {
-        command(tp, phi, theta, true, wb, cmd);
+        // cmd is known: only the Dual pass for its derivative (seeded with dtheta = cmd)
+        command(tp, phi, theta, true, wb, cmd, /*dual_only=*/true);
         rd(0) = wb;
         rd.tail(n) = cmd;
         reducedDynamics(model, *data, r, rd, com);
