@@ -46,11 +46,9 @@ void prepareLaw(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const LawI
 /// the base to the end-effector (joint 1 for the paper's robot).
 template <typename Scalar>
 int frameABody(const ModelTpl<Scalar>& model) {
-  int first = -1;
-  for (int b = model.ee_body; b > 0; b = model.bodies[b].parent)
-    if (model.bodies[b].joint != JointType::Fixed) first = b;
-  if (first < 0) throw ModelError("model '" + model.name + "' has no moving joint before the end-effector");
-  return first;
+  if (model.first_ee_joint_body < 0)
+    throw ModelError("model '" + model.name + "' has no moving joint before the end-effector");
+  return model.first_ee_joint_body;
 }
 
 /// An end-effector target, in the inertial frame or in frame {A} (which moves with the

@@ -67,6 +67,9 @@ struct ModelTpl {
   int ee_body = 0;                  ///< end-effector body index
   Vector2 ee_offset = Vector2::Zero();  ///< end-effector point in that body's frame [m]
   std::string ee_name;              ///< name of the end-effector point
+  /// First moving body on the path from the base to the end-effector (its joint is the
+  /// origin of frame {A}; joint 1 for the paper), -1 if there is none. Set by build().
+  int first_ee_joint_body = -1;
 
   /// Number of actuated joints n (revolute + prismatic).
   int nj() const { return static_cast<int>(dof_body.size()); }
@@ -107,6 +110,7 @@ struct ModelTpl {
     m.ee_body = ee_body;
     m.ee_offset = ee_offset.template cast<NewScalar>();
     m.ee_name = ee_name;
+    m.first_ee_joint_body = first_ee_joint_body;
     m.bodies.reserve(bodies.size());
     for (const auto& b : bodies) {
       BodyTpl<NewScalar> c;

@@ -137,6 +137,8 @@ inline Model ModelBuilder::build() const {
   m.ee_body = m.bodyIndex(ee_body_);
   m.ee_offset = ee_offset_;
   m.ee_name = ee_name_;
+  for (int b = m.ee_body; b > 0; b = m.bodies[b].parent)
+    if (m.bodies[b].joint != JointType::Fixed) m.first_ee_joint_body = b;
   return m;
 }
 

@@ -27,6 +27,7 @@ TEST(PaperRobot, MatchesConventions) {
   EXPECT_EQ(m.ee_body, 3);
   EXPECT_EQ(m.ee_offset, Eigen::Vector2d(1, 0));
   EXPECT_EQ(m.ee_name, "end_effector");
+  EXPECT_EQ(m.first_ee_joint_body, 1);  // frame {A} at joint 1
 
   // theta = 0: link 1 points along -x from (0, 0.3); the arm lies along -x.
   Data d(m);
