@@ -51,26 +51,29 @@ EndEffectorTarget parseTarget(const Field& goal, const Context& cx, bool allow_A
   return t;
 }
 
-void setEndEffectorGoal(Phase& ph, const EndEffectorTarget& target, const Field& goal) {
-  ph.goal.kind = PhaseGoal::Kind::EndEffector;
-  ph.goal.target = target;
-  ph.goal.tolerance = positiveOr(goal, "tolerance", 1e-3);
-}
-
 std::shared_ptr<RateLaw> parsePhaseLaw(const Field& f, Phase& ph, const std::string& controller, const Context& cx,
                                        int& attitude_joint_out) {
   const Model& m = *cx.model;
   const int n = m.nj();
   auto attitudeJoint = [&]() { return f.has("attitude_joint") ? jointRef(f["attitude_joint"], m) : 0; };
-  auto addAreaWarning = [&](const EndEffectorTarget& t, const Field& goal) {
-    if (cx.have_area && t.frame == EndEffectorTarget::Frame::A && t.position.norm() >= cx.area.radius)
+  // The `goal` of a PTP phase: the target (reachability checked), a warning if it lies
+  // outside the accessible area (for the transposed laws), and the phase goal.
+  auto endEffectorGoal = [&](const Field& phase, Phase& p, bool allow_A, bool warn) {
+    const Field goal = phase["goal"];
+    const EndEffectorTarget t = parseTarget(goal, cx, allow_A);
+    if (warn && cx.have_area && t.frame == EndEffectorTarget::Frame::A && t.position.norm() >= cx.area.radius)
       cx.warnings->push_back(goal["ee"].key() + ": target {A} [" + fmt(t.position(0)) + ", " + fmt(t.position(1)) +
                              "] m lies outside the accessible area (R_ex = " + fmt(cx.area.radius) +
                              " m, eq. 10): reaching it is not guaranteed and the PTP law may stall");
-    if (cx.have_area && t.frame == EndEffectorTarget::Frame::Inertial && (t.position - cx.joint1_0).norm() >= cx.area.radius)
+    if (warn && cx.have_area && t.frame == EndEffectorTarget::Frame::Inertial &&
+        (t.position - cx.joint1_0).norm() >= cx.area.radius)
       cx.warnings->push_back(goal["ee"].key() + ": target is " + fmt((t.position - cx.joint1_0).norm()) +
                              " m from joint 1, outside the accessible area (R_ex = " + fmt(cx.area.radius) +
                              " m, eq. 10): reaching it is not guaranteed and the PTP law may stall");
+    p.goal.kind = PhaseGoal::Kind::EndEffector;
+    p.goal.target = t;
+    p.goal.tolerance = positiveOr(goal, "tolerance", 1e-3);
+    return t;
   };
   const std::vector<std::string> common = {"name", "duration", "controller", "payload", "constraints", "wheel"};
   auto allow = [&](std::vector<std::string> extra) {
@@ -121,9 +124,7 @@ std::shared_ptr<RateLaw> parsePhaseLaw(const Field& f, Phase& ph, const std::str
   if (controller == "far_transpose") {
     allow({"goal", "kv", "ramp_time"});
     FarTransposeLaw law;
-    const Field goal = f["goal"];
-    law.target = parseTarget(goal, cx, true);
-    addAreaWarning(law.target, goal);
+    law.target = endEffectorGoal(f, ph, true, true);
     if (f.has("kv")) {
       const Field kv = f["kv"];
       if (kv.node().IsSequence()) {
@@ -135,31 +136,25 @@ std::shared_ptr<RateLaw> parsePhaseLaw(const Field& f, Phase& ph, const std::str
       }
     }
     law.ramp_time = nonNegativeOr(f, "ramp_time", 0.0);
-    setEndEffectorGoal(ph, law.target, goal);
     return makeLaw(controller, law);
   }
   if (controller == "rns_pinv") {
     allow({"goal", "gain", "path_time", "damping"});
     RnsPinvLaw law;
-    const Field goal = f["goal"];
-    law.target = parseTarget(goal, cx, false);
+    law.target = endEffectorGoal(f, ph, false, false);
     law.gain = nonNegativeOr(f, "gain", 5.0);
     law.path_time = positiveOr(f, "path_time", ph.duration);
     law.damping = nonNegativeOr(f, "damping", 0.0);
-    setEndEffectorGoal(ph, law.target, goal);
     return makeLaw(controller, law);
   }
   if (controller == "split_ptp") {
     allow({"goal", "kp", "ramp_time", "attitude_joint"});
     SplitPtpLaw law;
-    const Field goal = f["goal"];
-    law.target = parseTarget(goal, cx, true);
-    addAreaWarning(law.target, goal);
+    law.target = endEffectorGoal(f, ph, true, true);
     law.K_p = positiveOr(f, "kp", 10.0);
     law.ramp_time = nonNegativeOr(f, "ramp_time", 2.0);
     law.attitude_joint = attitudeJoint();
     attitude_joint_out = law.attitude_joint;
-    setEndEffectorGoal(ph, law.target, goal);
     return makeLaw(controller, law);
   }
   // torque
