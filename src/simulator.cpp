@@ -38,7 +38,8 @@ struct Simulator::Impl {
   double t0 = 0;
   LawInput<double> in;
   LawInput<DualD> din;
-  Eigen::VectorXd cmd, dd, accel, tau, r, rd;
+  Eigen::VectorXd cmd, dd, accel, tau, r, rd, mwm;
+  double mw = 0;
   VectorXdual dcmd;
 
   explicit Impl(Model m, SimOptions o) : opt(std::move(o)), initial_model(m) { setModel(std::move(m)); }
@@ -52,7 +53,7 @@ struct Simulator::Impl {
     a_body = frameABody(model);
     in.theta.resize(n);
     din.theta.resize(n);
-    cmd = dd = accel = tau = Eigen::VectorXd::Zero(n);
+    cmd = dd = accel = tau = mwm = Eigen::VectorXd::Zero(n);
     dcmd.resize(n);
     r = rd = Eigen::VectorXd::Zero(n + 1);
   }
@@ -83,6 +84,9 @@ struct Simulator::Impl {
       for (int i = 0; i < n; ++i) cmd(i) = dcmd(i).v;
   }
 
+  // Row 1 of eq. (1) (m~w, m~wm, c~w) from the last Dual pass of the command.
+  double dualAngularRow(const Eigen::VectorXd& rdot) { return angularRowFromDual(ddata->Ht, rdot, mw, mwm); }
+
   // y' = f(t, y) (ydot may be null) and, if s is given, the full sample.
   void evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& y, double* yd, Sample* s) {
     Eigen::Map<Eigen::VectorXd> ydot(yd, yd ? stateSize() : 0);
@@ -96,19 +100,17 @@ struct Simulator::Impl {
     if (kinematic) {
       h = y(n + 1);
       command(tp, phi, theta, false, 0, cmd);
-      const double mw = data->Ht(0, 0);
+      mw = data->Ht(0, 0);
       wb = (L0 - h - data->Ht.row(0).tail(n).dot(cmd)) / mw;
-      const bool need_dd = phase->wheel || s;
-      if (need_dd) {
-        // cmd is known: only the Dual pass for its derivative (seeded with dtheta = cmd)
+      rd(0) = wb;
+      rd.tail(n) = cmd;
+      if (phase->wheel || s)  // cmd is known: only the Dual pass for its derivative
         command(tp, phi, theta, true, wb, cmd, /*dual_only=*/true);
-        rd(0) = wb;
-        rd.tail(n) = cmd;
-        reducedDynamics(model, *data, r, rd, com);
-      }
+      if (s) reducedDynamics(model, *data, r, rd, com);
       if (phase->wheel) {
-        const double ff = wheelFeedForward(data->Ht.row(0).tail(n), data->ct(0), dd);
-        const WheelCommand<double> c = wheelTorque(data->Ht(0, 0), ff, phi, wb, phase->wheel_params);
+        const double cw = dualAngularRow(rd);
+        const double ff = wheelFeedForward(mwm, cw, dd);
+        const WheelCommand<double> c = wheelTorque(mw, ff, phi, wb, phase->wheel_params);
         tau_rw = c.tau;
         sat = c.saturated;
       }
@@ -128,16 +130,22 @@ struct Simulator::Impl {
       rd(0) = wb;
       rd.tail(n) = thd;
       if (phase->law) {
+        // The servo needs row 1 of eq. (1) only (m~w, m~wm, c~w), and the Dual pass of
+        // the command has it; the joint torques (row 2) are for samples.
         command(tp, phi, theta, true, wb, thd, /*dual_only=*/true);
-        reducedDynamics(model, *data, r, rd, com);
+        const double cw = dualAngularRow(rd);
         servoAcceleration(cmd, dd, thd, opt.servo_time_constant, accel);
         if (phase->wheel) {
-          const double ff = wheelFeedForward(data->Ht.row(0).tail(n), data->ct(0), accel);
-          const WheelCommand<double> c = wheelTorque(data->Ht(0, 0), ff, phi, wb, phase->wheel_params);
+          const double ff = wheelFeedForward(mwm, cw, accel);
+          const WheelCommand<double> c = wheelTorque(mw, ff, phi, wb, phase->wheel_params);
           tau_rw = c.tau;
           sat = c.saturated;
         }
-        dwb = computedTorque(data->Ht, data->ct, tau_rw, accel, tau);
+        dwb = (tau_rw - cw - mwm.dot(accel)) / mw;
+        if (s) {
+          reducedDynamics(model, *data, r, rd, com);
+          computedTorque(data->Ht, data->ct, tau_rw, accel, tau);
+        }
       } else {
         reducedDynamics(model, *data, r, rd, com);
         if (phase->wheel) {

@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 
+#include "rnsim/math/dual.hpp"
+
 namespace rnsim {
 
 /// Default servo time constant T_s [s].
@@ -32,6 +34,27 @@ typename DH::Scalar computedTorque(const Eigen::MatrixBase<DH>& Ht, const Eigen:
   t.noalias() = Ht.col(0).tail(n) * dwb + Ht.bottomRightCorner(n, n) * a;
   t += ct.tail(n);
   return dwb;
+}
+
+/// Row 1 of eq. (1) (the base's angular row) from H~ evaluated in Dual<double> with the
+/// derivative seeded along the motion rdot = [w_b, dtheta] (as the simulator's
+/// feed-forward pass leaves it). Writes m~w into @p mw and m~wm (n) into @p mwm; returns
+/// c~w. H~ does not depend on phi_b (rotating the whole system about its CoM changes no
+/// inertia), so the Lagrangian c~w = sum_j d/dt(H~_wj) rdot_j - 1/2 rdot^T (dH~/dphi_b)
+/// rdot is its first sum, and the Dual part of H~ is d/dt(H~). Avoids a second,
+/// velocity-level pass in double when only this row is needed.
+template <typename DH, typename DR, typename DM>
+double angularRowFromDual(const Eigen::MatrixBase<DH>& Ht_dual, const Eigen::MatrixBase<DR>& rdot, double& mw,
+                          const Eigen::MatrixBase<DM>& mwm_out) {
+  auto& mwm = const_cast<Eigen::MatrixBase<DM>&>(mwm_out);
+  const Eigen::Index n = rdot.size() - 1;
+  mw = Ht_dual(0, 0).v;
+  double cw = Ht_dual(0, 0).d * rdot(0);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    mwm(j) = Ht_dual(0, 1 + j).v;
+    cw += Ht_dual(0, 1 + j).d * rdot(1 + j);
+  }
+  return cw;
 }
 
 }  // namespace rnsim

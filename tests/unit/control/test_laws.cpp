@@ -130,3 +130,36 @@ TEST(FeedForward, DualDerivativeMatchesFiniteDifferences) {
   pd.split_joint = 0;
   checkFeedForward(makeLaw("joint_pd_quintic", pd), th, 1.5);
 }
+
+// The simulator's servo takes m~w, m~wm and c~w from the Dual pass of the command
+// (c~w = d/dt(H~_w.) rdot, AD of H~) instead of reducedDynamics (c~ by the planar RNEA):
+// two independent formulations of the same term, on the paper's robot and on a branched
+// robot with prismatic and fixed joints.
+TEST(Servo, AngularRowFromDualMatchesRneaTerms) {
+  std::mt19937 rng(77);
+  for (const Model& m : {rnsim_test::paperModel(), rnsim_test::branchedModel()}) {
+    const ModelTpl<DualD> md = m.cast<DualD>();
+    Data d(m);
+    DataTpl<DualD> dd(md);
+    const int nr = m.nj() + 1;
+    for (int trial = 0; trial < 50; ++trial) {
+      const Eigen::VectorXd r = rnsim_test::randomVector(rng, nr, -3, 3);
+      const Eigen::VectorXd rd = rnsim_test::randomVector(rng, nr, -1, 1);
+      const Eigen::Vector2d com = rnsim_test::randomVector(rng, 2, -1, 1);
+      reducedDynamics(m, d, r, rd, com);
+      LawInput<DualD> in;
+      in.phi_b = DualD(r(0), rd(0));
+      in.theta.resize(nr - 1);
+      for (int j = 0; j + 1 < nr; ++j) in.theta(j) = DualD(r(1 + j), rd(1 + j));
+      in.com = Eigen::Matrix<DualD, 2, 1>(DualD(com.x()), DualD(com.y()));
+      prepareLaw(md, dd, in);
+      double mw = 0;
+      Eigen::VectorXd mwm(nr - 1);
+      const double cw = angularRowFromDual(dd.Ht, rd, mw, mwm);
+      const double scale = d.Ht.norm() * (1 + rd.squaredNorm());
+      EXPECT_NEAR(cw, d.ct(0), 1e-12 * scale) << m.name << " trial " << trial;
+      EXPECT_NEAR(mw, d.Ht(0, 0), 1e-12 * scale);
+      EXPECT_LT((mwm.transpose() - d.Ht.row(0).tail(nr - 1)).norm(), 1e-12 * scale);
+    }
+  }
+}
