@@ -57,8 +57,10 @@ void BM_Law(benchmark::State& st) {
   Data d(m);
   auto law = lawFor(static_cast<int>(st.range(0)));
   LawInput<double> in;
-  in.t = 1.0;
   in.theta = Eigen::Vector3d(0.2, 1.3, 0.8);
+  prepareLaw(m, d, in);
+  law->begin(m, d, in.theta);
+  in.t = 1.0;
   Eigen::VectorXd out;
   for (auto _ : st) {
     law->rates(m, d, in, out);
@@ -71,6 +73,13 @@ void BM_LawDual(benchmark::State& st) {
   const ModelTpl<DualD> m = paper().cast<DualD>();
   DataTpl<DualD> d(m);
   auto law = lawFor(static_cast<int>(st.range(0)));
+  {
+    Data d0(paper());
+    LawInput<double> in0;
+    in0.theta = Eigen::Vector3d(0.2, 1.3, 0.8);
+    prepareLaw(paper(), d0, in0);
+    law->begin(paper(), d0, in0.theta);
+  }
   LawInput<DualD> in;
   in.t = DualD(1.0, 1.0);
   in.phi_b = DualD(0.0, 0.01);

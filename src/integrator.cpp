@@ -6,6 +6,7 @@
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
+#include <cfloat>
 #include <cmath>
 #include <cstdlib>
 #include <exception>
@@ -76,6 +77,41 @@ struct Integrator::Impl {
     }
   }
 
+  long dq_rhs_evals = 0;  // rhs evaluations for the Jacobian (since the last CVodeInit)
+
+  // Dense difference-quotient Jacobian for BDF/Newton: the algorithm of CVODE's own
+  // cvLsDenseDQJac (column j perturbed by max(sqrt(eps) |y_j|, minInc / ewt_j), minInc =
+  // 1000 |h| eps N ||f||_wrms), written straight into the matrix columns. CVODE's version
+  // allocates a vector wrapper on every call; this one allocates nothing.
+  static int jac(realtype t, N_Vector yv, N_Vector fy, SUNMatrix J, void* user, N_Vector ewt, N_Vector ftemp,
+                 N_Vector) {
+    auto* self = static_cast<Impl*>(user);
+    const int n = self->n;
+    if (CVodeGetErrWeights(self->mem, ewt) != CV_SUCCESS) return -1;
+    realtype h = 0;
+    CVodeGetCurrentStep(self->mem, &h);
+    const double* w = N_VGetArrayPointer(ewt);
+    const double* f0 = N_VGetArrayPointer(fy);
+    const double* f1 = N_VGetArrayPointer(ftemp);
+    double* y = N_VGetArrayPointer(yv);
+    const double fnorm = N_VWrmsNorm(fy, ewt);
+    const double srur = std::sqrt(DBL_EPSILON);
+    const double min_inc = fnorm != 0 ? 1000.0 * std::abs(h) * DBL_EPSILON * n * fnorm : 1.0;
+    for (int j = 0; j < n; ++j) {
+      const double saved = y[j];
+      const double inc = std::max(srur * std::abs(saved), min_inc / w[j]);
+      y[j] += inc;
+      const int r = f(t, yv, ftemp, user);
+      ++self->dq_rhs_evals;
+      y[j] = saved;
+      if (r != 0) return r;
+      double* col = SUNDenseMatrix_Column(J, j);
+      const double inv = 1.0 / inc;
+      for (int i = 0; i < n; ++i) col[i] = inv * (f1[i] - f0[i]);  // as N_VLinearSum(inv, f1, -inv, f0)
+    }
+    return 0;
+  }
+
   static void errHandler(int, const char* module, const char* function, char* msg, void* user) {
     auto* self = static_cast<Impl*>(user);
     std::string m = std::string(module ? module : "CVODE") + "::" + (function ? function : "") + ": " + (msg ? msg : "");
@@ -103,9 +139,7 @@ struct Integrator::Impl {
     CVodeGetNumRhsEvals(mem, &v);
     s.rhs_evals = v;
     if (opt.method == Method::Bdf) {
-      long ls = 0;
-      CVodeGetNumLinRhsEvals(mem, &ls);
-      s.rhs_evals += ls;
+      s.rhs_evals += dq_rhs_evals;
       CVodeGetNumJacEvals(mem, &v);
       s.jacobian_evals = v;
     }
@@ -166,6 +200,7 @@ void Integrator::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0) {
       d.LS = SUNLinSol_Dense(d.y, d.A, d.ctx);
       if (!d.LS) throw IntegrationError("SUNLinSol_Dense failed");
       d.check("CVodeSetLinearSolver", CVodeSetLinearSolver(d.mem, d.LS, d.A), t0);
+      d.check("CVodeSetJacFn", CVodeSetJacFn(d.mem, &Impl::jac), t0);
     } else {
       d.NLS = SUNNonlinSol_FixedPoint(d.y, 0, d.ctx);
       if (!d.NLS) throw IntegrationError("SUNNonlinSol_FixedPoint failed");
@@ -174,6 +209,7 @@ void Integrator::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0) {
     d.initialized = true;
   } else {
     d.accumulate();
+    d.dq_rhs_evals = 0;  // CVodeReInit restarts CVODE's counters too
     d.check("CVodeReInit", CVodeReInit(d.mem, t0, d.y), t0);
   }
   if (d.opt.init_step > 0) d.check("CVodeSetInitStep", CVodeSetInitStep(d.mem, d.opt.init_step), t0);

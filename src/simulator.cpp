@@ -181,7 +181,7 @@ struct Simulator::Impl {
     s->saturated = sat;
     s->h_w = h;
     s->L_total = data->Ht.row(0).dot(rd) + h;  // rd = [w_b, dtheta] in both modes here
-    const Eigen::Matrix<double, 2, Eigen::Dynamic> J =
+    const Eigen::Matrix<double, 2, Eigen::Dynamic>& J =
         phase->law ? phase->law->taskJacobian(model, *data) : FarTransposeLaw{}.jacobian(model, *data);
     s->sigma_min = smallestSingularValue(J);
     const EndEffectorTarget* tg = phase->law ? phase->law->target() : nullptr;

@@ -14,6 +14,42 @@ inline std::atomic<long>& allocationCount() {
 }
 }  // namespace rnsim_test
 
+// Library code compiled outside the test (the simulator, CVODE) allocates through malloc,
+// which Eigen uses directly too: the executable interposes glibc's malloc family so those
+// count as well. Not under AddressSanitizer, which owns malloc (operator new still counts).
+#if !defined(__SANITIZE_ADDRESS__) && defined(__GLIBC__)
+#define RNSIM_TEST_COUNTS_MALLOC 1
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* __libc_memalign(std::size_t, std::size_t);
+void __libc_free(void*);
+void* malloc(std::size_t size) noexcept {
+  rnsim_test::allocationCount()++;
+  return __libc_malloc(size);
+}
+void* calloc(std::size_t n, std::size_t size) noexcept {
+  rnsim_test::allocationCount()++;
+  return __libc_calloc(n, size);
+}
+void* realloc(void* p, std::size_t size) noexcept {
+  rnsim_test::allocationCount()++;
+  return __libc_realloc(p, size);
+}
+void* aligned_alloc(std::size_t al, std::size_t size) noexcept {
+  rnsim_test::allocationCount()++;
+  return __libc_memalign(al, size);
+}
+int posix_memalign(void** p, std::size_t al, std::size_t size) noexcept {
+  rnsim_test::allocationCount()++;
+  *p = __libc_memalign(al, size);
+  return *p ? 0 : 12;  // ENOMEM
+}
+void free(void* p) noexcept { __libc_free(p); }
+}
+#endif
+
 void* operator new(std::size_t size) {
   rnsim_test::allocationCount()++;
   if (void* p = std::malloc(size ? size : 1)) return p;

@@ -102,12 +102,12 @@ struct JointQuinticLaw {
     prepareLaw(model, data, in);
     const int n = model.nj();
     const int k = static_cast<int>(joints.size());
-    Eigen::Matrix<Scalar, Eigen::Dynamic, 1> p(k), v(k), a(k);
+    auto p = data.work_p.head(k), v = data.work_v.head(k), a = data.work_a.head(k);
     trajectory.evaluate(in.t, p, v, a);
     dtheta.setZero(n);
     for (int i = 0; i < k; ++i) dtheta(joints[i]) = v(i) + Scalar(gain) * (p(i) - in.theta(joints[i]));
     if (split_joint >= 0) {
-      Eigen::Matrix<Scalar, Eigen::Dynamic, 1> free(n - 1);
+      auto free = data.work_free.head(n - 1);
       for (int j = 0, c = 0; j < n; ++j)
         if (j != split_joint) free(c++) = dtheta(j);
       splitJointRates(data.Ht(0, 0), data.Ht.row(0).tail(n), split_joint, free, Scalar(0), dtheta);
@@ -123,21 +123,19 @@ struct FarTransposeLaw {
 
   void begin(const Model&, const Data&, const Eigen::VectorXd&) {}
 
-  /// J_FAR (2 x n) at the prepared state.
+  /// J_FAR (2 x n) at the prepared state, into data.J_far (P_RNS into data.P); returns it.
   template <typename Scalar>
-  Eigen::Matrix<Scalar, 2, Eigen::Dynamic> jacobian(const ModelTpl<Scalar>& model, const DataTpl<Scalar>& data) const {
+  const typename DataTpl<Scalar>::Matrix2X& jacobian(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data) const {
     const int n = model.nj();
-    Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> P(n, n);
-    rnsProjector(data.Ht.row(0).tail(n), P);
-    Eigen::Matrix<Scalar, 2, Eigen::Dynamic> J(2, n);
-    farJacobian(data.J_red.rightCols(n), P, J);
-    return J;
+    rnsProjector(data.Ht.row(0).tail(n), data.P);
+    farJacobian(data.J_red.rightCols(n), data.P, data.J_far);
+    return data.J_far;
   }
   template <typename Scalar>
   void evaluate(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const LawInput<Scalar>& in,
                 Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& dtheta) const {
     prepareLaw(model, data, in);
-    const Eigen::Matrix<Scalar, 2, Eigen::Dynamic> J = jacobian(model, data);
+    const auto& J = jacobian(model, data);
     const Eigen::Matrix<Scalar, 2, 1> dx = target.error(model, data) * quinticRamp(in.t, ramp_time);
     dtheta.resize(model.nj());
     farTransposeRates(J, K_v.cast<Scalar>(), dx, dtheta);
@@ -154,16 +152,21 @@ struct RnsPinvLaw {
   double gain = 5.0;          ///< position feedback [1/s]
   double damping = 0.0;       ///< damped least-squares lambda [m]
 
+  Quintic path;               ///< start -> target, set at the phase start
+
   /// Phase start: the path starts at the current end-effector position (needs data
   /// after prepareLaw at the start state).
-  void begin(const Model&, const Data& data, const Eigen::VectorXd&) { start = data.ee; }
+  void begin(const Model&, const Data& data, const Eigen::VectorXd&) {
+    start = data.ee;
+    path = Quintic(start, target.position, path_time);
+  }
 
   template <typename Scalar>
   void evaluate(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const LawInput<Scalar>& in,
                 Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& dtheta) const {
+    if (path.x0.size() != 2) throw ControlError("rns_pinv law evaluated before begin() set its path");
     prepareLaw(model, data, in);
-    const Eigen::Matrix<Scalar, 2, Eigen::Dynamic> J = FarTransposeLaw{}.jacobian(model, data);
-    const Quintic path(start, target.position, path_time);
+    const auto& J = FarTransposeLaw{}.jacobian(model, data);
     Eigen::Matrix<Scalar, 2, 1> p, v, a;
     path.evaluate(in.t, p, v, a);
     const Eigen::Matrix<Scalar, 2, 1> ve = v + Scalar(gain) * (p - data.ee);
@@ -182,15 +185,15 @@ struct SplitPtpLaw {
 
   void begin(const Model&, const Data&, const Eigen::VectorXd&) {}
 
-  /// G of eq. (7) and J^ (2 x (n-1)) at the prepared state.
+  /// G of eq. (7) and J^ (2 x (n-1)) at the prepared state (g_w into data.gw). @p G and
+  /// @p Js may be data.G and data.J_split (no allocation then).
   template <typename Scalar>
-  void maps(const ModelTpl<Scalar>& model, const DataTpl<Scalar>& data,
+  void maps(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
             Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& G,
             Eigen::Matrix<Scalar, 2, Eigen::Dynamic>& Js) const {
     const int n = model.nj();
     G.resize(n, n - 1);
-    Eigen::Matrix<Scalar, Eigen::Dynamic, 1> gw(n);
-    splitJointMap(data.Ht(0, 0), data.Ht.row(0).tail(n), attitude_joint, G, gw);
+    splitJointMap(data.Ht(0, 0), data.Ht.row(0).tail(n), attitude_joint, G, data.gw);
     Js.resize(2, n - 1);
     splitJacobian(data.J_red.rightCols(n), G, Js);
   }
@@ -198,11 +201,9 @@ struct SplitPtpLaw {
   void evaluate(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const LawInput<Scalar>& in,
                 Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& dtheta) const {
     prepareLaw(model, data, in);
-    Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> G;
-    Eigen::Matrix<Scalar, 2, Eigen::Dynamic> Js;
-    maps(model, data, G, Js);
+    maps(model, data, data.G, data.J_split);
     dtheta.resize(model.nj());
-    splitPtpRates(Js, G, Scalar(K_p), quinticRamp(in.t, ramp_time), target.error(model, data), dtheta);
+    splitPtpRates(data.J_split, data.G, Scalar(K_p), quinticRamp(in.t, ramp_time), target.error(model, data), dtheta);
   }
 };
 

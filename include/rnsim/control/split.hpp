@@ -83,11 +83,18 @@ void splitJacobian(const Eigen::MatrixBase<DJ>& Jv, const Eigen::MatrixBase<DG>&
 
 /// Split PTP law of eq. (8): dtheta_free = alpha K_p J^^T dx_e, then dtheta = G dtheta_free.
 /// @p K_p scalar gain [m^-2 s^-1]; @p alpha the interpolation factor in [0, 1].
+/// Allocation-free (no dynamic-size temporary).
 template <typename Scalar, typename DJ, typename DG, typename DX, typename DO>
 void splitPtpRates(const Eigen::MatrixBase<DJ>& J_split, const Eigen::MatrixBase<DG>& G,
                    const Scalar& K_p, const Scalar& alpha, const Eigen::MatrixBase<DX>& dx,
-                   const Eigen::MatrixBase<DO>& dtheta) {
-  const_cast<Eigen::MatrixBase<DO>&>(dtheta).noalias() = G * (J_split.transpose() * dx * (alpha * K_p));
+                   const Eigen::MatrixBase<DO>& dtheta_out) {
+  auto& dtheta = const_cast<Eigen::MatrixBase<DO>&>(dtheta_out);
+  const Scalar gain = alpha * K_p;
+  dtheta.setZero();
+  for (Eigen::Index k = 0; k < G.cols(); ++k) {
+    const Scalar f = gain * (J_split(0, k) * dx(0) + J_split(1, k) * dx(1));  // free joint k
+    for (Eigen::Index i = 0; i < G.rows(); ++i) dtheta(i) += G(i, k) * f;
+  }
 }
 
 }  // namespace rnsim

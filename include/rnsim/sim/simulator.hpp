@@ -35,8 +35,9 @@ class RateLaw {
   virtual void rates(const ModelTpl<DualD>& m, DataTpl<DualD>& d, const LawInput<DualD>& in, VectorXdual& out) const = 0;
   /// Phase-start hook, with @p d prepared at the start state.
   virtual void begin(const Model& m, const Data& d, const Eigen::VectorXd& theta) = 0;
-  /// The law's task Jacobian at the prepared state (J^ for split_ptp, J_FAR otherwise).
-  virtual Eigen::Matrix<double, 2, Eigen::Dynamic> taskJacobian(const Model& m, const Data& d) const = 0;
+  /// The law's task Jacobian at the prepared state (J^ for split_ptp, J_FAR otherwise),
+  /// computed into @p d (d.J_split or d.J_far); returns a reference to it.
+  virtual const Eigen::Matrix<double, 2, Eigen::Dynamic>& taskJacobian(const Model& m, Data& d) const = 0;
   /// End-effector target, or nullptr for joint-space laws.
   virtual const EndEffectorTarget* target() const = 0;
 };
@@ -54,12 +55,10 @@ class LawAdapter final : public RateLaw {
     law.evaluate(m, d, in, out);
   }
   void begin(const Model& m, const Data& d, const Eigen::VectorXd& theta) override { law.begin(m, d, theta); }
-  Eigen::Matrix<double, 2, Eigen::Dynamic> taskJacobian(const Model& m, const Data& d) const override {
+  const Eigen::Matrix<double, 2, Eigen::Dynamic>& taskJacobian(const Model& m, Data& d) const override {
     if constexpr (std::is_same<Law, SplitPtpLaw>::value) {
-      Eigen::MatrixXd G;
-      Eigen::Matrix<double, 2, Eigen::Dynamic> Js;
-      law.maps(m, d, G, Js);
-      return Js;
+      law.maps(m, d, d.G, d.J_split);
+      return d.J_split;
     } else {
       return FarTransposeLaw{}.jacobian(m, d);
     }

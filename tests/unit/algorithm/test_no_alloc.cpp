@@ -6,6 +6,9 @@
 
 #include "alloc_counter.hpp"
 #include "fixtures.hpp"
+#include "rnsim/io/plan.hpp"
+
+#include <array>
 
 using namespace rnsim;
 
@@ -37,3 +40,100 @@ TEST_P(NoAlloc, DynamicsAndJacobians) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Chains, NoAlloc, ::testing::Values(3, 6, 12, 24, 48));
+
+namespace {
+// The four laws of a plan, on the paper's robot, started at theta.
+std::vector<std::shared_ptr<RateLaw>> allLaws(const Model& m, const Eigen::VectorXd& theta) {
+  std::vector<std::shared_ptr<RateLaw>> laws;
+  SplitPtpLaw s;
+  s.target = {EndEffectorTarget::Frame::A, Eigen::Vector2d(-0.2, -0.2)};
+  laws.push_back(makeLaw("split_ptp", s));
+  FarTransposeLaw f;
+  f.target = {EndEffectorTarget::Frame::Inertial, Eigen::Vector2d(-0.4, 1.9)};
+  f.ramp_time = 2;
+  laws.push_back(makeLaw("far_transpose", f));
+  RnsPinvLaw p;
+  p.target = {EndEffectorTarget::Frame::Inertial, Eigen::Vector2d(-1.2, 1.4)};
+  p.damping = 0.01;
+  laws.push_back(makeLaw("rns_pinv", p));
+  JointQuinticLaw q;
+  q.joints = {1, 2};
+  q.trajectory.x1 = Eigen::Vector2d(2.5, -0.4);
+  q.trajectory.duration = 10;
+  q.split_joint = 0;
+  laws.push_back(makeLaw("joint_pd_quintic", q));
+  laws.push_back(makeLaw("hold", HoldLaw{}));
+  Data d(m);
+  LawInput<double> in;
+  in.theta = theta;
+  prepareLaw(m, d, in);
+  for (auto& l : laws) l->begin(m, d, theta);
+  return laws;
+}
+}  // namespace
+
+// One controller evaluation, in double and in Dual<double> (the servo feed-forward), and
+// the task Jacobian: no heap allocation once Data is built.
+TEST(NoAlloc, EveryLawInDoubleAndDual) {
+  const Model m = rnsim_test::paperModel();
+  const ModelTpl<DualD> md = m.cast<DualD>();
+  Data d(m);
+  DataTpl<DualD> dd(md);
+  const Eigen::Vector3d theta(0.2, 1.3, 0.8);
+  auto laws = allLaws(m, theta);
+  LawInput<double> in;
+  in.t = 1.0;
+  in.theta = theta;
+  LawInput<DualD> din;
+  din.t = DualD(1.0, 1.0);
+  din.phi_b = DualD(0.0, 0.01);
+  din.theta.resize(3);
+  for (int i = 0; i < 3; ++i) din.theta(i) = DualD(theta(i), 0.1 * (i + 1));
+  Eigen::VectorXd out(3);
+  VectorXdual dout(3);
+  for (const auto& law : laws) {
+    const long count = allocationsIn([&] {
+      Eigen::internal::set_is_malloc_allowed(false);
+      for (int rep = 0; rep < 3; ++rep) {
+        law->rates(m, d, in, out);
+        law->rates(md, dd, din, dout);
+        (void)smallestSingularValue(law->taskJacobian(m, d));
+      }
+      Eigen::internal::set_is_malloc_allowed(true);
+    });
+    EXPECT_EQ(count, 0) << law->kind();
+  }
+}
+
+// A whole simulation: every right-hand side, CVODE step (incl. BDF's Jacobian updates)
+// and sample inside a phase is allocation-free. Allocations happen only at phase starts
+// (law start, payload capture, CVODE re-init), in the report, and in the very first
+// CVode call after CVodeInit (CVODE sets up its solver memory there), so the count is
+// taken from each phase's second sample to its last. Every shipped plan, both modes.
+TEST(NoAlloc, SimulatorPhasesAllocateNothing) {
+#ifndef RNSIM_TEST_COUNTS_MALLOC
+  GTEST_SKIP() << "malloc is not interposed in this build (sanitizer): only operator new would be counted";
+#endif
+  for (const char* name : {"capture", "stall", "compare_far", "compare_split", "awkward_start", "rns_pinv"}) {
+    for (int mode = 0; mode < 2; ++mode) {
+      Plan plan = loadPlan(std::string(RNSIM_MODELS_DIR "/plans/") + name + ".yaml");
+      plan.options.mode = mode == 0 ? SimMode::Kinematic : SimMode::Dynamic;
+      bool torque_phase = false;
+      for (const Phase& p : plan.phases) torque_phase = torque_phase || !p.law;
+      if (torque_phase && plan.options.mode == SimMode::Kinematic) continue;
+      std::array<long, 16> first{}, last{};
+      std::array<int, 16> samples{};
+      Simulator sim(plan.model, plan.options);
+      sim.run(plan.theta0, plan.dtheta0, plan.phases, [&](const Sample& s) {
+        const long c = rnsim_test::allocationCount().load();
+        if (samples[s.phase]++ == 1) first[s.phase] = c;
+        last[s.phase] = c;
+      });
+      for (size_t i = 0; i < plan.phases.size(); ++i) {
+        EXPECT_GT(samples[i], 10) << name;
+        EXPECT_EQ(last[i] - first[i], 0) << name << " " << simModeName(plan.options.mode) << " phase "
+                                         << plan.phases[i].name << ": allocations over " << samples[i] << " samples";
+      }
+    }
+  }
+}
