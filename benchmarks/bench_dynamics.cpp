@@ -30,6 +30,13 @@ struct Fixture {
   }
 };
 
+void BM_ForwardKinematics(benchmark::State& st) {
+  Fixture f(static_cast<int>(st.range(0)));
+  for (auto _ : st) {
+    forwardKinematics(f.model, f.data, f.q);
+    benchmark::DoNotOptimize(f.data.ee.data());
+  }
+}
 void BM_MassMatrix(benchmark::State& st) {
   Fixture f(static_cast<int>(st.range(0)));
   for (auto _ : st) {
@@ -48,6 +55,15 @@ void BM_NonlinearEffects(benchmark::State& st) {
 void BM_ForwardDynamics(benchmark::State& st) {
   Fixture f(static_cast<int>(st.range(0)));
   for (auto _ : st) benchmark::DoNotOptimize(forwardDynamics(f.model, f.data, f.q, f.qd, 0.1, f.tau).data());
+}
+void BM_ForwardDynamicsAba(benchmark::State& st) {
+  Fixture f(static_cast<int>(st.range(0)));
+  for (auto _ : st) benchmark::DoNotOptimize(forwardDynamicsAba(f.model, f.data, f.q, f.qd, 0.1, f.tau).data());
+}
+void BM_ReducedForwardDynamicsAba(benchmark::State& st) {
+  Fixture f(static_cast<int>(st.range(0)));
+  for (auto _ : st)
+    benchmark::DoNotOptimize(reducedForwardDynamicsAba(f.model, f.data, f.r, f.rd, f.com, 0.1, f.tau).data());
 }
 void BM_ReducedDynamics(benchmark::State& st) {
   Fixture f(static_cast<int>(st.range(0)));
@@ -69,10 +85,13 @@ void BM_GeneralizedJacobian(benchmark::State& st) {
 }  // namespace
 
 #define RNSIM_SIZES Arg(3)->Arg(6)->Arg(12)->Arg(24)->Arg(48)
+BENCHMARK(BM_ForwardKinematics)->RNSIM_SIZES;
 BENCHMARK(BM_MassMatrix)->RNSIM_SIZES;
 BENCHMARK(BM_NonlinearEffects)->RNSIM_SIZES;
 BENCHMARK(BM_ForwardDynamics)->RNSIM_SIZES;
+BENCHMARK(BM_ForwardDynamicsAba)->RNSIM_SIZES;
 BENCHMARK(BM_ReducedDynamics)->RNSIM_SIZES;
 BENCHMARK(BM_ReducedForwardDynamics)->RNSIM_SIZES;
+BENCHMARK(BM_ReducedForwardDynamicsAba)->RNSIM_SIZES;
 BENCHMARK(BM_GeneralizedJacobian)->RNSIM_SIZES;
 BENCHMARK_MAIN();

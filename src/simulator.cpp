@@ -154,7 +154,7 @@ struct Simulator::Impl {
           sat = c.saturated;
         }
         tau = phase->torque;
-        reducedForwardDynamics(model, *data, r, rd, com, tau_rw, tau);
+        reducedForwardDynamicsAba(model, *data, r, rd, com, tau_rw, tau);  // O(n); data's H~, c~ stay
         dwb = data->rdd(0);
         accel = data->rdd.tail(n);
       }

@@ -9,15 +9,20 @@
 namespace rnsim {
 
 /// Body angles, origins, CoMs, dof axes and the end-effector position for q (dim nq).
-/// Results in data.angle, data.origin, data.com, data.dof_origin, data.dof_axis, data.ee.
+/// Results in data.angle (and its cosine and sine in data.cs), data.origin, data.com,
+/// data.dof_origin, data.dof_axis, data.ee.
 template <typename Scalar, typename DQ>
 void forwardKinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
                        const Eigen::MatrixBase<DQ>& q) {
   using planar::rotate;
+  using std::cos;
+  using std::sin;
   const auto& base = model.bodies[0];
   data.angle(0) = q(2);
+  data.cs(0, 0) = cos(data.angle(0));  // one sin/cos per body, reused for every rotation
+  data.cs(1, 0) = sin(data.angle(0));
   data.origin.col(0) = q.template head<2>();
-  data.com.col(0) = data.origin.col(0) + rotate(data.angle(0), base.com);
+  data.com.col(0) = data.origin.col(0) + rotate(data.cs(0, 0), data.cs(1, 0), base.com);
   data.dof_origin.col(0).setZero();
   data.dof_origin.col(1).setZero();
   data.dof_axis.col(0) << Scalar(1), Scalar(0);
@@ -28,21 +33,25 @@ void forwardKinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
     const auto& b = model.bodies[i];
     const int p = b.parent;
     Scalar a = data.angle(p) + b.joint_angle;
-    data.origin.col(i) = data.origin.col(p) + rotate(data.angle(p), b.joint_xy);
+    data.origin.col(i) = data.origin.col(p) + rotate(data.cs(0, p), data.cs(1, p), b.joint_xy);
+    if (b.joint == JointType::Revolute) a += b.axis_sign * q(3 + b.dof);
+    const Scalar c = cos(a), s = sin(a);
     if (b.joint == JointType::Revolute) {
-      a += b.axis_sign * q(3 + b.dof);
       data.dof_origin.col(3 + b.dof) = data.origin.col(i);
       data.dof_axis.col(3 + b.dof).setZero();
     } else if (b.joint == JointType::Prismatic) {
-      const Eigen::Matrix<Scalar, 2, 1> ax = rotate(a, b.axis);
+      const Eigen::Matrix<Scalar, 2, 1> ax = rotate(c, s, b.axis);
       data.origin.col(i) += ax * q(3 + b.dof);
       data.dof_origin.col(3 + b.dof) = data.origin.col(i);
       data.dof_axis.col(3 + b.dof) = ax;
     }
     data.angle(i) = a;
-    data.com.col(i) = data.origin.col(i) + rotate(a, b.com);
+    data.cs(0, i) = c;
+    data.cs(1, i) = s;
+    data.com.col(i) = data.origin.col(i) + rotate(c, s, b.com);
   }
-  data.ee = data.origin.col(model.ee_body) + rotate(data.angle(model.ee_body), model.ee_offset);
+  const int e = model.ee_body;
+  data.ee = data.origin.col(e) + rotate(data.cs(0, e), data.cs(1, e), model.ee_offset);
 }
 
 /// Body velocities and the velocity-product accelerations (qddot = 0) for qdot (dim nq).

@@ -17,6 +17,12 @@ inline Eigen::Matrix<Scalar, 2, 1> rotate(const Scalar& angle, const Eigen::Matr
   return Eigen::Matrix<Scalar, 2, 1>(c * v(0) - s * v(1), s * v(0) + c * v(1));
 }
 
+/// R v for R = [[c, -s], [s, c]] (cosine and sine given).
+template <typename Scalar, typename Derived>
+inline Eigen::Matrix<Scalar, 2, 1> rotate(const Scalar& c, const Scalar& s, const Eigen::MatrixBase<Derived>& v) {
+  return Eigen::Matrix<Scalar, 2, 1>(c * v(0) - s * v(1), s * v(0) + c * v(1));
+}
+
 /// z x v = (-v_y, v_x).
 template <typename Derived>
 inline Eigen::Matrix<typename Derived::Scalar, 2, 1> perp(const Eigen::MatrixBase<Derived>& v) {

@@ -107,6 +107,67 @@ const typename DataTpl<Scalar>::VectorX& reducedForwardDynamics(
   return data.rdd;
 }
 
+/// Reduced forward dynamics of eq. (1) by the articulated-body algorithm (O(n), no H~):
+/// the base position follows from the fixed CoM @p com, its translational velocity from
+/// zero linear momentum, and the full free-floating ABA (forwardDynamicsAba's passes)
+/// gives rddot = [dw_b, ddtheta], the same as reducedForwardDynamics without forming or
+/// factorizing H~. Result in data.rdd (dim nr); returns it. Also leaves the kinematics
+/// (data.q, data.qd, data.origin, data.com, data.ee, ...) and data.qdd.
+template <typename Scalar, typename DR, typename DRD, typename DC, typename DT>
+const typename DataTpl<Scalar>::VectorX& reducedForwardDynamicsAba(
+    const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const Eigen::MatrixBase<DR>& r,
+    const Eigen::MatrixBase<DRD>& rd, const Eigen::MatrixBase<DC>& com, const Scalar& tau_rw,
+    const Eigen::MatrixBase<DT>& tau_m) {
+  using Vector2 = Eigen::Matrix<Scalar, 2, 1>;
+  const int n = model.nj(), nb = model.nb();
+  data.q(0) = Scalar(0);
+  data.q(1) = Scalar(0);
+  data.q.tail(n + 1) = r;
+  forwardKinematics(model, data, data.q);
+  // base position from the fixed CoM (the base origin is at 0 so far)
+  Vector2 moment = Vector2::Zero();
+  Scalar M(0);
+  for (int i = 0; i < nb; ++i) {
+    moment += model.bodies[i].mass * data.com.col(i);
+    M += model.bodies[i].mass;
+  }
+  const Vector2 xb = com - moment / M;
+  data.q.template head<2>() = xb;
+  data.origin.colwise() += xb;
+  data.com.colwise() += xb;
+  data.dof_origin.rightCols(model.nq() - 2).colwise() += xb;
+  data.ee += xb;
+  // velocities with v_b = 0, then the base translation that makes the momentum zero
+  const Scalar w = rd(0);
+  const Eigen::Matrix<Scalar, 3, 1> v0(w, w * xb(1), -w * xb(0));
+  detail::spatialVelocities(model, data, v0, rd.tail(n));
+  Vector2 p = Vector2::Zero();
+  for (int i = 0; i < nb; ++i) {  // m (v_O + omega perp(c))
+    const auto v = data.sv.col(i);
+    const auto c = data.com.col(i);
+    p += model.bodies[i].mass * Vector2(v(1) - v(0) * c(1), v(2) + v(0) * c(0));
+  }
+  const Vector2 vb = -p / M;
+  data.qd.template head<2>() = vb;
+  data.qd.tail(n + 1) = rd;
+  for (int i = 0; i < nb; ++i) {  // add the translation [0; v_b] to every body
+    data.sv(1, i) += vb(0);
+    data.sv(2, i) += vb(1);
+    const Scalar wj = i > 0 && model.bodies[i].joint != JointType::Fixed ? data.S(0, i) * rd(1 + model.bodies[i].dof)
+                                                                        : Scalar(0);
+    data.cvp(1, i) += vb(1) * wj;  // [0; v_b] x [wj; ...]
+    data.cvp(2, i) -= vb(0) * wj;
+  }
+  detail::articulatedBodyPasses(model, data, tau_rw, tau_m);
+  const auto a0 = data.sa.col(0);
+  data.qdd(0) = a0(1) - a0(0) * xb(1) - w * vb(1);
+  data.qdd(1) = a0(2) + a0(0) * xb(0) + w * vb(0);
+  data.qdd(2) = a0(0);
+  data.rdd(0) = a0(0);
+  data.rdd.tail(n) = data.qdd.tail(n);
+  return data.rdd;
+}
+
 /// End-effector Jacobian with base translation eliminated (2 x nr): v_e = J_red rdot
 /// under zero linear momentum. Requires reducedKinematics (or reducedDynamics).
 template <typename Scalar>

@@ -20,6 +20,7 @@ struct DataTpl {
 
   // forwardKinematics
   VectorX angle;    ///< absolute body angle (dim nb) [rad]
+  Matrix2X cs;      ///< cosine (row 0) and sine (row 1) of each body angle (2 x nb)
   Matrix2X origin;  ///< body frame origins (2 x nb) [m]
   Matrix2X com;     ///< body CoMs (2 x nb) [m]
   Matrix2X dof_origin;  ///< origin of each generalized dof's axis (2 x nq)
@@ -46,6 +47,20 @@ struct DataTpl {
   VectorX qdd;      ///< forwardDynamics result (dim nq)
   VectorX rhs;      ///< scratch (dim nq)
   Eigen::LLT<MatrixX> llt;  ///< factorization of H
+
+  // articulated-body forward dynamics (planar spatial algebra, inertial-frame coordinates
+  // about the inertial origin: motion [omega; v_O], force [n_O; f])
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
+  using Matrix3X = Eigen::Matrix<Scalar, 3, Eigen::Dynamic>;
+  Matrix3X sv;      ///< body spatial velocities (3 x nb)
+  Matrix3X sa;      ///< body spatial accelerations (3 x nb)
+  Matrix3X S;       ///< joint motion subspace of each body's joint (3 x nb; 0 for fixed)
+  Matrix3X cvp;     ///< velocity-product acceleration of each joint (3 x nb)
+  Matrix3X pA;      ///< articulated bias forces (3 x nb)
+  Matrix3X U;       ///< IA S (3 x nb)
+  VectorX Dinv;     ///< 1 / (S^T IA S) (dim nb)
+  VectorX u;        ///< tau - S^T pA (dim nb)
+  Eigen::Matrix<Scalar, 6, Eigen::Dynamic> IAs;  ///< articulated inertias, [a00 a01 a02 a11 a12 a22] (6 x nb)
 
   // reduced (base translation eliminated) dynamics, r = [phi_b, theta]
   MatrixX Ht;       ///< reduced inertia [[m~w, m~wm], [m~wm^T, M~m]] (nr x nr), nr = 1+n
@@ -76,11 +91,14 @@ struct DataTpl {
   explicit DataTpl(const ModelTpl<Scalar>& model) : llt(model.nq()), llt_r(model.nj() + 1) {
     const int nb = model.nb(), nq = model.nq(), nr = 1 + model.nj(), n = model.nj();
     angle = VectorX::Zero(nb);
-    origin = com = v_origin = v_com = a0_origin = a0_com = Matrix2X::Zero(2, nb);
+    origin = cs = com = v_origin = v_com = a0_origin = a0_com = Matrix2X::Zero(2, nb);
     dof_origin = dof_axis = Matrix2X::Zero(2, nq);
     ee.setZero();
     omega = sub_mass = sub_inertia = sub_torque = VectorX::Zero(nb);
     sub_moment = sub_force = Matrix2X::Zero(2, nb);
+    sv = sa = S = cvp = pA = U = Matrix3X::Zero(3, nb);
+    Dinv = u = VectorX::Zero(nb);
+    IAs = Eigen::Matrix<Scalar, 6, Eigen::Dynamic>::Zero(6, nb);
     H = MatrixX::Zero(nq, nq);
     c = qdd = rhs = q = qd = VectorX::Zero(nq);
     Ht = MatrixX::Zero(nr, nr);

@@ -148,3 +148,25 @@ TEST(Dynamics, ForwardDynamicsInvertsInverseDynamics) {
     EXPECT_LT((Q.tail(m.nj()) - tau).norm(), 1e-9);
   }
 }
+
+// Two independent forward dynamics: the articulated-body algorithm (planar spatial
+// algebra, never forms H) against the mass matrix + RNEA + Cholesky, on a branched tree
+// with prismatic and fixed joints and on chains up to 48 links.
+TEST(Dynamics, ArticulatedBodyMatchesMassMatrixForwardDynamics) {
+  std::mt19937 rng(61);
+  std::vector<Model> ms = models();
+  ms.push_back(planarChain(24));
+  ms.push_back(planarChain(48));
+  for (const Model& m : ms) {
+    Data d(m), a(m);
+    for (int trial = 0; trial < 20; ++trial) {
+      const Eigen::VectorXd q = randomVector(rng, m.nq(), -3, 3);
+      const Eigen::VectorXd qd = randomVector(rng, m.nq(), -1, 1);
+      const Eigen::VectorXd tau = randomVector(rng, m.nj(), -5, 5);
+      const double trw = randomVector(rng, 1, -1, 1)(0);
+      const Eigen::VectorXd ref = forwardDynamics(m, d, q, qd, trw, tau);
+      const Eigen::VectorXd qdd = forwardDynamicsAba(m, a, q, qd, trw, tau);
+      EXPECT_LT((qdd - ref).norm(), 1e-10 * (1 + ref.norm())) << m.name << " trial " << trial;
+    }
+  }
+}

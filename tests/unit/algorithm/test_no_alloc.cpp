@@ -30,6 +30,8 @@ TEST_P(NoAlloc, DynamicsAndJacobians) {
       forwardDynamics(m, d, q, qd, 0.1, tau);
       bodyJacobian(m, d, m.nb() - 1);
       reducedForwardDynamics(m, d, r, rd, com, 0.1, tau);
+      forwardDynamicsAba(m, d, q, qd, 0.1, tau);
+      reducedForwardDynamicsAba(m, d, r, rd, com, 0.1, tau);
       generalizedJacobian(m, d);
       (void)kineticEnergy(m, d);
       (void)angularMomentumAboutCom(m, d);

@@ -129,3 +129,26 @@ TEST(Reduced, ClosedFormOneLinkOnBase) {
     EXPECT_NEAR(-d.Ht(0, 1) / d.Ht(0, 0), -k, 1e-14);
   }
 }
+
+// The O(n) reduced forward dynamics (ABA with the base translation from the momentum)
+// against the Schur complement + Cholesky of eq. (1).
+TEST(Reduced, ArticulatedBodyReducedDynamicsMatchesSchurComplement) {
+  std::mt19937 rng(62);
+  std::vector<Model> ms = models();
+  ms.push_back(planarChain(48));
+  for (const Model& m : ms) {
+    Data d(m), a(m);
+    const int nr = m.nj() + 1;
+    for (int trial = 0; trial < 20; ++trial) {
+      const Eigen::VectorXd r = randomVector(rng, nr, -3, 3);
+      const Eigen::VectorXd rd = randomVector(rng, nr, -1, 1);
+      const Eigen::VectorXd tau = randomVector(rng, m.nj(), -5, 5);
+      const Eigen::Vector2d com = randomVector(rng, 2, -2, 2);
+      const Eigen::VectorXd ref = reducedForwardDynamics(m, d, r, rd, com, 0.3, tau);
+      const Eigen::VectorXd rdd = reducedForwardDynamicsAba(m, a, r, rd, com, 0.3, tau);
+      EXPECT_LT((rdd - ref).norm(), 1e-10 * (1 + ref.norm())) << m.name << " trial " << trial;
+      EXPECT_LT((a.q - d.q).norm(), 1e-12 * (1 + d.q.norm()));
+      EXPECT_LT((a.qd - d.qd).norm(), 1e-12 * (1 + d.qd.norm()));
+    }
+  }
+}
