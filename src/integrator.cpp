@@ -170,6 +170,9 @@ Integrator::Integrator(int n, Rhs rhs, const IntegratorOptions& options) : impl_
   d.y = N_VNew_Serial(n, d.ctx);
   if (!d.y) throw IntegrationError("N_VNew_Serial failed");
   N_VConst(0.0, d.y);
+  // fused vector operations: CVODE's predictor/corrector combine many vectors per step;
+  // for small states the call overhead of one N_VLinearSum per pair dominates
+  if (N_VEnableFusedOps_Serial(d.y, SUNTRUE) != 0) throw IntegrationError("N_VEnableFusedOps_Serial failed");
   d.mem = CVodeCreate(options.method == Method::Adams ? CV_ADAMS : CV_BDF, d.ctx);
   if (!d.mem) throw IntegrationError("CVodeCreate failed");
 }

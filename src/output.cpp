@@ -5,6 +5,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <sstream>
@@ -87,10 +88,93 @@ CsvWriter::CsvWriter(AtomicFile& file, const Model& model, const std::vector<Pha
   std::fputs(h.c_str(), file_.get());
 }
 
-void appendNumber(std::string& out, double v) {
+namespace {
+
+// 10^k in long double (64-bit mantissa) for k in [-350, 350].
+struct PowersOfTen {
+  long double p[701];
+  PowersOfTen() {
+    p[350] = 1.0L;
+    for (int k = 1; k <= 350; ++k) {
+      p[350 + k] = p[349 + k] * 10.0L;
+      p[350 - k] = p[351 - k] / 10.0L;
+    }
+  }
+  long double operator()(int k) const { return p[350 + k]; }
+};
+const PowersOfTen kPow10;
+
+void appendToChars(std::string& out, double v) {
   char buf[40];
   const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 10);
   out.append(buf, r.ptr);
+}
+
+}  // namespace
+
+// Fast path: the 10 significant digits are round(|v| 10^(9-e)) computed in long double
+// (relative error ~1e-19, so the integer is right unless the fraction is within 1e-8 of
+// one half); a near-tie, 0, non-finite values and extreme exponents go to std::to_chars.
+// The text follows %g: trailing zeros dropped, exponent form for e < -4 or e >= 10.
+// tests/unit/io checks it against std::to_chars on millions of values.
+void appendNumber(std::string& out, double v) {
+  const double a = std::fabs(v);
+  if (!(a >= 1e-300 && a <= 1e300)) return appendToChars(out, v);  // 0, subnormal, huge, nan, inf
+  std::uint64_t bits;
+  std::memcpy(&bits, &a, sizeof bits);
+  const int e2 = static_cast<int>((bits >> 52) & 0x7ff) - 1023;  // a in [2^e2, 2^(e2+1))
+  int e = static_cast<int>(std::floor(e2 * 0.30102999566398120));  // decimal exponent, +-1
+  const long double al = a;
+  if (al >= kPow10(e + 1)) ++e;
+  if (al < kPow10(e)) --e;
+  const long double x = al * kPow10(9 - e);  // in [1e9, 1e10)
+  const auto ip = static_cast<std::uint64_t>(x);
+  const long double frac = x - static_cast<long double>(ip);
+  if (frac > 0.5L - 1e-8L && frac < 0.5L + 1e-8L) return appendToChars(out, v);  // near a tie: exact algorithm
+  std::uint64_t m = ip + (frac > 0.5L ? 1 : 0);
+  if (m >= 10000000000ULL) {  // rounded up to 10^10
+    m /= 10;
+    ++e;
+  }
+  if (m < 1000000000ULL) return appendToChars(out, v);  // exponent estimate off: not expected
+  char d[10];
+  std::uint32_t hi = static_cast<std::uint32_t>(m / 100000), lo = static_cast<std::uint32_t>(m % 100000);
+  for (int i = 4; i >= 0; --i) {
+    d[5 + i] = static_cast<char>('0' + lo % 10);
+    lo /= 10;
+    d[i] = static_cast<char>('0' + hi % 10);
+    hi /= 10;
+  }
+  int nd = 10;  // significant digits without trailing zeros
+  while (nd > 1 && d[nd - 1] == '0') --nd;
+  char buf[32];
+  char* p = buf;
+  if (v < 0) *p++ = '-';
+  if (e < -4 || e >= 10) {
+    *p++ = d[0];
+    if (nd > 1) {
+      *p++ = '.';
+      for (int i = 1; i < nd; ++i) *p++ = d[i];
+    }
+    *p++ = 'e';
+    *p++ = e < 0 ? '-' : '+';
+    const int ae = e < 0 ? -e : e;
+    if (ae >= 100) *p++ = static_cast<char>('0' + ae / 100);
+    *p++ = static_cast<char>('0' + ae / 10 % 10);
+    *p++ = static_cast<char>('0' + ae % 10);
+  } else if (e >= 0) {
+    for (int i = 0; i <= e; ++i) *p++ = d[i];  // integer part (e + 1 <= 10 digits)
+    if (nd > e + 1) {
+      *p++ = '.';
+      for (int i = e + 1; i < nd; ++i) *p++ = d[i];
+    }
+  } else {  // 0.000ddd
+    *p++ = '0';
+    *p++ = '.';
+    for (int i = 0; i < -e - 1; ++i) *p++ = '0';
+    for (int i = 0; i < nd; ++i) *p++ = d[i];
+  }
+  out.append(buf, p);
 }
 
 void CsvWriter::write(const Sample& s) {

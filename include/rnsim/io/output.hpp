@@ -50,8 +50,9 @@ class CsvWriter {
   long rows_ = 0;
 };
 
-/// Appends @p v as printf's "%.10g" would write it (std::to_chars: the same text, several
-/// times faster; CSV formatting was the largest cost of a run). NaN/inf as "nan"/"inf".
+/// Appends @p v as printf's "%.10g" would write it (the same text as std::to_chars with
+/// general format and precision 10, several times faster; CSV formatting is a large part
+/// of a run). NaN/inf as "nan"/"inf".
 void appendNumber(std::string& out, double v);
 
 /// Human-readable per-phase report (a fixed-width table and notes).
