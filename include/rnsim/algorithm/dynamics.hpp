@@ -53,45 +53,81 @@ void compositeInertias(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data) {
   }
 }
 
+namespace detail {
+
+/// Mass-matrix entry H_jk for dof j on the support path of dof k's subtree (j <= k), from
+/// the composite quantities (compositeInertias).
+template <typename Scalar>
+inline Scalar massEntry(const ModelTpl<Scalar>& model, const DataTpl<Scalar>& data, int j, int k) {
+  using planar::perp;
+  const int b = dofSubtree(model, k);
+  const auto o0 = data.origin.col(0);
+  const Scalar M = data.sub_mass(b);
+  const auto S = data.sub_moment.col(b);
+  const bool rk = dofIsRotation(model, k), rj = dofIsRotation(model, j);
+  const Eigen::Matrix<Scalar, 2, 1> ok = data.dof_origin.col(k) - o0;
+  const Eigen::Matrix<Scalar, 2, 1> oj = data.dof_origin.col(j) - o0;
+  const auto ak = data.dof_axis.col(k);
+  const auto aj = data.dof_axis.col(j);
+  const Scalar sk = dofSign(model, k);
+  if (rj && rk) return dofSign(model, j) * sk * (data.sub_inertia(b) - (oj + ok).dot(S) + M * oj.dot(ok));
+  if (!rj && rk) return sk * aj.dot(perp(S - M * ok));
+  if (rj && !rk) return dofSign(model, j) * perp(S - M * oj).dot(ak);
+  return M * aj.dot(ak);
+}
+
+}  // namespace detail
+
 /// Mass matrix H(q) (nq x nq, symmetric positive definite) into data.H; returns it.
 /// Requires forwardKinematics at q.
 template <typename Scalar>
 const typename DataTpl<Scalar>::MatrixX& massMatrix(const ModelTpl<Scalar>& model,
                                                     DataTpl<Scalar>& data) {
-  using planar::perp;
   compositeInertias(model, data);
-  const auto o0 = data.origin.col(0);
-  const int nq = model.nq();
-  for (int k = 0; k < nq; ++k) {
-    const int b = detail::dofSubtree(model, k);
-    const Scalar M = data.sub_mass(b);
-    const auto S = data.sub_moment.col(b);
-    const Scalar J = data.sub_inertia(b);
-    const bool rk = detail::dofIsRotation(model, k);
-    const Eigen::Matrix<Scalar, 2, 1> ok = data.dof_origin.col(k) - o0;
-    const auto ak = data.dof_axis.col(k);
-    const Scalar sk = detail::dofSign(model, k);
-    for (int j : model.support[b]) {
+  for (int k = 0; k < model.nq(); ++k) {
+    for (int j : model.support[detail::dofSubtree(model, k)]) {
       if (j > k) break;
-      const bool rj = detail::dofIsRotation(model, j);
-      const Eigen::Matrix<Scalar, 2, 1> oj = data.dof_origin.col(j) - o0;
-      const auto aj = data.dof_axis.col(j);
-      Scalar h;
-      if (rj && rk) {
-        h = detail::dofSign(model, j) * sk * (J - (oj + ok).dot(S) + M * oj.dot(ok));
-      } else if (!rj && rk) {
-        h = sk * aj.dot(perp(S - M * ok));
-      } else if (rj && !rk) {
-        h = detail::dofSign(model, j) * perp(S - M * oj).dot(ak);
-      } else {
-        h = M * aj.dot(ak);
-      }
-      data.H(j, k) = h;
-      data.H(k, j) = h;
+      data.H(j, k) = data.H(k, j) = detail::massEntry(model, data, j, k);
     }
   }
   // Entries between dofs on different branches stay at the zero DataTpl set them to.
   return data.H;
+}
+
+/// The base rows of H (rows and columns 0-2: x_b, y_b, phi_b against every dof) into
+/// data.H, in O(n); the other entries of data.H are left as they were. Enough for the
+/// angular row of H~ and the reduced end-effector Jacobian (what the laws need).
+/// Requires forwardKinematics.
+template <typename Scalar>
+void massMatrixBaseRows(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data) {
+  compositeInertias(model, data);
+  // massEntry with j = x_b, y_b (unit axes) and j = phi_b (axis through o_0, so o_j = 0)
+  const auto o0 = data.origin.col(0);
+  for (int k = 0; k < model.nq(); ++k) {
+    const int b = detail::dofSubtree(model, k);
+    const Scalar M = data.sub_mass(b);
+    const auto S = data.sub_moment.col(b);
+    Scalar hx, hy, hphi;
+    if (k < 2) {
+      hx = k == 0 ? M : Scalar(0);
+      hy = k == 1 ? M : Scalar(0);
+      hphi = k == 0 ? -S(1) : S(0);
+    } else if (detail::dofIsRotation(model, k)) {
+      const Scalar sk = detail::dofSign(model, k);
+      const Scalar okx = data.dof_origin(0, k) - o0(0), oky = data.dof_origin(1, k) - o0(1);
+      hx = -sk * (S(1) - M * oky);
+      hy = sk * (S(0) - M * okx);
+      hphi = sk * (data.sub_inertia(b) - okx * S(0) - oky * S(1));
+    } else {
+      const auto ak = data.dof_axis.col(k);
+      hx = M * ak(0);
+      hy = M * ak(1);
+      hphi = S(0) * ak(1) - S(1) * ak(0);  // perp(S) . a_k
+    }
+    data.H(0, k) = data.H(k, 0) = hx;
+    data.H(1, k) = data.H(k, 1) = hy;
+    data.H(2, k) = data.H(k, 2) = hphi;
+  }
 }
 
 /// Velocity-dependent generalized forces c(q, qdot) (Coriolis and centrifugal, dim nq)

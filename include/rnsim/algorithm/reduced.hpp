@@ -18,15 +18,20 @@ namespace rnsim {
 /// Positions of the reduced state: full q (data.q) recovered from r (dim nr) and the
 /// fixed system CoM @p com [m]; forward kinematics and the mass matrix at that q
 /// (data.origin, data.com, data.ee, data.H, ...). Returns the base position.
+/// With @p full_mass_matrix false only the base rows of data.H are computed
+/// (massMatrixBaseRows, O(n)).
 template <typename Scalar, typename DR, typename DC>
 Eigen::Matrix<Scalar, 2, 1> reducedKinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
                                               const Eigen::MatrixBase<DR>& r,
-                                              const Eigen::MatrixBase<DC>& com) {
+                                              const Eigen::MatrixBase<DC>& com, bool full_mass_matrix = true) {
   data.q(0) = Scalar(0);
   data.q(1) = Scalar(0);
   data.q.tail(model.nj() + 1) = r;
   forwardKinematics(model, data, data.q);
-  massMatrix(model, data);  // translation invariant; also fills the composites
+  if (full_mass_matrix)  // translation invariant; both also fill the composites
+    massMatrix(model, data);
+  else
+    massMatrixBaseRows(model, data);
   const Eigen::Matrix<Scalar, 2, 1> xb = com - data.sub_moment.col(0) / data.sub_mass(0);
   data.q.template head<2>() = xb;
   data.origin.colwise() += xb;
@@ -66,6 +71,17 @@ const typename DataTpl<Scalar>::MatrixX& reducedInertia(const ModelTpl<Scalar>& 
     }
   }
   return data.Ht;
+}
+
+/// The angular row of H~ (m~w, m~wm: data.Ht row and column 0) from the base rows of
+/// data.H, O(n). The rest of data.Ht is left as it was.
+template <typename Scalar>
+void reducedInertiaAngularRow(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data) {
+  const int nr = model.nj() + 1;
+  const Scalar M = data.H(0, 0);
+  const Scalar hx = data.H(0, 2) / M, hy = data.H(1, 2) / M;
+  for (int i = 0; i < nr; ++i)
+    data.Ht(i, 0) = data.Ht(0, i) = data.H(2 + i, 2) - hx * data.H(0, 2 + i) - hy * data.H(1, 2 + i);
 }
 
 /// Every term of eq. (1) at reduced state (r, rd) with system CoM @p com: data.Ht

@@ -30,15 +30,18 @@ struct LawInput {
   Eigen::Matrix<Scalar, 2, 1> com = Eigen::Matrix<Scalar, 2, 1>::Zero();
 };
 
-/// Position-level terms every law needs: reduced kinematics at r = [phi_b, theta], H~
-/// (data.Ht) and the end-effector Jacobian with translation eliminated (data.J_red).
+/// Position-level terms every law needs, in O(n): reduced kinematics at r = [phi_b,
+/// theta], the angular row of H~ (m~w, m~wm: data.Ht row and column 0) and the
+/// end-effector Jacobian with translation eliminated (data.J_red). Only the base rows of
+/// data.H and row 0 of data.Ht are updated: call reducedKinematics / reducedDynamics for
+/// the full matrices.
 template <typename Scalar>
 void prepareLaw(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const LawInput<Scalar>& in) {
   Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& r = data.rrhs;  // scratch of dim nr
   r(0) = in.phi_b;
   r.tail(model.nj()) = in.theta;
-  reducedKinematics(model, data, r, in.com);
-  reducedInertia(model, data);
+  reducedKinematics(model, data, r, in.com, /*full_mass_matrix=*/false);
+  reducedInertiaAngularRow(model, data);
   reducedEndEffectorJacobian(model, data);
 }
 

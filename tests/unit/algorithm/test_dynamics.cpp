@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <limits>
 
 #include "fixtures.hpp"
 
@@ -167,6 +168,24 @@ TEST(Dynamics, ArticulatedBodyMatchesMassMatrixForwardDynamics) {
       const Eigen::VectorXd ref = forwardDynamics(m, d, q, qd, trw, tau);
       const Eigen::VectorXd qdd = forwardDynamicsAba(m, a, q, qd, trw, tau);
       EXPECT_LT((qdd - ref).norm(), 1e-10 * (1 + ref.norm())) << m.name << " trial " << trial;
+    }
+  }
+}
+
+// The O(n) base rows (what the laws use) against the full composite-rigid-body H.
+TEST(Dynamics, MassMatrixBaseRowsMatchFullMatrix) {
+  std::mt19937 rng(63);
+  for (const Model& m : models()) {
+    Data full(m), rows(m);
+    for (int trial = 0; trial < 20; ++trial) {
+      const Eigen::VectorXd q = randomVector(rng, m.nq(), -3, 3);
+      forwardKinematics(m, full, q);
+      massMatrix(m, full);
+      forwardKinematics(m, rows, q);
+      rows.H.setConstant(std::numeric_limits<double>::quiet_NaN());
+      massMatrixBaseRows(m, rows);
+      EXPECT_LT((rows.H.topRows<3>() - full.H.topRows<3>()).norm(), 1e-12 * full.H.norm()) << m.name;
+      EXPECT_LT((rows.H.leftCols<3>() - full.H.leftCols<3>()).norm(), 1e-12 * full.H.norm()) << m.name;
     }
   }
 }
