@@ -93,6 +93,22 @@ void BM_LawDual(benchmark::State& st) {
   st.SetLabel(std::string(kLawNames[st.range(0)]) + " + d/dt");
 }
 
+// One CVODE right-hand side of the capture plan's Phase III (split PTP), kinematic
+// (arg 0) and dynamic (arg 1, with the Dual feed-forward pass): Simulator::rhs.
+void BM_Rhs(benchmark::State& st) {
+  Plan plan = loadPlan(RNSIM_MODELS_DIR "/plans/capture.yaml");
+  plan.options.mode = st.range(0) == 0 ? SimMode::Kinematic : SimMode::Dynamic;
+  Simulator sim(plan.model, plan.options);
+  Phase& ph = plan.phases[2];
+  Eigen::VectorXd y = sim.startPhase(plan.theta0, ph), yd(y.size());
+  if (st.range(0) == 1) y.segment(5, 3) << 0.1, -0.2, 0.05;
+  for (auto _ : st) {
+    sim.rhs(1.0, y, yd);
+    benchmark::DoNotOptimize(yd.data());
+  }
+  st.SetLabel(st.range(0) == 0 ? "kinematic" : "dynamic");
+}
+
 // The capture plan end to end, CSV written to a temporary file; real-time factor reported.
 void BM_CapturePlan(benchmark::State& st) {
   const bool kinematic = st.range(0) == 0;
@@ -121,5 +137,6 @@ void BM_CapturePlan(benchmark::State& st) {
 
 BENCHMARK(BM_Law)->DenseRange(0, 3);
 BENCHMARK(BM_LawDual)->DenseRange(0, 3);
+BENCHMARK(BM_Rhs)->Arg(0)->Arg(1);
 BENCHMARK(BM_CapturePlan)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

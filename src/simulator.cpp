@@ -198,6 +198,45 @@ struct Simulator::Impl {
     for (int k = 0; k < n; ++k) s->joint_positions.col(k) = data->origin.col(model.dof_body[k]);
   }
 
+  // The state at t = 0: base at the origin with attitude 0, total momentum zero; sets the
+  // system CoM and L0.
+  Eigen::VectorXd initialState(const Eigen::VectorXd& theta0, const Eigen::VectorXd& dtheta0) {
+    {
+      Data d(model);
+      Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nq());
+      q.tail(n) = theta0;
+      forwardKinematics(model, d, q);
+      com = centerOfMass(model, d);
+    }
+    L0 = 0;
+    Eigen::VectorXd y = Eigen::VectorXd::Zero(stateSize());
+    y.segment(1, n) = theta0;
+    if (!kinematic) {
+      r(0) = 0;
+      r.tail(n) = theta0;
+      reducedKinematics(model, *data, r, com);
+      reducedInertia(model, *data);
+      y.segment(n + 2, n) = dtheta0.size() == n ? dtheta0 : Eigen::VectorXd::Zero(n);
+      y(n + 1) = -data->Ht.row(0).tail(n).dot(y.segment(n + 2, n)) / data->Ht(0, 0);
+    }
+    return y;
+  }
+
+  // Phase start at time t and state y: payload capture (may change y), law start.
+  void beginPhase(Phase& ph, double t, Eigen::VectorXd& y) {
+    phase = &ph;
+    if (ph.payload_mass != 0) capture(ph.payload_mass, y);
+    t0 = t;
+    if (ph.law) {
+      in.t = 0;
+      in.phi_b = y(0);
+      in.theta = y.segment(1, n);
+      in.com = com;
+      prepareLaw(model, *data, in);
+      ph.law->begin(model, *data, in.theta);
+    }
+  }
+
   // Point mass captured at the end-effector: new model, new CoM, and in dynamic mode the
   // velocity jump that conserves the combined generalized momentum (target at rest).
   void capture(double mass, Eigen::VectorXd& y) {
@@ -229,6 +268,26 @@ struct Simulator::Impl {
 };
 
 Simulator::Simulator(Model model, SimOptions options) : impl_(new Impl(std::move(model), std::move(options))) {}
+
+Eigen::VectorXd Simulator::startPhase(const Eigen::VectorXd& theta0, Phase& phase) {
+  Impl& s = *impl_;
+  s.setModel(s.initial_model);
+  s.kinematic = s.opt.mode == SimMode::Kinematic;
+  if (theta0.size() != s.n)
+    throw PlanError("initial joint angles: expected " + std::to_string(s.n) + " values, got " + std::to_string(theta0.size()));
+  if (!phase.law && s.kinematic) throw PlanError("phase '" + phase.name + "': an open-loop torque phase needs mode 'dynamic'");
+  Eigen::VectorXd y = s.initialState(theta0, Eigen::VectorXd());
+  s.beginPhase(phase, 0.0, y);
+  return y;
+}
+
+void Simulator::rhs(double t, const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> ydot) {
+  Impl& s = *impl_;
+  if (!s.phase) throw PlanError("Simulator::rhs: call startPhase first");
+  if (y.size() != s.stateSize() || ydot.size() != s.stateSize())
+    throw PlanError("Simulator::rhs: state dimension must be " + std::to_string(s.stateSize()));
+  s.evaluate(t, y, ydot.data(), nullptr);
+}
 Simulator::~Simulator() = default;
 
 SimResult Simulator::run(const Eigen::VectorXd& theta0, const Eigen::VectorXd& dtheta0, std::vector<Phase>& phases,
@@ -250,25 +309,7 @@ SimResult Simulator::run(const Eigen::VectorXd& theta0, const Eigen::VectorXd& d
       throw PlanError("phase '" + p.name + "': torque needs " + std::to_string(n) + " values");
   }
 
-  // initial state: base at the origin with attitude 0, total momentum zero
-  {
-    Data d(s.model);
-    Eigen::VectorXd q = Eigen::VectorXd::Zero(s.model.nq());
-    q.tail(n) = theta0;
-    forwardKinematics(s.model, d, q);
-    s.com = centerOfMass(s.model, d);
-  }
-  s.L0 = 0;
-  Eigen::VectorXd y = Eigen::VectorXd::Zero(s.stateSize());
-  y.segment(1, n) = theta0;
-  if (!s.kinematic) {
-    s.r(0) = 0;
-    s.r.tail(n) = theta0;
-    reducedKinematics(s.model, *s.data, s.r, s.com);
-    reducedInertia(s.model, *s.data);
-    y.segment(n + 2, n) = dtheta0.size() == n ? dtheta0 : Eigen::VectorXd::Zero(n);
-    y(n + 1) = -s.data->Ht.row(0).tail(n).dot(y.segment(n + 2, n)) / s.data->Ht(0, 0);
-  }
+  Eigen::VectorXd y = s.initialState(theta0, dtheta0);
 
   Integrator integ(
       s.stateSize(),
@@ -293,16 +334,7 @@ SimResult Simulator::run(const Eigen::VectorXd& theta0, const Eigen::VectorXd& d
     const IntegratorStats st0 = integ.stats();
     auto where = [&](double tt) { return "phase '" + ph.name + "' at t = " + fmt(tt) + " s: "; };
     try {
-      if (ph.payload_mass != 0) s.capture(ph.payload_mass, y);
-      s.t0 = t;
-      if (ph.law) {
-        s.in.t = 0;
-        s.in.phi_b = y(0);
-        s.in.theta = y.segment(1, n);
-        s.in.com = s.com;
-        prepareLaw(s.model, *s.data, s.in);
-        ph.law->begin(s.model, *s.data, s.in.theta);
-      }
+      s.beginPhase(ph, t, y);
       const double t1 = t + ph.duration;
       double phi_start = y(0);
       bool first = true;

@@ -186,6 +186,16 @@ class Simulator {
   SimResult run(const Eigen::VectorXd& theta0, const Eigen::VectorXd& dtheta0, std::vector<Phase>& phases,
                 const std::function<void(const Sample&)>& on_sample = {});
 
+  /// The equations of motion run() integrates, for benchmarks and checks: starts
+  /// @p phase (at t = 0, at rest at joint angles @p theta0 [rad], as run() would start a
+  /// plan with it) and returns the state y. Layout: kinematic mode [phi_b, theta, h_w]
+  /// (dim n + 2); dynamic mode [phi_b, theta, w_b, dtheta, h_w] (dim 2 n + 3); radians,
+  /// rad/s, N m s. @p phase must outlive the following rhs() calls.
+  Eigen::VectorXd startPhase(const Eigen::VectorXd& theta0, Phase& phase);
+  /// y' = f(t, y) of the phase started by startPhase (t: run time [s]); exactly what CVODE
+  /// evaluates inside run(). Allocation-free.
+  void rhs(double t, const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> ydot);
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

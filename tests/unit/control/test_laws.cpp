@@ -163,3 +163,59 @@ TEST(Servo, AngularRowFromDualMatchesRneaTerms) {
     }
   }
 }
+
+// Simulator::rhs is what CVODE integrates. Kinematic mode: dtheta is the law's command and
+// w_b follows from zero angular momentum (eq. 2). Dynamic mode: the state derivative
+// satisfies the angular row of eq. (1) with c~ from the RNEA (no wheel torque here).
+TEST(Simulator, RightHandSideInBothModes) {
+  const Model m = rnsim_test::paperModel();
+  std::mt19937 rng(81);
+  for (SimMode mode : {SimMode::Kinematic, SimMode::Dynamic}) {
+    SimOptions o;
+    o.mode = mode;
+    SplitPtpLaw split;
+    split.target = {EndEffectorTarget::Frame::A, Eigen::Vector2d(-0.2, -0.2)};
+    Phase ph;
+    ph.name = "ptp";
+    ph.duration = 10;
+    ph.law = makeLaw("split_ptp", split);
+    Simulator sim(m, o);
+    const Eigen::Vector3d theta0(0.3, 1.2, 0.7);
+    Eigen::VectorXd y = sim.startPhase(theta0, ph);
+    ASSERT_EQ(y.size(), mode == SimMode::Kinematic ? 5 : 9);
+    y.segment(1, 3) += rnsim_test::randomVector(rng, 3, -0.2, 0.2);  // off the start posture
+    y(0) = 0.01;
+    if (mode == SimMode::Dynamic) y.segment(5, 3) = rnsim_test::randomVector(rng, 3, -0.3, 0.3);
+    Eigen::VectorXd yd(y.size());
+    const double t = 1.3;  // inside the alpha ramp
+    sim.rhs(t, y, yd);
+    Data d(m);
+    Eigen::Vector2d com;
+    {
+      Eigen::VectorXd q = Eigen::VectorXd::Zero(6);
+      q.tail(3) = theta0;
+      forwardKinematics(m, d, q);
+      com = centerOfMass(m, d);
+    }
+    LawInput<double> in;
+    in.t = t;
+    in.phi_b = y(0);
+    in.theta = y.segment(1, 3);
+    in.com = com;
+    if (mode == SimMode::Kinematic) {
+      Eigen::VectorXd cmd;
+      ph.law->rates(m, d, in, cmd);
+      EXPECT_LT((yd.segment(1, 3) - cmd).norm(), 1e-14 * (1 + cmd.norm()));
+      EXPECT_NEAR(yd(0), -d.Ht.row(0).tail(3).dot(cmd) / d.Ht(0, 0), 1e-14);
+      EXPECT_EQ(yd(4), 0.0);  // no wheel torque
+    } else {
+      Eigen::Vector4d r, rd, rdd;
+      r << y(0), y.segment(1, 3);
+      rd << y(4), y.segment(5, 3);
+      rdd << yd(4), yd.segment(5, 3);
+      reducedDynamics(m, d, r, rd, com);
+      EXPECT_LT((yd.head(4) - Eigen::Vector4d(y(4), y(5), y(6), y(7))).norm(), 1e-15);
+      EXPECT_NEAR(d.Ht.row(0).dot(rdd) + d.ct(0), 0.0, 1e-10 * d.Ht.norm());
+    }
+  }
+}
