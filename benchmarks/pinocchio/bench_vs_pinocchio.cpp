@@ -123,6 +123,23 @@ void Rnsim_reducedForwardDynamics(benchmark::State& st) {
     benchmark::DoNotOptimize(rnsim::reducedForwardDynamics(f.model, *f.data, f.r, f.rd, com, 0.1, f.tau).data());
 }
 
+void Rnsim_forwardDynamicsAba(benchmark::State& st) {
+  Rn f(static_cast<int>(st.range(0)));
+  for (auto _ : st)
+    benchmark::DoNotOptimize(rnsim::forwardDynamicsAba(f.model, *f.data, f.q, f.qd, 0.1, f.tau).data());
+}
+void Rnsim_reducedForwardDynamicsAba(benchmark::State& st) {
+  Rn f(static_cast<int>(st.range(0)));
+  const Eigen::Vector2d com(0.1, 0.2);
+  for (auto _ : st)
+    benchmark::DoNotOptimize(rnsim::reducedForwardDynamicsAba(f.model, *f.data, f.r, f.rd, com, 0.1, f.tau).data());
+}
+void Rnsim_reducedDynamics(benchmark::State& st) {
+  Rn f(static_cast<int>(st.range(0)));
+  const Eigen::Vector2d com(0.1, 0.2);
+  for (auto _ : st) benchmark::DoNotOptimize(rnsim::reducedDynamics(f.model, *f.data, f.r, f.rd, com).data());
+}
+
 }  // namespace
 
 #define SIZES Arg(3)->Arg(6)->Arg(12)->Arg(24)->Arg(48)
@@ -133,4 +150,7 @@ BENCHMARK(Rnsim_nonlinearEffects)->SIZES;
 BENCHMARK(Pin_aba)->SIZES;
 BENCHMARK(Rnsim_forwardDynamics)->SIZES;
 BENCHMARK(Rnsim_reducedForwardDynamics)->SIZES;
+BENCHMARK(Rnsim_forwardDynamicsAba)->SIZES;
+BENCHMARK(Rnsim_reducedForwardDynamicsAba)->SIZES;
+BENCHMARK(Rnsim_reducedDynamics)->SIZES;
 BENCHMARK_MAIN();
