@@ -53,41 +53,41 @@ void compositeInertias(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data) {
   }
 }
 
-namespace detail {
-
-/// Mass-matrix entry H_jk for dof j on the support path of dof k's subtree (j <= k), from
-/// the composite quantities (compositeInertias).
-template <typename Scalar>
-inline Scalar massEntry(const ModelTpl<Scalar>& model, const DataTpl<Scalar>& data, int j, int k) {
-  using planar::perp;
-  const int b = dofSubtree(model, k);
-  const auto o0 = data.origin.col(0);
-  const Scalar M = data.sub_mass(b);
-  const auto S = data.sub_moment.col(b);
-  const bool rk = dofIsRotation(model, k), rj = dofIsRotation(model, j);
-  const Eigen::Matrix<Scalar, 2, 1> ok = data.dof_origin.col(k) - o0;
-  const Eigen::Matrix<Scalar, 2, 1> oj = data.dof_origin.col(j) - o0;
-  const auto ak = data.dof_axis.col(k);
-  const auto aj = data.dof_axis.col(j);
-  const Scalar sk = dofSign(model, k);
-  if (rj && rk) return dofSign(model, j) * sk * (data.sub_inertia(b) - (oj + ok).dot(S) + M * oj.dot(ok));
-  if (!rj && rk) return sk * aj.dot(perp(S - M * ok));
-  if (rj && !rk) return dofSign(model, j) * perp(S - M * oj).dot(ak);
-  return M * aj.dot(ak);
-}
-
-}  // namespace detail
-
 /// Mass matrix H(q) (nq x nq, symmetric positive definite) into data.H; returns it.
 /// Requires forwardKinematics at q.
 template <typename Scalar>
 const typename DataTpl<Scalar>::MatrixX& massMatrix(const ModelTpl<Scalar>& model,
                                                     DataTpl<Scalar>& data) {
+  using planar::perp;
   compositeInertias(model, data);
-  for (int k = 0; k < model.nq(); ++k) {
-    for (int j : model.support[detail::dofSubtree(model, k)]) {
+  const auto o0 = data.origin.col(0);
+  const int nq = model.nq();
+  for (int k = 0; k < nq; ++k) {
+    const int b = detail::dofSubtree(model, k);
+    const Scalar M = data.sub_mass(b);
+    const auto S = data.sub_moment.col(b);
+    const Scalar J = data.sub_inertia(b);
+    const bool rk = detail::dofIsRotation(model, k);
+    const Eigen::Matrix<Scalar, 2, 1> ok = data.dof_origin.col(k) - o0;
+    const auto ak = data.dof_axis.col(k);
+    const Scalar sk = detail::dofSign(model, k);
+    for (int j : model.support[b]) {
       if (j > k) break;
-      data.H(j, k) = data.H(k, j) = detail::massEntry(model, data, j, k);
+      const bool rj = detail::dofIsRotation(model, j);
+      const Eigen::Matrix<Scalar, 2, 1> oj = data.dof_origin.col(j) - o0;
+      const auto aj = data.dof_axis.col(j);
+      Scalar h;
+      if (rj && rk) {
+        h = detail::dofSign(model, j) * sk * (J - (oj + ok).dot(S) + M * oj.dot(ok));
+      } else if (!rj && rk) {
+        h = sk * aj.dot(perp(S - M * ok));
+      } else if (rj && !rk) {
+        h = detail::dofSign(model, j) * perp(S - M * oj).dot(ak);
+      } else {
+        h = M * aj.dot(ak);
+      }
+      data.H(j, k) = h;
+      data.H(k, j) = h;
     }
   }
   // Entries between dofs on different branches stay at the zero DataTpl set them to.
@@ -101,7 +101,7 @@ const typename DataTpl<Scalar>::MatrixX& massMatrix(const ModelTpl<Scalar>& mode
 template <typename Scalar>
 void massMatrixBaseRows(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data) {
   compositeInertias(model, data);
-  // massEntry with j = x_b, y_b (unit axes) and j = phi_b (axis through o_0, so o_j = 0)
+  // massMatrix's entries with j = x_b, y_b (unit axes) and j = phi_b (axis through o_0: o_j = 0)
   const auto o0 = data.origin.col(0);
   for (int k = 0; k < model.nq(); ++k) {
     const int b = detail::dofSubtree(model, k);
