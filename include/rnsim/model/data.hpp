@@ -50,17 +50,17 @@ struct DataTpl {
 
   // articulated-body forward dynamics (planar spatial algebra, inertial-frame coordinates
   // about the inertial origin: motion [omega; v_O], force [n_O; f])
-  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
   using Matrix3X = Eigen::Matrix<Scalar, 3, Eigen::Dynamic>;
   Matrix3X sv;      ///< body spatial velocities (3 x nb)
   Matrix3X sa;      ///< body spatial accelerations (3 x nb)
   Matrix3X S;       ///< joint motion subspace of each body's joint (3 x nb; 0 for fixed)
   Matrix3X cvp;     ///< velocity-product acceleration of each joint (3 x nb)
-  Matrix3X pA;      ///< articulated bias forces (3 x nb)
+  Matrix3X pA;      ///< children's contributions to each articulated bias force (3 x nb)
   Matrix3X U;       ///< IA S (3 x nb)
   VectorX Dinv;     ///< 1 / (S^T IA S) (dim nb)
   VectorX u;        ///< tau - S^T pA (dim nb)
-  Eigen::Matrix<Scalar, 6, Eigen::Dynamic> IAs;  ///< articulated inertias, [a00 a01 a02 a11 a12 a22] (6 x nb)
+  /// children's contributions to each articulated inertia, [a00 a01 a02 a11 a12 a22] (6 x nb)
+  Eigen::Matrix<Scalar, 6, Eigen::Dynamic> IAs;
 
   // reduced (base translation eliminated) dynamics, r = [phi_b, theta]
   MatrixX Ht;       ///< reduced inertia [[m~w, m~wm], [m~wm^T, M~m]] (nr x nr), nr = 1+n

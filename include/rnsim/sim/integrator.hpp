@@ -13,7 +13,8 @@ namespace rnsim {
 /// Linear multistep family.
 enum class Method {
   Adams,  ///< Adams-Moulton with fixed-point iteration (non-stiff; default)
-  Bdf     ///< BDF with Newton iteration and a dense direct linear solver (stiff)
+  Bdf     ///< BDF with Newton iteration and a dense direct linear solver (stiff); the Jacobian
+          ///< by difference quotients (CVODE's own algorithm, done allocation-free in rnsim)
 };
 
 /// CVODE settings.
