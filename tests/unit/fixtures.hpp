@@ -5,6 +5,7 @@
 
 #include "rnsim/io/urdf.hpp"
 #include "rnsim/rnsim.hpp"
+#include "rnsim/sim/simulator.hpp"
 
 namespace rnsim_test {
 
@@ -33,6 +34,33 @@ inline rnsim::Model branchedModel() {
   add("b3", "b2", "jb3", JointType::Revolute, {0.2, 0.0}, 0.0, 5.0, {0.3, 0.0}, 0.15);
   b.setEndEffector("a3", Eigen::Vector2d(0.5, 0.0), "tip");
   return b.build();
+}
+
+/// One law of each PTP/joint kind for the paper's robot (not started: begin() is the
+/// caller's): split PTP and transposed FAR to {A} (-0.4, 0.5), rns_pinv along a path to
+/// (-1.2, 1.4) inertial, joint PD + quintic on joints 2, 3 with joint 1 split.
+inline std::vector<std::shared_ptr<rnsim::RateLaw>> oneLawOfEachKind() {
+  using namespace rnsim;
+  std::vector<std::shared_ptr<RateLaw>> laws;
+  const EndEffectorTarget tA{EndEffectorTarget::Frame::A, Eigen::Vector2d(-0.4, 0.5)};
+  SplitPtpLaw s;
+  s.target = tA;
+  laws.push_back(makeLaw("split_ptp", s));
+  FarTransposeLaw f;
+  f.target = tA;
+  laws.push_back(makeLaw("far_transpose", f));
+  RnsPinvLaw p;
+  p.target = {EndEffectorTarget::Frame::Inertial, Eigen::Vector2d(-1.2, 1.4)};
+  p.path_time = 8;
+  p.damping = 0.01;
+  laws.push_back(makeLaw("rns_pinv", p));
+  JointQuinticLaw q;
+  q.joints = {1, 2};
+  q.trajectory.x1 = Eigen::Vector2d(2.5, -0.4);
+  q.trajectory.duration = 10;
+  q.split_joint = 0;
+  laws.push_back(makeLaw("joint_pd_quintic", q));
+  return laws;
 }
 
 /// Uniform random vector in [lo, hi]^n.

@@ -44,26 +44,9 @@ TEST_P(NoAlloc, DynamicsAndJacobians) {
 INSTANTIATE_TEST_SUITE_P(Chains, NoAlloc, ::testing::Values(3, 6, 12, 24, 48));
 
 namespace {
-// The four laws of a plan, on the paper's robot, started at theta.
+// Every law kind, plus hold, started at theta on the paper's robot.
 std::vector<std::shared_ptr<RateLaw>> allLaws(const Model& m, const Eigen::VectorXd& theta) {
-  std::vector<std::shared_ptr<RateLaw>> laws;
-  SplitPtpLaw s;
-  s.target = {EndEffectorTarget::Frame::A, Eigen::Vector2d(-0.2, -0.2)};
-  laws.push_back(makeLaw("split_ptp", s));
-  FarTransposeLaw f;
-  f.target = {EndEffectorTarget::Frame::Inertial, Eigen::Vector2d(-0.4, 1.9)};
-  f.ramp_time = 2;
-  laws.push_back(makeLaw("far_transpose", f));
-  RnsPinvLaw p;
-  p.target = {EndEffectorTarget::Frame::Inertial, Eigen::Vector2d(-1.2, 1.4)};
-  p.damping = 0.01;
-  laws.push_back(makeLaw("rns_pinv", p));
-  JointQuinticLaw q;
-  q.joints = {1, 2};
-  q.trajectory.x1 = Eigen::Vector2d(2.5, -0.4);
-  q.trajectory.duration = 10;
-  q.split_joint = 0;
-  laws.push_back(makeLaw("joint_pd_quintic", q));
+  std::vector<std::shared_ptr<RateLaw>> laws = rnsim_test::oneLawOfEachKind();
   laws.push_back(makeLaw("hold", HoldLaw{}));
   Data d(m);
   LawInput<double> in;

@@ -187,25 +187,7 @@ TEST(Reactionless, KinematicModeKeepsAttitudeForEveryLaw) {
   o.integrator.rtol = 1e-10;
   o.integrator.atol = 1e-12;
   const Eigen::Vector3d theta0(0.3, 1.2, 0.9);
-  std::vector<std::shared_ptr<RateLaw>> laws;
-  EndEffectorTarget tA{EndEffectorTarget::Frame::A, Eigen::Vector2d(-0.4, 0.5)};
-  SplitPtpLaw s;
-  s.target = tA;
-  laws.push_back(makeLaw("split_ptp", s));
-  FarTransposeLaw f;
-  f.target = tA;
-  laws.push_back(makeLaw("far_transpose", f));
-  RnsPinvLaw p;
-  p.target = {EndEffectorTarget::Frame::Inertial, Eigen::Vector2d(-1.2, 1.4)};
-  p.path_time = 8;
-  p.damping = 0.01;
-  laws.push_back(makeLaw("rns_pinv", p));
-  JointQuinticLaw q;
-  q.joints = {1, 2};
-  q.trajectory.x1 = Eigen::Vector2d(2.5, -0.4);
-  q.trajectory.duration = 10;
-  q.split_joint = 0;
-  laws.push_back(makeLaw("joint_pd_quintic", q));
+  const std::vector<std::shared_ptr<RateLaw>> laws = rnsim_test::oneLawOfEachKind();
   for (const auto& law : laws) {
     std::vector<Phase> ph(1);
     ph[0].name = law->kind();
