@@ -1,6 +1,6 @@
-// Counts every global operator new, so a test can assert that a block of code does not
-// allocate (catches Eigen temporaries as well as std containers). Include in one
-// translation unit per test executable.
+// Counts every global operator new and every malloc, so a test can assert that a block of
+// code does not allocate (catches Eigen temporaries, std containers and allocations in
+// compiled libraries). Include in one translation unit per test executable.
 #pragma once
 
 #include <atomic>
@@ -15,9 +15,19 @@ inline std::atomic<long>& allocationCount() {
 }  // namespace rnsim_test
 
 // Library code compiled outside the test (the simulator, CVODE) allocates through malloc,
-// which Eigen uses directly too: the executable interposes glibc's malloc family so those
-// count as well. Not under AddressSanitizer, which owns malloc (operator new still counts).
-#if !defined(__SANITIZE_ADDRESS__) && defined(__GLIBC__)
+// which Eigen uses directly too, so malloc is counted as well: under AddressSanitizer
+// (which owns malloc) through its allocation hook, otherwise by interposing glibc's
+// malloc family in the executable.
+#if defined(__SANITIZE_ADDRESS__)
+#define RNSIM_TEST_COUNTS_MALLOC 1
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*)(const volatile void*, std::size_t),
+                                                         void (*)(const volatile void*));
+namespace rnsim_test {
+inline void asanMallocHook(const volatile void*, std::size_t) { allocationCount()++; }
+inline void asanFreeHook(const volatile void*) {}
+inline const int kAsanHooksInstalled = __sanitizer_install_malloc_and_free_hooks(asanMallocHook, asanFreeHook);
+}  // namespace rnsim_test
+#elif defined(__GLIBC__)
 #define RNSIM_TEST_COUNTS_MALLOC 1
 extern "C" {
 void* __libc_malloc(std::size_t);

@@ -97,7 +97,7 @@ TEST(NoAlloc, EveryLawInDoubleAndDual) {
 // taken from each phase's second sample to its last. Every shipped plan, both modes.
 TEST(NoAlloc, SimulatorPhasesAllocateNothing) {
 #ifndef RNSIM_TEST_COUNTS_MALLOC
-  GTEST_SKIP() << "malloc is not interposed in this build (sanitizer): only operator new would be counted";
+#error "alloc_counter.hpp counts no malloc on this platform: this test would not see the simulator's allocations"
 #endif
   for (const char* name : {"capture", "stall", "compare_far", "compare_split", "awkward_start", "rns_pinv"}) {
     for (int mode = 0; mode < 2; ++mode) {
