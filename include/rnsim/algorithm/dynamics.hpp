@@ -317,6 +317,25 @@ void spatialVelocities(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, con
   }
 }
 
+/// Spatial velocity [omega; v_O] of the base from its origin @p o, the origin's velocity
+/// @p vb and the base rate @p w: v_O = v_b - w perp(o).
+template <typename Scalar, typename DO, typename DV>
+Eigen::Matrix<Scalar, 3, 1> baseSpatialVelocity(const Eigen::MatrixBase<DO>& o, const Eigen::MatrixBase<DV>& vb,
+                                                const Scalar& w) {
+  return Eigen::Matrix<Scalar, 3, 1>(w, vb(0) + w * o(1), vb(1) - w * o(0));
+}
+
+/// data.qdd(0..2) from the base spatial acceleration data.sa.col(0) = [dw; a_O]: the
+/// origin's acceleration is a_b = a_O + dw perp(o) + w perp(v_b).
+template <typename Scalar, typename DO, typename DV>
+void baseAccelerationToQdd(DataTpl<Scalar>& data, const Eigen::MatrixBase<DO>& o, const Eigen::MatrixBase<DV>& vb,
+                           const Scalar& w) {
+  const auto a0 = data.sa.col(0);
+  data.qdd(0) = a0(1) - a0(0) * o(1) - w * vb(1);
+  data.qdd(1) = a0(2) + a0(0) * o(0) + w * vb(0);
+  data.qdd(2) = a0(0);
+}
+
 }  // namespace detail
 
 /// Full forward dynamics by the articulated-body algorithm in planar spatial algebra
@@ -332,15 +351,10 @@ const typename DataTpl<Scalar>::VectorX& forwardDynamicsAba(const ModelTpl<Scala
   forwardKinematics(model, data, q);
   const Scalar w = qd(2);
   const auto o = data.origin.col(0);
-  // base: [omega; v_b - omega perp(o_b)]
-  const Eigen::Matrix<Scalar, 3, 1> v0(w, qd(0) + w * o(1), qd(1) - w * o(0));
-  detail::spatialVelocities(model, data, v0, qd.tail(model.nj()));
+  const auto vb = qd.template head<2>();
+  detail::spatialVelocities(model, data, detail::baseSpatialVelocity(o, vb, w), qd.tail(model.nj()));
   detail::articulatedBodyPasses(model, data, tau_rw, tau_m);
-  // base spatial acceleration -> qddot_b: a_b = a_O + dw perp(o_b) + w perp(v_b)
-  const auto a0 = data.sa.col(0);
-  data.qdd(0) = a0(1) - a0(0) * o(1) - w * qd(1);
-  data.qdd(1) = a0(2) + a0(0) * o(0) + w * qd(0);
-  data.qdd(2) = a0(0);
+  detail::baseAccelerationToQdd(data, o, vb, w);
   return data.qdd;
 }
 

@@ -15,6 +15,26 @@
 
 namespace rnsim {
 
+namespace detail {
+
+/// Moves the kinematics computed with the base origin at 0 so that the system CoM is at
+/// @p com: @p moment is sum m_i c_i (base at 0), @p mass the total mass. Sets data.q's
+/// base position; returns it.
+template <typename Scalar, typename DC, typename DM>
+Eigen::Matrix<Scalar, 2, 1> placeBaseAtCom(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
+                                           const Eigen::MatrixBase<DC>& com, const Eigen::MatrixBase<DM>& moment,
+                                           const Scalar& mass) {
+  const Eigen::Matrix<Scalar, 2, 1> xb = com - moment / mass;
+  data.q.template head<2>() = xb;
+  data.origin.colwise() += xb;
+  data.com.colwise() += xb;
+  data.dof_origin.rightCols(model.nq() - 2).colwise() += xb;
+  data.ee += xb;
+  return xb;
+}
+
+}  // namespace detail
+
 /// Positions of the reduced state: full q (data.q) recovered from r (dim nr) and the
 /// fixed system CoM @p com [m]; forward kinematics and the mass matrix at that q
 /// (data.origin, data.com, data.ee, data.H, ...). Returns the base position.
@@ -32,13 +52,7 @@ Eigen::Matrix<Scalar, 2, 1> reducedKinematics(const ModelTpl<Scalar>& model, Dat
     massMatrix(model, data);
   else
     massMatrixBaseRows(model, data);
-  const Eigen::Matrix<Scalar, 2, 1> xb = com - data.sub_moment.col(0) / data.sub_mass(0);
-  data.q.template head<2>() = xb;
-  data.origin.colwise() += xb;
-  data.com.colwise() += xb;
-  data.dof_origin.rightCols(model.nq() - 2).colwise() += xb;
-  data.ee += xb;
-  return xb;
+  return detail::placeBaseAtCom(model, data, com, data.sub_moment.col(0), data.sub_mass(0));
 }
 
 /// Base translational velocity that keeps the linear momentum zero, for the current
@@ -147,16 +161,10 @@ const typename DataTpl<Scalar>::VectorX& reducedForwardDynamicsAba(
     moment += model.bodies[i].mass * data.com.col(i);
     M += model.bodies[i].mass;
   }
-  const Vector2 xb = com - moment / M;
-  data.q.template head<2>() = xb;
-  data.origin.colwise() += xb;
-  data.com.colwise() += xb;
-  data.dof_origin.rightCols(model.nq() - 2).colwise() += xb;
-  data.ee += xb;
+  const Vector2 xb = detail::placeBaseAtCom(model, data, com, moment, M);
   // velocities with v_b = 0, then the base translation that makes the momentum zero
   const Scalar w = rd(0);
-  const Eigen::Matrix<Scalar, 3, 1> v0(w, w * xb(1), -w * xb(0));
-  detail::spatialVelocities(model, data, v0, rd.tail(n));
+  detail::spatialVelocities(model, data, detail::baseSpatialVelocity(xb, Vector2::Zero(), w), rd.tail(n));
   Vector2 p = Vector2::Zero();
   for (int i = 0; i < nb; ++i) {  // m (v_O + omega perp(c))
     const auto v = data.sv.col(i);
@@ -175,11 +183,8 @@ const typename DataTpl<Scalar>::VectorX& reducedForwardDynamicsAba(
     data.cvp(2, i) -= vb(0) * wj;
   }
   detail::articulatedBodyPasses(model, data, tau_rw, tau_m);
-  const auto a0 = data.sa.col(0);
-  data.qdd(0) = a0(1) - a0(0) * xb(1) - w * vb(1);
-  data.qdd(1) = a0(2) + a0(0) * xb(0) + w * vb(0);
-  data.qdd(2) = a0(0);
-  data.rdd(0) = a0(0);
+  detail::baseAccelerationToQdd(data, xb, vb, w);
+  data.rdd(0) = data.qdd(2);
   data.rdd.tail(n) = data.qdd.tail(n);
   return data.rdd;
 }
