@@ -198,6 +198,24 @@ struct Simulator::Impl {
     for (int k = 0; k < n; ++k) s->joint_positions.col(k) = data->origin.col(model.dof_body[k]);
   }
 
+  // A run's start: the model as given, the mode, and the checks on theta0, the output
+  // period and the phases.
+  void prepareRun(const Eigen::VectorXd& theta0, const Phase* phases, size_t count) {
+    setModel(initial_model);
+    kinematic = opt.mode == SimMode::Kinematic;
+    if (theta0.size() != n)
+      throw PlanError("initial joint angles: expected " + std::to_string(n) + " values, got " + std::to_string(theta0.size()));
+    if (!(opt.output_dt > 0)) throw PlanError("output sample period must be > 0 s");
+    for (const Phase* p = phases; p != phases + count; ++p) {
+      if (!(p->duration > 0) || !std::isfinite(p->duration))
+        throw PlanError("phase '" + p->name + "': duration must be > 0 s, got " + fmt(p->duration));
+      if (!p->law && kinematic)
+        throw PlanError("phase '" + p->name + "': an open-loop torque phase needs mode 'dynamic'");
+      if (!p->law && p->torque.size() != n)
+        throw PlanError("phase '" + p->name + "': torque needs " + std::to_string(n) + " values");
+    }
+  }
+
   // The state at t = 0: base at the origin with attitude 0, total momentum zero; sets the
   // system CoM and L0.
   Eigen::VectorXd initialState(const Eigen::VectorXd& theta0, const Eigen::VectorXd& dtheta0) {
@@ -271,11 +289,7 @@ Simulator::Simulator(Model model, SimOptions options) : impl_(new Impl(std::move
 
 Eigen::VectorXd Simulator::startPhase(const Eigen::VectorXd& theta0, Phase& phase) {
   Impl& s = *impl_;
-  s.setModel(s.initial_model);
-  s.kinematic = s.opt.mode == SimMode::Kinematic;
-  if (theta0.size() != s.n)
-    throw PlanError("initial joint angles: expected " + std::to_string(s.n) + " values, got " + std::to_string(theta0.size()));
-  if (!phase.law && s.kinematic) throw PlanError("phase '" + phase.name + "': an open-loop torque phase needs mode 'dynamic'");
+  s.prepareRun(theta0, &phase, 1);
   Eigen::VectorXd y = s.initialState(theta0, Eigen::VectorXd());
   s.beginPhase(phase, 0.0, y);
   return y;
@@ -294,20 +308,8 @@ SimResult Simulator::run(const Eigen::VectorXd& theta0, const Eigen::VectorXd& d
                          const std::function<void(const Sample&)>& on_sample) {
   Impl& s = *impl_;
   const auto wall0 = std::chrono::steady_clock::now();
-  s.setModel(s.initial_model);
-  s.kinematic = s.opt.mode == SimMode::Kinematic;
+  s.prepareRun(theta0, phases.data(), phases.size());
   const int n = s.n;
-  if (theta0.size() != n)
-    throw PlanError("initial joint angles: expected " + std::to_string(n) + " values, got " + std::to_string(theta0.size()));
-  if (!(s.opt.output_dt > 0)) throw PlanError("output sample period must be > 0 s");
-  for (const Phase& p : phases) {
-    if (!(p.duration > 0) || !std::isfinite(p.duration))
-      throw PlanError("phase '" + p.name + "': duration must be > 0 s, got " + fmt(p.duration));
-    if (!p.law && s.kinematic)
-      throw PlanError("phase '" + p.name + "': an open-loop torque phase needs mode 'dynamic'");
-    if (!p.law && p.torque.size() != n)
-      throw PlanError("phase '" + p.name + "': torque needs " + std::to_string(n) + " values");
-  }
 
   Eigen::VectorXd y = s.initialState(theta0, dtheta0);
 
