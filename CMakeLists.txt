@@ -15,6 +15,7 @@ option(RNSIM_BUILD_TESTS "Build the tests" ON)
 option(RNSIM_BUILD_BENCHMARKS "Build the Google Benchmark suites" ON)
 option(RNSIM_BUILD_APPS "Build the rnsim command-line tool" ON)
 option(RNSIM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(RNSIM_ARGUMENT_CHECKS "Check argument sizes of the public algorithms (rnsim/check.hpp)" ON)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -40,6 +41,9 @@ target_include_directories(rnsim_core INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rnsim_core INTERFACE Eigen3::Eigen)
 target_compile_features(rnsim_core INTERFACE cxx_std_17)
+if(NOT RNSIM_ARGUMENT_CHECKS)
+  target_compile_definitions(rnsim_core INTERFACE RNSIM_NO_ARGUMENT_CHECKS)
+endif()
 set_target_properties(rnsim_core PROPERTIES EXPORT_NAME core)
 
 # --- URDF input (urdfdom stays private) ---
@@ -57,7 +61,16 @@ target_link_libraries(rnsim_cvode PUBLIC rnsim_core
 set_target_properties(rnsim_cvode PROPERTIES EXPORT_NAME cvode POSITION_INDEPENDENT_CODE ON)
 
 # --- phase simulation (double only, over rnsim_cvode) ---
-add_library(rnsim_sim src/simulator.cpp src/sweep.cpp)
+# Controllers: one file each in src/controllers/; the registry's list is generated from them.
+file(GLOB RNSIM_CONTROLLER_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/controllers/*.cpp)
+set(_list "")
+foreach(src IN LISTS RNSIM_CONTROLLER_SOURCES)
+  get_filename_component(_name ${src} NAME_WE)
+  string(APPEND _list "RNSIM_CONTROLLER(${_name})\n")
+endforeach()
+file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/src/rnsim_controllers_list.inc CONTENT "${_list}")
+add_library(rnsim_sim src/simulator.cpp src/sweep.cpp src/registry.cpp ${RNSIM_CONTROLLER_SOURCES})
+target_include_directories(rnsim_sim PRIVATE ${PROJECT_BINARY_DIR}/src)
 find_package(Threads REQUIRED)
 add_library(rnsim::sim ALIAS rnsim_sim)
 target_link_libraries(rnsim_sim PUBLIC rnsim_core rnsim_cvode Threads::Threads)
@@ -99,5 +112,6 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/rnsimConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/rnsimConfig.cmake ${PROJECT_BINARY_DIR}/rnsimConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rnsim)
-install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rnsim/models)
+install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rnsim/models
+  PATTERN "*.csv" EXCLUDE PATTERN "*.json" EXCLUDE)
 install(FILES package.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/rnsim)

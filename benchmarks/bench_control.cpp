@@ -2,6 +2,7 @@
 // right-hand side in each mode, and the capture plan end to end (45 s simulated, CSV
 // written), for the paper's robot.
 //   build/benchmarks/rnsim_bench_control --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include "rnsim/algorithm/terms.hpp"
 #include <benchmark/benchmark.h>
 
 #include <unistd.h>
@@ -21,49 +22,54 @@ const Model& paper() {
   return m;
 }
 
-std::shared_ptr<RateLaw> lawFor(int which) {
+std::shared_ptr<const RateLaw> lawFor(int which) {
   const EndEffectorTarget tA{EndEffectorTarget::Frame::A, Eigen::Vector2d(-0.2, -0.2)};
   switch (which) {
     case 0: {
       SplitPtpLaw l;
       l.target = tA;
-      return makeLaw("split_ptp", l);
+      return makeLaw(l);
     }
     case 1: {
       FarTransposeLaw l;
       l.target = tA;
-      return makeLaw("far_transpose", l);
+      return makeLaw(l);
     }
     case 2: {
       RnsPinvLaw l;
       l.target = {EndEffectorTarget::Frame::Inertial, Eigen::Vector2d(-1.2, 1.6)};
       l.path_time = 8;
-      return makeLaw("rns_pinv", l);
+      return makeLaw(l);
     }
     default: {
       JointQuinticLaw l;
       l.joints = {1, 2};
-      l.trajectory = Quintic(Eigen::Vector2d(0.5, 0.5), Eigen::Vector2d(3.0, 0.0), 5.0);
-      l.split_joint = 0;
-      return makeLaw("joint_pd_quintic", l);
+      l.goal = Eigen::Vector2d(3.0, 0.0);
+      l.duration = 5.0;
+      l.split_joint_index = 0;
+      return makeLaw(l);
     }
   }
 }
 
 const char* kLawNames[] = {"split_ptp", "far_transpose", "rns_pinv", "joint_pd_quintic"};
 
+// One law evaluation as the simulator makes it: the planar backend fills the terms
+// (computeFloatingBaseTerms), then the law's rates.
 void BM_Law(benchmark::State& st) {
   const Model& m = paper();
   Data d(m);
+  PlanarTerms terms(3);
+  LawWorkspace ws(3);
   auto law = lawFor(static_cast<int>(st.range(0)));
-  LawInput<double> in;
-  in.theta = Eigen::Vector3d(0.2, 1.3, 0.8);
-  prepareLaw(m, d, in);
-  law->begin(m, d, in.theta);
-  in.t = 1.0;
+  const Eigen::VectorXd theta = Eigen::Vector3d(0.2, 1.3, 0.8);
+  const Eigen::Vector2d com = Eigen::Vector2d::Zero();
+  computeFloatingBaseTerms(m, d, 0.0, theta, com, law->taskFrame(), terms);
+  const PhaseState state = law->begin(terms);
   Eigen::VectorXd out;
   for (auto _ : st) {
-    law->rates(m, d, in, out);
+    computeFloatingBaseTerms(m, d, 0.0, theta, com, law->taskFrame(), terms);
+    law->rates(terms, state, 1.0, ws, out);
     benchmark::DoNotOptimize(out.data());
   }
   st.SetLabel(kLawNames[st.range(0)]);
@@ -72,22 +78,24 @@ void BM_Law(benchmark::State& st) {
 void BM_LawDual(benchmark::State& st) {
   const ModelTpl<DualD> m = paper().cast<DualD>();
   DataTpl<DualD> d(m);
+  PlanarTermsTpl<DualD> terms(3);
+  LawWorkspaceTpl<DualD> ws(3);
   auto law = lawFor(static_cast<int>(st.range(0)));
+  PhaseState state;
   {
     Data d0(paper());
-    LawInput<double> in0;
-    in0.theta = Eigen::Vector3d(0.2, 1.3, 0.8);
-    prepareLaw(paper(), d0, in0);
-    law->begin(paper(), d0, in0.theta);
+    PlanarTerms t0(3);
+    computeFloatingBaseTerms(paper(), d0, 0.0, Eigen::VectorXd(Eigen::Vector3d(0.2, 1.3, 0.8)),
+                             Eigen::Vector2d::Zero().eval(), law->taskFrame(), t0);
+    state = law->begin(t0);
   }
-  LawInput<DualD> in;
-  in.t = DualD(1.0, 1.0);
-  in.phi_b = DualD(0.0, 0.01);
-  in.theta.resize(3);
-  for (int i = 0; i < 3; ++i) in.theta(i) = DualD(0.2 + i, 0.1);
+  VectorXdual theta(3);
+  for (int i = 0; i < 3; ++i) theta(i) = DualD(0.2 + i, 0.1);
+  const Eigen::Matrix<DualD, 2, 1> com(DualD(0.0), DualD(0.0));
   VectorXdual out;
   for (auto _ : st) {
-    law->rates(m, d, in, out);
+    computeFloatingBaseTerms(m, d, DualD(0.0, 0.01), theta, com, law->taskFrame(), terms);
+    law->rates(terms, state, DualD(1.0, 1.0), ws, out);
     benchmark::DoNotOptimize(out.data());
   }
   st.SetLabel(std::string(kLawNames[st.range(0)]) + " + d/dt");

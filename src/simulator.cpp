@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "rnsim/algorithm/momentum.hpp"
+#include "rnsim/algorithm/terms.hpp"
 #include "rnsim/control/servo.hpp"
 
 namespace rnsim {
@@ -34,10 +35,14 @@ struct Simulator::Impl {
   double L0 = 0;
   bool kinematic = true;
 
-  Phase* phase = nullptr;
+  const Phase* phase = nullptr;
+  PhaseState law_state;  // what the phase's law recorded at its start
   double t0 = 0;
-  LawInput<double> in;
-  LawInput<DualD> din;
+  PlanarTerms terms;
+  PlanarTermsTpl<DualD> dterms;
+  LawWorkspace ws;
+  LawWorkspaceTpl<DualD> dws;
+  VectorXdual dtheta_dual;
   Eigen::VectorXd cmd, dd, accel, tau, r, rd, mwm;
   double mw = 0;
   VectorXdual dcmd;
@@ -50,9 +55,12 @@ struct Simulator::Impl {
     data = std::make_unique<Data>(model);
     ddata = std::make_unique<DataTpl<DualD>>(dmodel);
     n = model.nj();
-    a_body = frameABody(model);
-    in.theta.resize(n);
-    din.theta.resize(n);
+    a_body = model.frameABody();
+    terms = PlanarTerms(n);
+    dterms = PlanarTermsTpl<DualD>(n);
+    ws = LawWorkspace(n);
+    dws = LawWorkspaceTpl<DualD>(n);
+    dtheta_dual.resize(n);
     cmd = dd = accel = tau = mwm = Eigen::VectorXd::Zero(n);
     dcmd.resize(n);
     r = rd = Eigen::VectorXd::Zero(n + 1);
@@ -66,19 +74,16 @@ struct Simulator::Impl {
   // same arithmetic), and *data is left unprepared.
   void command(double tp, double phi, const Eigen::Ref<const Eigen::VectorXd>& theta, bool derivative,
                double wb, const Eigen::Ref<const Eigen::VectorXd>& thd, bool dual_only = false) {
+    const TaskFrame frame = phase->law->taskFrame();
     if (!dual_only) {
-      in.t = tp;
-      in.phi_b = phi;
-      in.theta = theta;
-      in.com = com;
-      phase->law->rates(model, *data, in, cmd);
+      computeFloatingBaseTerms(model, *data, phi, theta, com, frame, terms);
+      phase->law->rates(terms, law_state, tp, ws, cmd);
     }
     if (!derivative) return;
-    din.t = DualD(tp, 1.0);
-    din.phi_b = DualD(phi, wb);
-    for (int i = 0; i < n; ++i) din.theta(i) = DualD(theta(i), thd(i));
-    din.com = Eigen::Matrix<DualD, 2, 1>(DualD(com.x()), DualD(com.y()));
-    phase->law->rates(dmodel, *ddata, din, dcmd);
+    for (int i = 0; i < n; ++i) dtheta_dual(i) = DualD(theta(i), thd(i));
+    const Eigen::Matrix<DualD, 2, 1> dcom(DualD(com.x()), DualD(com.y()));
+    computeFloatingBaseTerms(dmodel, *ddata, DualD(phi, wb), dtheta_dual, dcom, frame, dterms);
+    phase->law->rates(dterms, law_state, DualD(tp, 1.0), dws, dcmd);
     for (int i = 0; i < n; ++i) dd(i) = dcmd(i).d;
     if (dual_only)
       for (int i = 0; i < n; ++i) cmd(i) = dcmd(i).v;
@@ -100,8 +105,8 @@ struct Simulator::Impl {
     if (kinematic) {
       h = y(n + 1);
       command(tp, phi, theta, false, 0, cmd);
-      mw = data->Ht(0, 0);
-      wb = (L0 - h - data->Ht.row(0).tail(n).dot(cmd)) / mw;
+      mw = terms.Hw(0, 0);
+      wb = (L0 - h - terms.Hwm.dot(cmd)) / mw;
       rd(0) = wb;
       rd.tail(n) = cmd;
       if (phase->wheel || s)  // cmd is known: only the Dual pass for its derivative
@@ -168,7 +173,12 @@ struct Simulator::Impl {
       if (s) s->dtheta = thd;
     }
     if (!s) return;
-    reducedEndEffectorJacobian(model, *data);
+    // from the full H~ of reducedDynamics (an independent path from the laws' terms)
+    s->L_total = data->Ht.row(0).dot(rd) + h;  // rd = [w_b, dtheta] in both modes here
+    const EndEffectorTarget* tg = sampleTarget();
+    // the task terms in the target's frame (the command's terms are in the law's frame)
+    const TaskFrame frame = phase->law ? phase->law->taskFrame() : tg ? tg->frame : TaskFrame::Inertial;
+    computeFloatingBaseTerms(model, *data, phi, theta, com, frame, terms);
     s->t = t;
     s->phi_b = phi;
     s->w_b = wb;
@@ -180,22 +190,24 @@ struct Simulator::Impl {
     s->tau_rw = tau_rw;
     s->saturated = sat;
     s->h_w = h;
-    s->L_total = data->Ht.row(0).dot(rd) + h;  // rd = [w_b, dtheta] in both modes here
-    const Eigen::Matrix<double, 2, Eigen::Dynamic>& J =
-        phase->law ? phase->law->taskJacobian(model, *data) : FarTransposeLaw{}.jacobian(model, *data);
-    s->sigma_min = smallestSingularValue(J);
-    const EndEffectorTarget* tg = phase->law ? phase->law->target() : nullptr;
-    if (!tg && phase->goal.kind == PhaseGoal::Kind::EndEffector) tg = &phase->goal.target;
+    s->sigma_min = smallestSingularValue(phase->law ? phase->law->taskJacobian(terms, ws) : farTaskJacobian(terms, ws));
     if (tg) {
-      const Eigen::Vector2d e = tg->error(model, *data);
-      s->ee_error = e.norm();
-      s->target = data->ee + e;
+      s->ee_error = tg->error(terms).norm();
+      s->target = tg->frame == TaskFrame::Inertial ? tg->position
+                                                   : aToInertial(tg->position, data->origin.col(a_body), phi);
     } else {
       s->ee_error = std::numeric_limits<double>::quiet_NaN();
       s->target.setConstant(std::numeric_limits<double>::quiet_NaN());
     }
     s->joint_positions.resize(2, n);
     for (int k = 0; k < n; ++k) s->joint_positions.col(k) = data->origin.col(model.dof_body[k]);
+  }
+
+  // The end-effector target of the current phase: its law's, else its goal's, else null.
+  const EndEffectorTarget* sampleTarget() const {
+    const EndEffectorTarget* tg = phase->law ? phase->law->target() : nullptr;
+    if (!tg && phase->goal.kind == PhaseGoal::Kind::EndEffector) tg = &phase->goal.target;
+    return tg;
   }
 
   // A run's start: the model as given, the mode, and the checks on theta0, the output
@@ -241,17 +253,14 @@ struct Simulator::Impl {
   }
 
   // Phase start at time t and state y: payload capture (may change y), law start.
-  void beginPhase(Phase& ph, double t, Eigen::VectorXd& y) {
+  void beginPhase(const Phase& ph, double t, Eigen::VectorXd& y) {
     phase = &ph;
     if (ph.payload_mass != 0) capture(ph.payload_mass, y);
     t0 = t;
+    law_state.resize(0);
     if (ph.law) {
-      in.t = 0;
-      in.phi_b = y(0);
-      in.theta = y.segment(1, n);
-      in.com = com;
-      prepareLaw(model, *data, in);
-      ph.law->begin(model, *data, in.theta);
+      computeFloatingBaseTerms(model, *data, y(0), y.segment(1, n), com, ph.law->taskFrame(), terms);
+      law_state = ph.law->begin(terms);
     }
   }
 
@@ -287,7 +296,7 @@ struct Simulator::Impl {
 
 Simulator::Simulator(Model model, SimOptions options) : impl_(new Impl(std::move(model), std::move(options))) {}
 
-Eigen::VectorXd Simulator::startPhase(const Eigen::VectorXd& theta0, Phase& phase) {
+Eigen::VectorXd Simulator::startPhase(const Eigen::VectorXd& theta0, const Phase& phase) {
   Impl& s = *impl_;
   s.prepareRun(theta0, &phase, 1);
   Eigen::VectorXd y = s.initialState(theta0, Eigen::VectorXd());
@@ -304,7 +313,7 @@ void Simulator::rhs(double t, const Eigen::Ref<const Eigen::VectorXd>& y, Eigen:
 }
 Simulator::~Simulator() = default;
 
-SimResult Simulator::run(const Eigen::VectorXd& theta0, const Eigen::VectorXd& dtheta0, std::vector<Phase>& phases,
+SimResult Simulator::run(const Eigen::VectorXd& theta0, const Eigen::VectorXd& dtheta0, const std::vector<Phase>& phases,
                          const std::function<void(const Sample&)>& on_sample) {
   Impl& s = *impl_;
   const auto wall0 = std::chrono::steady_clock::now();
@@ -326,7 +335,7 @@ SimResult Simulator::run(const Eigen::VectorXd& theta0, const Eigen::VectorXd& d
   long k = 1;
   Sample smp;
   for (size_t i = 0; i < phases.size(); ++i) {
-    Phase& ph = phases[i];
+    const Phase& ph = phases[i];
     s.phase = &ph;
     PhaseReport rep;
     rep.name = ph.name;
@@ -399,8 +408,9 @@ SimResult Simulator::run(const Eigen::VectorXd& theta0, const Eigen::VectorXd& d
         rep.final_error = smp.ee_error;
         rep.goal_met = rep.final_error <= ph.goal.tolerance;
         if (ph.law && ph.law->target() && !rep.goal_met) {
-          const Eigen::Matrix<double, 2, Eigen::Dynamic> J = ph.law->taskJacobian(s.model, *s.data);
-          const Eigen::Vector2d dx = ph.law->target()->error(s.model, *s.data);
+          // the last sample left the terms in the law's frame at the final state
+          const Eigen::Matrix2Xd& J = ph.law->taskJacobian(s.terms, s.ws);
+          const Eigen::Vector2d dx = ph.law->target()->error(s.terms);
           rep.final_drive = (J.transpose() * dx).norm();
           rep.stalled = isStalled(J, dx, ph.goal.tolerance, s.opt.stall_rel_tol);
         }

@@ -28,23 +28,14 @@ const char* outcomeName(Outcome o) {
   }
 }
 
-std::shared_ptr<RateLaw> makePtpLaw(const SweepLaw& sl, const EndEffectorTarget& target) {
-  if (sl.kind == "split_ptp") {
-    SplitPtpLaw l;
-    l.target = target;
-    l.K_p = sl.gain;
-    l.ramp_time = sl.ramp_time;
-    l.attitude_joint = sl.attitude_joint;
-    return makeLaw(sl.kind, l);
-  }
-  if (sl.kind == "far_transpose") {
-    FarTransposeLaw l;
-    l.target = target;
-    l.K_v = Eigen::Matrix2d::Identity() * sl.gain;
-    l.ramp_time = sl.ramp_time;
-    return makeLaw(sl.kind, l);
-  }
-  throw ControlError("PTP law '" + sl.kind + "': expected split_ptp or far_transpose");
+std::shared_ptr<const RateLaw> makePtpLaw(const SweepLaw& sl, const EndEffectorTarget& target, const Model& model) {
+  const ControllerSpec& spec = controller(sl.kind);
+  if (spec.goal != GoalKind::EndEffector)
+    throw ControlError("sweep law '" + sl.kind + "': a sweep needs a controller with an end-effector goal");
+  ControllerParams p = sl.params;
+  p.spec = &spec;
+  p.target = target;
+  return spec.make(p, model).law;
 }
 
 Region classifyTarget(const SweepSpec& spec, const Eigen::Vector2d& t) {
@@ -64,7 +55,7 @@ CaseResult runCase(const SweepSpec& spec, const SweepCase& c) {
   ph[0].goal.tolerance = spec.tolerance;
   const EndEffectorTarget target{EndEffectorTarget::Frame::A, c.target_A};
   ph[0].goal.target = target;
-  ph[0].law = makePtpLaw(sl, target);
+  ph[0].law = makePtpLaw(sl, target, spec.model);
   SimOptions opt = spec.options;
   opt.stop_error = spec.tolerance;  // a reached case ends at the first sample within tolerance
   try {

@@ -10,6 +10,7 @@
 #include "rnsim/io/output.hpp"
 #include "rnsim/io/sweep.hpp"
 #include "rnsim/io/urdf.hpp"
+#include "controller_params.hpp"
 #include "yaml_field.hpp"
 
 namespace fs = std::filesystem;
@@ -81,18 +82,16 @@ SweepPlan loadSweepString(const std::string& yaml, const std::string& path) {
     const Field f = lf.at(i);
     f.requireMap();
     SweepLaw l;
-    l.kind = f["controller"].choice({"split_ptp", "far_transpose"});
+    std::vector<std::string> sweepable;
+    for (const ControllerSpec& c : controllers())
+      if (c.goal == GoalKind::EndEffector && c.goal_frame_A) sweepable.push_back(c.name);
+    l.kind = f["controller"].choice(sweepable);
     if (!seen.insert(l.kind).second) f["controller"].fail("law '" + l.kind + "' listed twice");
-    if (l.kind == "split_ptp") {
-      f.allowOnly({"controller", "kp", "ramp_time", "attitude_joint"});
-      l.gain = positiveOr(f, "kp", 10);
-      l.ramp_time = nonNegativeOr(f, "ramp_time", 2);
-      l.attitude_joint = f.has("attitude_joint") ? jointRef(f["attitude_joint"], m) : 0;
-    } else {
-      f.allowOnly({"controller", "kv", "ramp_time"});
-      l.gain = positiveOr(f, "kv", 10);
-      l.ramp_time = nonNegativeOr(f, "ramp_time", 2);
-    }
+    const ControllerSpec& cs = controller(l.kind);
+    std::vector<std::string> allowed = {"controller"};
+    for (const ParamSpec& ps : cs.params) allowed.push_back(ps.key);
+    f.allowOnly(allowed);
+    l.params = readControllerParams(f, cs, m);
     spec.laws.push_back(l);
   }
 

@@ -34,17 +34,49 @@ inline std::string join(const std::vector<std::string>& v) {
   return s;
 }
 
+/// Levenshtein distance (for "did you mean" suggestions).
+inline size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diag = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+/// The candidate closest to @p key within edit distance 2 (or a third of its length),
+/// or "" if none is that close.
+inline std::string closestKey(const std::string& key, const std::vector<std::string>& candidates) {
+  std::string best;
+  size_t best_d = std::max<size_t>(2, key.size() / 3) + 1;
+  for (const std::string& c : candidates) {
+    const size_t d = editDistance(key, c);
+    if (d < best_d) {
+      best_d = d;
+      best = c;
+    }
+  }
+  return best;
+}
+
 /// A YAML node with the dotted key path that leads to it, for messages.
 class Field {
  public:
   Field(const std::string& file, YAML::Node node, std::string key, YAML::Mark mark)
       : file_(file), node_(std::move(node)), key_(std::move(key)), mark_(mark) {}
 
-  [[noreturn]] void fail(const std::string& what) const {
+  [[noreturn]] void fail(const std::string& what) const { throw PlanError(where() + ": " + what); }
+  /// "FILE:LINE:COL: KEY" of this field, the prefix of its messages.
+  std::string where() const {
     std::ostringstream os;
-    os << file_ << ":" << mark_.line + 1 << ":" << mark_.column + 1 << ": " << (key_.empty() ? "(top level)" : key_)
-       << ": " << what;
-    throw PlanError(os.str());
+    os << file_ << ":" << mark_.line + 1 << ":" << mark_.column + 1 << ": " << (key_.empty() ? "(top level)" : key_);
+    return os.str();
   }
   std::string shown() const {
     if (!node_ || node_.IsNull()) return "nothing";
@@ -57,11 +89,19 @@ class Field {
 
   bool has(const std::string& k) const { return node_.IsMap() && node_[k]; }
 
-  /// Child k of a mapping (must exist).
+  /// Child k of a mapping (must exist). A missing key that a present, misspelt key
+  /// resembles is reported as that unknown key first.
   Field operator[](const std::string& k) const {
     requireMap();
     const YAML::Node c = node_[k];
-    if (!c) fail("missing required key '" + k + "'");
+    if (!c) {
+      for (auto it = node_.begin(); it != node_.end(); ++it) {
+        const std::string present = it->first.Scalar();
+        if (present != k && closestKey(present, {k}) == k)
+          child(it->first, present).fail("unknown key '" + present + "' (did you mean '" + k + "'?)");
+      }
+      fail("missing required key '" + k + "'");
+    }
     return Field(file_, c, key_.empty() ? k : key_ + "." + k, c.Mark());
   }
   /// Child i of a sequence.
@@ -73,14 +113,16 @@ class Field {
   void requireMap() const {
     if (!node_.IsMap()) fail("expected a mapping of keys, got " + shown());
   }
-  /// Every key must be one of @p allowed (catches typos).
+  /// Every key must be one of @p allowed (catches typos, with the closest valid key).
   void allowOnly(const std::vector<std::string>& allowed) const {
     requireMap();
     for (auto it = node_.begin(); it != node_.end(); ++it) {
-      const std::string k = it->first.as<std::string>();
+      if (!it->first.IsScalar()) Field(file_, it->first, key_, it->first.Mark()).fail("a key must be a plain name");
+      const std::string k = it->first.Scalar();
       if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) {
-        Field(file_, it->first, key_.empty() ? k : key_ + "." + k, it->first.Mark())
-            .fail("unknown key '" + k + "' (allowed here: " + join(allowed) + ")");
+        const std::string near = closestKey(k, allowed);
+        child(it->first, k).fail("unknown key '" + k + "' (" + (near.empty() ? "" : "did you mean '" + near + "'? ") +
+                                 "allowed here: " + join(allowed) + ")");
       }
     }
   }
@@ -133,6 +175,9 @@ class Field {
   }
 
  private:
+  Field child(const YAML::Node& key_node, const std::string& k) const {
+    return Field(file_, key_node, key_.empty() ? k : key_ + "." + k, key_node.Mark());
+  }
   std::string file_;
   YAML::Node node_;
   std::string key_;

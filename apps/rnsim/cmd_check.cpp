@@ -13,7 +13,7 @@ void setupCheck(CLI::App& app, std::function<int()>& action) {
   c->callback([&action, plan_path] {
     action = [plan_path]() -> int {
       const rnsim::Plan plan = rnsim::loadPlan(*plan_path);
-      for (const std::string& w : plan.warnings) std::cerr << "rnsim: warning: " << *plan_path << ": " << w << "\n";
+      for (const std::string& w : plan.warnings) std::cerr << "rnsim: warning: " << w << "\n";
       double total = 0;
       for (const auto& p : plan.phases) total += p.duration;
       std::cout << *plan_path << ": ok: plan '" << plan.name << "', robot '" << plan.model.name << "' ("

@@ -32,7 +32,7 @@ void setupRun(CLI::App& app, std::function<int()>& action) {
       for (const auto& p : plan.phases)
         if (!p.law && plan.options.mode == rnsim::SimMode::Kinematic)
           throw rnsim::PlanError(opt->plan + ": phase '" + p.name + "': controller 'torque' needs --mode dynamic");
-      for (const std::string& w : plan.warnings) std::cerr << "rnsim: warning: " << opt->plan << ": " << w << "\n";
+      for (const std::string& w : plan.warnings) std::cerr << "rnsim: warning: " << w << "\n";
       const std::string csv_path = opt->csv.empty() ? plan.defaultCsvPath() : opt->csv;
       std::unique_ptr<rnsim::AtomicFile> csv_file;
       std::unique_ptr<rnsim::CsvWriter> csv;

@@ -81,3 +81,11 @@ cli_case(sweep_bad_region 3 "bad_sweep_region.yaml:5:47: targets\\.random\\.regi
 cli_case(sweep_missing_file 3 "nope.yaml: cannot open sweep file" ${RNSIM} sweep nope.yaml -o out.csv)
 cli_case(sweep_bad_shard 3 "--shard '4/3': need 1 <= K <= N" ${RNSIM} sweep ${CASES}/small_sweep.yaml --shard 4/3 -o out.csv)
 cli_case(sweep_merge_not_csv 3 "small_sweep.yaml:1: not an rnsim sweep CSV" ${RNSIM} sweep-merge -o out.csv ${CASES}/small_sweep.yaml)
+
+# Foundation-issue regressions: a misspelt key is reported as the unknown key with the
+# closest valid one (not as the missing required key); prismatic joints take metres.
+bad_plan(misspelt_key 3 "misspelt_key.yaml:8:5: phases\\[0\\]\\.controler: unknown key 'controler' \\(did you mean 'controller'\\?\\)")
+add_test(NAME cli.prismatic_units
+         COMMAND ${CMAKE_COMMAND} -DRNSIM=${RNSIM} -DPLAN=${CASES}/prismatic_units.yaml -DOUT=prismatic_units.csv
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_prismatic.cmake)
+set_tests_properties(cli.prismatic_units PROPERTIES LABELS cli)

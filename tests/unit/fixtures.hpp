@@ -1,6 +1,7 @@
 // Shared robots and random states for the unit tests.
 #pragma once
 
+#include "rnsim/algorithm/terms.hpp"
 #include <random>
 
 #include "rnsim/io/urdf.hpp"
@@ -39,29 +40,72 @@ inline rnsim::Model branchedModel() {
 /// One law of each PTP/joint kind for the paper's robot (not started: begin() is the
 /// caller's): split PTP and transposed FAR to {A} (-0.4, 0.5), rns_pinv along a path to
 /// (-1.2, 1.4) inertial, joint PD + quintic on joints 2, 3 with joint 1 split.
-inline std::vector<std::shared_ptr<rnsim::RateLaw>> oneLawOfEachKind() {
+inline std::vector<std::shared_ptr<const rnsim::RateLaw>> oneLawOfEachKind() {
   using namespace rnsim;
-  std::vector<std::shared_ptr<RateLaw>> laws;
+  std::vector<std::shared_ptr<const RateLaw>> laws;
   const EndEffectorTarget tA{EndEffectorTarget::Frame::A, Eigen::Vector2d(-0.4, 0.5)};
   SplitPtpLaw s;
   s.target = tA;
-  laws.push_back(makeLaw("split_ptp", s));
+  laws.push_back(makeLaw(s));
   FarTransposeLaw f;
   f.target = tA;
-  laws.push_back(makeLaw("far_transpose", f));
+  laws.push_back(makeLaw(f));
   RnsPinvLaw p;
   p.target = {EndEffectorTarget::Frame::Inertial, Eigen::Vector2d(-1.2, 1.4)};
   p.path_time = 8;
   p.damping = 0.01;
-  laws.push_back(makeLaw("rns_pinv", p));
+  laws.push_back(makeLaw(p));
   JointQuinticLaw q;
   q.joints = {1, 2};
-  q.trajectory.x1 = Eigen::Vector2d(2.5, -0.4);
-  q.trajectory.duration = 10;
-  q.split_joint = 0;
-  laws.push_back(makeLaw("joint_pd_quintic", q));
+  q.goal = Eigen::Vector2d(2.5, -0.4);
+  q.duration = 10;
+  q.split_joint_index = 0;
+  laws.push_back(makeLaw(q));
   return laws;
 }
+
+/// Evaluates a RateLaw the way the simulator does: the planar backend fills the terms in
+/// the law's frame at (phi_b, theta) with the system CoM at com, then the law runs, in
+/// double and in Dual<double>. Every buffer is allocated in the constructor.
+struct LawProbe {
+  rnsim::Model m;
+  rnsim::ModelTpl<rnsim::DualD> md;
+  rnsim::Data d;
+  rnsim::DataTpl<rnsim::DualD> dd;
+  rnsim::PlanarTerms terms;
+  rnsim::PlanarTermsTpl<rnsim::DualD> dterms;
+  rnsim::LawWorkspace ws;
+  rnsim::LawWorkspaceTpl<rnsim::DualD> dws;
+  rnsim::VectorXdual dtheta_in;
+  Eigen::Vector2d com = Eigen::Vector2d::Zero();
+
+  explicit LawProbe(const rnsim::Model& model)
+      : m(model), md(model.cast<rnsim::DualD>()), d(m), dd(md), terms(m.nj()), dterms(m.nj()), ws(m.nj()),
+        dws(m.nj()), dtheta_in(m.nj()) {}
+  /// Terms in @p frame at (phi_b, theta).
+  const rnsim::PlanarTerms& termsAt(rnsim::TaskFrame frame, const Eigen::VectorXd& theta, double phi_b = 0) {
+    rnsim::computeFloatingBaseTerms(m, d, phi_b, theta, com, frame, terms);
+    return terms;
+  }
+  /// The law's phase state when a phase starts at (phi_b, theta).
+  rnsim::PhaseState begin(const rnsim::RateLaw& law, const Eigen::VectorXd& theta, double phi_b = 0) {
+    return law.begin(termsAt(law.taskFrame(), theta, phi_b));
+  }
+  /// dtheta_ref at phase time t.
+  void rates(const rnsim::RateLaw& law, const rnsim::PhaseState& st, double t, const Eigen::VectorXd& theta,
+             double phi_b, Eigen::VectorXd& out) {
+    law.rates(termsAt(law.taskFrame(), theta, phi_b), st, t, ws, out);
+  }
+  /// dtheta_ref in Dual<double> along (dt/dt = 1, w_b, dtheta).
+  void dualRates(const rnsim::RateLaw& law, const rnsim::PhaseState& st, double t, const Eigen::VectorXd& theta,
+                 double phi_b, double wb, const Eigen::VectorXd& dtheta, rnsim::VectorXdual& out) {
+    using rnsim::DualD;
+    for (int i = 0; i < m.nj(); ++i) dtheta_in(i) = DualD(theta(i), dtheta(i));
+    const Eigen::Matrix<DualD, 2, 1> c(DualD(com.x()), DualD(com.y()));
+    rnsim::computeFloatingBaseTerms(md, dd, DualD(phi_b, wb), dtheta_in, c, law.taskFrame(), dterms);
+    law.rates(dterms, st, DualD(t, 1.0), dws, out);
+  }
+};
 
 /// Uniform random vector in [lo, hi]^n.
 inline Eigen::VectorXd randomVector(std::mt19937& rng, int n, double lo, double hi) {

@@ -32,8 +32,27 @@ Scalar quinticRamp(const Scalar& t, double ramp_time) {
   return s;
 }
 
-/// Quintic joint (or Cartesian) trajectory from @p x0 to @p x1 over @p duration [s],
-/// zero velocity and acceleration at both ends; holds x1 after the end.
+/// Quintic interpolation from @p x0 to @p x1 over @p duration [s] at time @p t (Scalar, so
+/// t may be a Dual): position p, velocity v and acceleration a, zero velocity and
+/// acceleration at both ends; holds x1 after the end. Allocation-free.
+template <typename S, typename D0, typename D1, typename DP, typename DV, typename DA>
+void quinticTrajectory(const Eigen::MatrixBase<D0>& x0, const Eigen::MatrixBase<D1>& x1, double duration, const S& t,
+                       const Eigen::MatrixBase<DP>& p_, const Eigen::MatrixBase<DV>& v_,
+                       const Eigen::MatrixBase<DA>& a_) {
+  auto& p = const_cast<Eigen::MatrixBase<DP>&>(p_);
+  auto& v = const_cast<Eigen::MatrixBase<DV>&>(v_);
+  auto& a = const_cast<Eigen::MatrixBase<DA>&>(a_);
+  S s, ds, dds;
+  quinticBlend(S(t / S(duration)), s, ds, dds);
+  for (Eigen::Index i = 0; i < x0.size(); ++i) {
+    const double d = static_cast<double>(x1(i) - x0(i));
+    p(i) = S(static_cast<double>(x0(i))) + s * S(d);
+    v(i) = ds * S(d / duration);
+    a(i) = dds * S(d / (duration * duration));
+  }
+}
+
+/// Quintic joint (or Cartesian) trajectory from @p x0 to @p x1 over @p duration [s].
 struct Quintic {
   Eigen::VectorXd x0, x1;
   double duration = 1;
@@ -42,21 +61,11 @@ struct Quintic {
   Quintic(Eigen::VectorXd from, Eigen::VectorXd to, double T)
       : x0(std::move(from)), x1(std::move(to)), duration(T) {}
 
-  /// Position, velocity and acceleration at time @p t (Scalar, so t may be a Dual).
+  /// Position, velocity and acceleration at time @p t (quinticTrajectory).
   template <typename S, typename DP, typename DV, typename DA>
-  void evaluate(const S& t, const Eigen::MatrixBase<DP>& p_, const Eigen::MatrixBase<DV>& v_,
-                const Eigen::MatrixBase<DA>& a_) const {
-    auto& p = const_cast<Eigen::MatrixBase<DP>&>(p_);
-    auto& v = const_cast<Eigen::MatrixBase<DV>&>(v_);
-    auto& a = const_cast<Eigen::MatrixBase<DA>&>(a_);
-    S s, ds, dds;
-    quinticBlend(S(t / S(duration)), s, ds, dds);
-    for (Eigen::Index i = 0; i < x0.size(); ++i) {
-      const double d = x1(i) - x0(i);
-      p(i) = S(x0(i)) + s * S(d);
-      v(i) = ds * S(d / duration);
-      a(i) = dds * S(d / (duration * duration));
-    }
+  void evaluate(const S& t, const Eigen::MatrixBase<DP>& p, const Eigen::MatrixBase<DV>& v,
+                const Eigen::MatrixBase<DA>& a) const {
+    quinticTrajectory(x0, x1, duration, t, p, v, a);
   }
 };
 

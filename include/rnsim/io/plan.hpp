@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "rnsim/control/registry.hpp"
 #include "rnsim/sim/simulator.hpp"
 
 namespace rnsim {
@@ -21,6 +22,10 @@ struct Plan {
   Eigen::VectorXd dtheta0;   ///< initial joint rates [rad/s]
   std::vector<Phase> phases;
   std::vector<std::string> warnings;  ///< e.g. a PTP target outside the accessible area
+  /// Source locations for validatePlan's messages ("FILE:LINE:COL: KEY"; empty when the
+  /// plan was built in code): the initial joints, and each phase's end-effector goal.
+  std::string initial_where;
+  std::vector<std::string> goal_where;
   /// Default CSV path: the plan's directory and stem with ".csv".
   std::string defaultCsvPath() const;
 };
@@ -34,7 +39,13 @@ Plan loadPlan(const std::string& path);
 /// relative URDF paths.
 Plan loadPlanString(const std::string& yaml, const std::string& path);
 
-/// Names of the controllers a plan may use.
-const std::vector<std::string>& controllerNames();
+/// Checks a parsed plan against its model, the checks that need the robot's geometry
+/// (loadPlan calls it; run, check and sweeps see the same messages):
+///  - every end-effector target within the arm's reach from joint 1 (PlanError);
+///  - the start posture not singular for the first phase's PTP law (PlanError), and a
+///    warning when it is near-singular (sigma_min < 0.05 m);
+///  - a warning for a transposed-Jacobian PTP target outside the accessible area (eq. 10).
+/// Returns the warnings.
+std::vector<std::string> validatePlan(const Plan& plan);
 
 }  // namespace rnsim

@@ -97,6 +97,13 @@ struct ModelTpl {
   }
   /// Name of joint k.
   const std::string& jointName(int k) const { return bodies[dof_body[k]].joint_name; }
+  /// Body whose joint is the origin of frame {A}: the first moving joint on the path
+  /// from the base to the end-effector (joint 1 for the paper's robot). Throws
+  /// ModelError if there is none.
+  int frameABody() const {
+    if (first_ee_joint_body < 0) throw ModelError("model '" + name + "' has no moving joint before the end-effector");
+    return first_ee_joint_body;
+  }
   /// True if body a is b or an ancestor of b.
   bool isAncestor(int a, int b) const { return a <= b && b <= bodies[a].last_descendant; }
 

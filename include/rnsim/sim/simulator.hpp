@@ -13,74 +13,13 @@
 #include <string>
 #include <vector>
 
-#include "rnsim/control/laws.hpp"
+#include "rnsim/control/diagnostics.hpp"
+#include "rnsim/control/rate_law.hpp"
 #include "rnsim/control/wheel.hpp"
 #include "rnsim/math/dual.hpp"
 #include "rnsim/sim/integrator.hpp"
 
 namespace rnsim {
-
-using DualD = Dual<double>;
-using VectorXdual = Eigen::Matrix<DualD, Eigen::Dynamic, 1>;
-
-/// Type-erased phase law: a joint-rate command evaluated in double and in Dual<double>.
-class RateLaw {
- public:
-  virtual ~RateLaw() = default;
-  /// Controller name as in plans ("split_ptp", ...).
-  virtual const std::string& kind() const = 0;
-  /// dtheta_ref in double. Leaves the position-level terms in @p data.
-  virtual void rates(const Model& m, Data& d, const LawInput<double>& in, Eigen::VectorXd& out) const = 0;
-  /// dtheta_ref in Dual<double> (value and directional derivative).
-  virtual void rates(const ModelTpl<DualD>& m, DataTpl<DualD>& d, const LawInput<DualD>& in, VectorXdual& out) const = 0;
-  /// Phase-start hook, with @p d prepared at the start state.
-  virtual void begin(const Model& m, const Data& d, const Eigen::VectorXd& theta) = 0;
-  /// The law's task Jacobian at the prepared state (J^ for split_ptp, J_FAR otherwise),
-  /// computed into @p d (d.J_split or d.J_far); returns a reference to it.
-  virtual const Eigen::Matrix<double, 2, Eigen::Dynamic>& taskJacobian(const Model& m, Data& d) const = 0;
-  /// End-effector target, or nullptr for joint-space laws.
-  virtual const EndEffectorTarget* target() const = 0;
-};
-
-/// Wraps one of the law structs of control/laws.hpp.
-template <typename Law>
-class LawAdapter final : public RateLaw {
- public:
-  LawAdapter(std::string kind, Law law) : kind_(std::move(kind)), law(std::move(law)) {}
-  const std::string& kind() const override { return kind_; }
-  void rates(const Model& m, Data& d, const LawInput<double>& in, Eigen::VectorXd& out) const override {
-    law.evaluate(m, d, in, out);
-  }
-  void rates(const ModelTpl<DualD>& m, DataTpl<DualD>& d, const LawInput<DualD>& in, VectorXdual& out) const override {
-    law.evaluate(m, d, in, out);
-  }
-  void begin(const Model& m, const Data& d, const Eigen::VectorXd& theta) override { law.begin(m, d, theta); }
-  const Eigen::Matrix<double, 2, Eigen::Dynamic>& taskJacobian(const Model& m, Data& d) const override {
-    if constexpr (std::is_same<Law, SplitPtpLaw>::value) {
-      law.maps(m, d, d.G, d.J_split);
-      return d.J_split;
-    } else {
-      return FarTransposeLaw{}.jacobian(m, d);
-    }
-  }
-  const EndEffectorTarget* target() const override {
-    if constexpr (std::is_same<Law, SplitPtpLaw>::value || std::is_same<Law, FarTransposeLaw>::value ||
-                  std::is_same<Law, RnsPinvLaw>::value)
-      return &law.target;
-    else
-      return nullptr;
-  }
-  Law law;
-
- private:
-  std::string kind_;
-};
-
-/// Convenience: a shared RateLaw from a law struct.
-template <typename Law>
-std::shared_ptr<RateLaw> makeLaw(std::string kind, Law law) {
-  return std::make_shared<LawAdapter<Law>>(std::move(kind), std::move(law));
-}
 
 /// Simulation mode.
 enum class SimMode { Kinematic, Dynamic };
@@ -99,7 +38,7 @@ struct PhaseGoal {
 struct Phase {
   std::string name;
   double duration = 0;                 ///< [s], > 0
-  std::shared_ptr<RateLaw> law;        ///< joint-rate command; null: open-loop torque
+  std::shared_ptr<const RateLaw> law;  ///< joint-rate command; null: open-loop torque
   Eigen::VectorXd torque;              ///< open-loop joint torques (dynamic mode, law null)
   bool wheel = false;                  ///< reaction-wheel attitude control active
   WheelParams wheel_params;
@@ -183,7 +122,7 @@ class Simulator {
   ~Simulator();
   /// Simulates from rest at theta0 (joint angles [rad]); dtheta0 is the initial joint
   /// rate (dynamic mode; the base rate follows from zero angular momentum).
-  SimResult run(const Eigen::VectorXd& theta0, const Eigen::VectorXd& dtheta0, std::vector<Phase>& phases,
+  SimResult run(const Eigen::VectorXd& theta0, const Eigen::VectorXd& dtheta0, const std::vector<Phase>& phases,
                 const std::function<void(const Sample&)>& on_sample = {});
 
   /// The equations of motion run() integrates, for benchmarks and checks: starts
@@ -191,7 +130,7 @@ class Simulator {
   /// plan with it) and returns the state y. Layout: kinematic mode [phi_b, theta, h_w]
   /// (dim n + 2); dynamic mode [phi_b, theta, w_b, dtheta, h_w] (dim 2 n + 3); radians,
   /// rad/s, N m s. @p phase must outlive the following rhs() calls.
-  Eigen::VectorXd startPhase(const Eigen::VectorXd& theta0, Phase& phase);
+  Eigen::VectorXd startPhase(const Eigen::VectorXd& theta0, const Phase& phase);
   /// y' = f(t, y) of the phase started by startPhase (t: run time [s]); exactly what CVODE
   /// evaluates inside run(). Allocation-free.
   void rhs(double t, const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> ydot);

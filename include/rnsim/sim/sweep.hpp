@@ -8,20 +8,20 @@
 #include <string>
 #include <vector>
 
+#include "rnsim/control/registry.hpp"
 #include "rnsim/sim/simulator.hpp"
 
 namespace rnsim {
 
-/// One PTP law of a sweep with its parameters.
+/// One PTP law of a sweep: a registered controller with an end-effector goal in frame
+/// {A} and its parameters (the target is set per case).
 struct SweepLaw {
-  std::string kind = "split_ptp";  ///< "split_ptp" (eq. 8) or "far_transpose" (eq. 6)
-  double gain = 10.0;              ///< K_p or K_v [m^-2 s^-1]
-  double ramp_time = 2.0;          ///< alpha ramp [s]
-  int attitude_joint = 0;          ///< split_ptp only
+  std::string kind = "split_ptp";  ///< registry name, e.g. "split_ptp" (eq. 8), "far_transpose" (eq. 6)
+  ControllerParams params;         ///< its keys; unset keys take the registry's defaults
 };
 
-/// The phase law for @p law driving to @p target (split_ptp or far_transpose).
-std::shared_ptr<RateLaw> makePtpLaw(const SweepLaw& law, const EndEffectorTarget& target);
+/// The phase law for @p law driving to @p target on @p model, through the registry.
+std::shared_ptr<const RateLaw> makePtpLaw(const SweepLaw& law, const EndEffectorTarget& target, const Model& model);
 
 /// Where a target lies relative to the accessible disc of eq. (10).
 enum class Region { Inside, Between, OutsideReach };

@@ -43,46 +43,25 @@ TEST_P(NoAlloc, DynamicsAndJacobians) {
 
 INSTANTIATE_TEST_SUITE_P(Chains, NoAlloc, ::testing::Values(3, 6, 12, 24, 48));
 
-namespace {
-// Every law kind, plus hold, started at theta on the paper's robot.
-std::vector<std::shared_ptr<RateLaw>> allLaws(const Model& m, const Eigen::VectorXd& theta) {
-  std::vector<std::shared_ptr<RateLaw>> laws = rnsim_test::oneLawOfEachKind();
-  laws.push_back(makeLaw("hold", HoldLaw{}));
-  Data d(m);
-  LawInput<double> in;
-  in.theta = theta;
-  prepareLaw(m, d, in);
-  for (auto& l : laws) l->begin(m, d, theta);
-  return laws;
-}
-}  // namespace
-
-// One controller evaluation, in double and in Dual<double> (the servo feed-forward), and
-// the task Jacobian: no heap allocation once Data is built.
+// One controller evaluation, in double and in Dual<double> (the servo feed-forward), the
+// terms the backend fills for it, and the task Jacobian: no heap allocation once the
+// Data, terms and workspaces are built.
 TEST(NoAlloc, EveryLawInDoubleAndDual) {
-  const Model m = rnsim_test::paperModel();
-  const ModelTpl<DualD> md = m.cast<DualD>();
-  Data d(m);
-  DataTpl<DualD> dd(md);
-  const Eigen::Vector3d theta(0.2, 1.3, 0.8);
-  auto laws = allLaws(m, theta);
-  LawInput<double> in;
-  in.t = 1.0;
-  in.theta = theta;
-  LawInput<DualD> din;
-  din.t = DualD(1.0, 1.0);
-  din.phi_b = DualD(0.0, 0.01);
-  din.theta.resize(3);
-  for (int i = 0; i < 3; ++i) din.theta(i) = DualD(theta(i), 0.1 * (i + 1));
+  rnsim_test::LawProbe probe(rnsim_test::paperModel());
+  const Eigen::VectorXd theta = Eigen::Vector3d(0.2, 1.3, 0.8);
+  const Eigen::VectorXd thd = Eigen::Vector3d(0.1, 0.2, 0.3);
+  auto laws = rnsim_test::oneLawOfEachKind();
+  laws.push_back(makeLaw(HoldLaw{}));
   Eigen::VectorXd out(3);
   VectorXdual dout(3);
   for (const auto& law : laws) {
+    const PhaseState st = probe.begin(*law, theta);
     const long count = allocationsIn([&] {
       Eigen::internal::set_is_malloc_allowed(false);
       for (int rep = 0; rep < 3; ++rep) {
-        law->rates(m, d, in, out);
-        law->rates(md, dd, din, dout);
-        (void)smallestSingularValue(law->taskJacobian(m, d));
+        probe.rates(*law, st, 1.0, theta, 0.0, out);
+        (void)smallestSingularValue(law->taskJacobian(probe.terms, probe.ws));
+        probe.dualRates(*law, st, 1.0, theta, 0.0, 0.01, thd, dout);
       }
       Eigen::internal::set_is_malloc_allowed(true);
     });

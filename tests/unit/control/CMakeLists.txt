@@ -1,6 +1,6 @@
 # included from tests/CMakeLists.txt
 rnsim_unit_test(test_control unit/control/test_laws.cpp unit/control/test_reactionless.cpp
-                unit/control/test_diagnostics.cpp)
+                unit/control/test_diagnostics.cpp unit/control/test_frame_a.cpp)
 rnsim_unit_test(test_capture_sim unit/control/test_capture_sim.cpp)
 # The search that found the stall pinned in test_diagnostics.cpp (not a test itself).
 add_executable(rnsim_stall_search unit/control/stall_search.cpp)

@@ -32,8 +32,8 @@ int main(int argc, char** argv) {
       EndEffectorTarget tg{EndEffectorTarget::Frame::A, target};
       SweepLaw sl;
       sl.kind = kind;  // K = 10, attitude joint 1; alpha ramp 2 s for (8), none for (6)
-      sl.ramp_time = sl.kind == "split_ptp" ? 2.0 : 0.0;
-      ph[0].law = makePtpLaw(sl, tg);
+      sl.params.numbers["ramp_time"] = sl.kind == "split_ptp" ? 2.0 : 0.0;
+      ph[0].law = makePtpLaw(sl, tg, m);
       Simulator sim(m, o);
       Eigen::Vector3d fin;
       const SimResult res = sim.run(th, Eigen::Vector3d::Zero(), ph, [&](const Sample& s) { fin = s.theta; });

@@ -9,15 +9,16 @@
 using namespace rnsim;
 
 namespace {
-double splitDet(const Model& m, Data& d, double t1, double t2, double t3) {
-  LawInput<double> in;
-  in.theta = Eigen::Vector3d(t1, t2, t3);
-  prepareLaw(m, d, in);
-  Eigen::MatrixXd G;
-  Eigen::Matrix<double, 2, Eigen::Dynamic> Js;
-  SplitPtpLaw{}.maps(m, d, G, Js);
-  return det2(Js);
+// J^ of eq. (8) (inertial frame) at theta.
+Eigen::Matrix2Xd splitJacobianAt(const Model& m, Data& d, double t1, double t2, double t3,
+                                 TaskFrame frame = TaskFrame::Inertial) {
+  PlanarTerms terms(3);
+  LawWorkspace ws(3);
+  computeFloatingBaseTerms(m, d, 0.0, Eigen::VectorXd(Eigen::Vector3d(t1, t2, t3)), Eigen::Vector2d::Zero().eval(),
+                           frame, terms);
+  return SplitPtpLaw{}.maps(terms, ws);
 }
+double splitDet(const Model& m, Data& d, double t1, double t2, double t3) { return det2(splitJacobianAt(m, d, t1, t2, t3)); }
 }  // namespace
 
 TEST(Diagnostics, AccessibleAreaOfPaperRobotAndChains) {
@@ -96,13 +97,7 @@ TEST(Diagnostics, SingularPosturesOfSplitJacobianAreNotTheta3Zero) {
           }
           const double root = 0.5 * (lo + hi);
           // a genuine singular posture: the smallest singular value vanishes there
-          LawInput<double> in;
-          in.theta = Eigen::Vector3d(t1, t2, root);
-          prepareLaw(m, d, in);
-          Eigen::MatrixXd G;
-          Eigen::Matrix<double, 2, Eigen::Dynamic> Js;
-          SplitPtpLaw{}.maps(m, d, G, Js);
-          EXPECT_LT(smallestSingularValue(Js), 1e-7);
+          EXPECT_LT(smallestSingularValue(splitJacobianAt(m, d, t1, t2, root)), 1e-7);
           max_dev = std::max(max_dev, std::min(std::abs(root), M_PI - std::abs(root)));
           ++here;
         }
@@ -142,8 +137,8 @@ TEST(Diagnostics, PinnedStallOfBothPtpLaws) {
     ph[0].duration = 60;
     SweepLaw sl;
     sl.kind = kind;  // K = 10, attitude joint 1; alpha ramp 2 s for (8), none for (6)
-    sl.ramp_time = sl.kind == "split_ptp" ? 2.0 : 0.0;
-    ph[0].law = makePtpLaw(sl, target);
+    sl.params.numbers["ramp_time"] = sl.kind == "split_ptp" ? 2.0 : 0.0;
+    ph[0].law = makePtpLaw(sl, target, m);
     Simulator sim(m, o);
     Eigen::Vector3d fin;
     double att = 0;
@@ -164,8 +159,9 @@ TEST(Diagnostics, PinnedStallOfBothPtpLaws) {
   // same equilibrium, reached along different paths
   EXPECT_LT((final_split - final_far).norm(), 2e-2);
   Data d(m);
-  // the stall posture is a singular posture of J^ with theta_3 well away from 0
-  EXPECT_LT(std::abs(splitDet(m, d, final_split(0), final_split(1), final_split(2))), 1e-4);
+  // the stall posture is a singular posture of the law's J^ (frame {A}, the target's
+  // frame) with theta_3 well away from 0
+  EXPECT_LT(std::abs(det2(splitJacobianAt(m, d, final_split(0), final_split(1), final_split(2), TaskFrame::A))), 1e-4);
   EXPECT_GT(std::abs(final_split(2)), 1.0 * M_PI / 180);
 }
 

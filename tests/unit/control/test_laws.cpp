@@ -75,31 +75,17 @@ TEST(Servo, ComputedTorqueRealisesTheAcceleration) {
 
 namespace {
 // d/dt of a law's command along (w_b, dtheta) by Dual numbers and by central differences.
-void checkFeedForward(const std::shared_ptr<RateLaw>& law, const Eigen::Vector3d& theta, double t) {
-  const Model m = rnsim_test::paperModel();
-  const ModelTpl<DualD> md = m.cast<DualD>();
-  Data d(m);
-  DataTpl<DualD> dd(md);
-  const double wb = 0.013;
-  const Eigen::Vector3d thd(0.2, -0.1, 0.3);
-  LawInput<double> in;
-  in.t = 0.0;
-  in.theta = theta;
-  prepareLaw(m, d, in);
-  law->begin(m, d, theta);
-  LawInput<DualD> din;
-  din.t = DualD(t, 1.0);
-  din.phi_b = DualD(0.01, wb);
-  din.theta.resize(3);
-  for (int i = 0; i < 3; ++i) din.theta(i) = DualD(theta(i), thd(i));
+void checkFeedForward(const std::shared_ptr<const RateLaw>& law, const Eigen::Vector3d& theta, double t) {
+  rnsim_test::LawProbe probe(rnsim_test::paperModel());
+  const double wb = 0.013, phi = 0.01;
+  const Eigen::VectorXd thd = Eigen::Vector3d(0.2, -0.1, 0.3);
+  const PhaseState st = probe.begin(*law, theta);
   VectorXdual out;
-  law->rates(md, dd, din, out);
+  probe.dualRates(*law, st, t, theta, phi, wb, thd, out);
   const double h = 1e-6;
   Eigen::VectorXd cp, cm;
-  in.t = t + h; in.phi_b = 0.01 + h * wb; in.theta = theta + h * thd;
-  law->rates(m, d, in, cp);
-  in.t = t - h; in.phi_b = 0.01 - h * wb; in.theta = theta - h * thd;
-  law->rates(m, d, in, cm);
+  probe.rates(*law, st, t + h, theta + h * thd, phi + h * wb, cp);
+  probe.rates(*law, st, t - h, theta - h * thd, phi - h * wb, cm);
   const Eigen::VectorXd fd = (cp - cm) / (2 * h);
   for (int i = 0; i < 3; ++i) {
     EXPECT_NEAR(out(i).d, fd(i), 1e-7 * (1 + fd.norm())) << law->kind() << " joint " << i;
@@ -114,21 +100,22 @@ TEST(FeedForward, DualDerivativeMatchesFiniteDifferences) {
   EndEffectorTarget tI{EndEffectorTarget::Frame::Inertial, Eigen::Vector2d(-0.174, 2.69)};
   SplitPtpLaw split;
   split.target = tA;
-  checkFeedForward(makeLaw("split_ptp", split), th, 1.0);  // inside the alpha ramp
+  checkFeedForward(makeLaw(split), th, 1.0);  // inside the alpha ramp
   FarTransposeLaw far;
   far.target = tI;
   far.ramp_time = 2.0;
-  checkFeedForward(makeLaw("far_transpose", far), th, 0.7);
+  checkFeedForward(makeLaw(far), th, 0.7);
   RnsPinvLaw pinv;
   pinv.target = tI;
   pinv.path_time = 5;
   pinv.damping = 0.05;
-  checkFeedForward(makeLaw("rns_pinv", pinv), th, 2.0);
+  checkFeedForward(makeLaw(pinv), th, 2.0);
   JointQuinticLaw pd;
   pd.joints = {1, 2};
-  pd.trajectory = Quintic(Eigen::Vector2d::Zero(), Eigen::Vector2d(3.0, 0.0), 5.0);
-  pd.split_joint = 0;
-  checkFeedForward(makeLaw("joint_pd_quintic", pd), th, 1.5);
+  pd.goal = Eigen::Vector2d(3.0, 0.0);
+  pd.duration = 5.0;
+  pd.split_joint_index = 0;
+  checkFeedForward(makeLaw(pd), th, 1.5);
 }
 
 // The simulator's servo takes m~w, m~wm and c~w from the Dual pass of the command
@@ -147,12 +134,11 @@ TEST(Servo, AngularRowFromDualMatchesRneaTerms) {
       const Eigen::VectorXd rd = rnsim_test::randomVector(rng, nr, -1, 1);
       const Eigen::Vector2d com = rnsim_test::randomVector(rng, 2, -1, 1);
       reducedDynamics(m, d, r, rd, com);
-      LawInput<DualD> in;
-      in.phi_b = DualD(r(0), rd(0));
-      in.theta.resize(nr - 1);
-      for (int j = 0; j + 1 < nr; ++j) in.theta(j) = DualD(r(1 + j), rd(1 + j));
-      in.com = Eigen::Matrix<DualD, 2, 1>(DualD(com.x()), DualD(com.y()));
-      prepareLaw(md, dd, in);
+      VectorXdual th(nr - 1);
+      for (int j = 0; j + 1 < nr; ++j) th(j) = DualD(r(1 + j), rd(1 + j));
+      PlanarTermsTpl<DualD> terms(nr - 1);
+      computeFloatingBaseTerms(md, dd, DualD(r(0), rd(0)), th, Eigen::Matrix<DualD, 2, 1>(DualD(com.x()), DualD(com.y())),
+                               TaskFrame::Inertial, terms);
       double mw = 0;
       Eigen::VectorXd mwm(nr - 1);
       const double cw = angularRowFromDual(dd.Ht, rd, mw, mwm);
@@ -178,7 +164,7 @@ TEST(Simulator, RightHandSideInBothModes) {
     Phase ph;
     ph.name = "ptp";
     ph.duration = 10;
-    ph.law = makeLaw("split_ptp", split);
+    ph.law = makeLaw(split);
     Simulator sim(m, o);
     const Eigen::Vector3d theta0(0.3, 1.2, 0.7);
     Eigen::VectorXd y = sim.startPhase(theta0, ph);
@@ -197,14 +183,12 @@ TEST(Simulator, RightHandSideInBothModes) {
       forwardKinematics(m, d, q);
       com = centerOfMass(m, d);
     }
-    LawInput<double> in;
-    in.t = t;
-    in.phi_b = y(0);
-    in.theta = y.segment(1, 3);
-    in.com = com;
+    PlanarTerms terms(3);
+    LawWorkspace ws(3);
+    computeFloatingBaseTerms(m, d, y(0), Eigen::VectorXd(y.segment(1, 3)), com, ph.law->taskFrame(), terms);
     if (mode == SimMode::Kinematic) {
       Eigen::VectorXd cmd;
-      ph.law->rates(m, d, in, cmd);
+      ph.law->rates(terms, PhaseState(), t, ws, cmd);
       EXPECT_LT((yd.segment(1, 3) - cmd).norm(), 1e-14 * (1 + cmd.norm()));
       EXPECT_NEAR(yd(0), -d.Ht.row(0).tail(3).dot(cmd) / d.Ht(0, 0), 1e-14);
       EXPECT_EQ(yd(4), 0.0);  // no wheel torque

@@ -1,0 +1,87 @@
+/// @file
+/// RateLaw: one phase law of control/laws.hpp behind a virtual interface, evaluated in
+/// double (the command) and in Dual<double> (its exact time derivative). The simulator,
+/// the sweeps and (later) Python hold laws as std::shared_ptr<const RateLaw>.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <type_traits>
+
+#include "rnsim/control/laws.hpp"
+#include "rnsim/math/dual.hpp"
+
+namespace rnsim {
+
+using DualD = Dual<double>;
+using VectorXdual = Eigen::Matrix<DualD, Eigen::Dynamic, 1>;
+
+/// A joint-rate law, type-erased. Pure: every method is const; what a phase needs to
+/// remember lives in the PhaseState that begin() returns.
+class RateLaw {
+ public:
+  virtual ~RateLaw() = default;
+  /// Controller name as in plans and the registry ("split_ptp", ...).
+  virtual const std::string& kind() const = 0;
+  /// Frame the law's task terms must be computed in.
+  virtual TaskFrame taskFrame() const = 0;
+  /// Phase start: what the law records, from the terms at the start state.
+  virtual PhaseState begin(const PlanarTerms& terms) const = 0;
+  /// dtheta_ref (dim n) in double at phase time @p t [s].
+  virtual void rates(const PlanarTerms& terms, const PhaseState& state, double t, LawWorkspace& ws,
+                     Eigen::VectorXd& dtheta) const = 0;
+  /// dtheta_ref in Dual<double> (value and directional derivative along the motion).
+  virtual void rates(const PlanarTermsTpl<DualD>& terms, const PhaseState& state, const DualD& t,
+                     LawWorkspaceTpl<DualD>& ws, VectorXdual& dtheta) const = 0;
+  /// The law's task Jacobian at @p terms (J^ for split_ptp, J_FAR otherwise), computed
+  /// into @p ws; returns a reference to it.
+  virtual const Eigen::Matrix2Xd& taskJacobian(const PlanarTerms& terms, LawWorkspace& ws) const = 0;
+  /// End-effector target, or nullptr for joint-space laws.
+  virtual const EndEffectorTarget* target() const = 0;
+};
+
+namespace detail {
+template <typename Law, typename = void>
+struct HasTarget : std::false_type {};
+template <typename Law>
+struct HasTarget<Law, std::void_t<decltype(std::declval<const Law&>().target)>> : std::true_type {};
+}  // namespace detail
+
+/// Wraps one law struct of control/laws.hpp; its name is Law::kKind.
+template <typename Law>
+class LawAdapter final : public RateLaw {
+ public:
+  explicit LawAdapter(Law law) : law(std::move(law)), kind_(Law::kKind) {}
+  const std::string& kind() const override { return kind_; }
+  TaskFrame taskFrame() const override { return law.taskFrame(); }
+  PhaseState begin(const PlanarTerms& terms) const override { return law.begin(terms); }
+  void rates(const PlanarTerms& terms, const PhaseState& state, double t, LawWorkspace& ws,
+             Eigen::VectorXd& dtheta) const override {
+    law.rates(terms, state, t, ws, dtheta);
+  }
+  void rates(const PlanarTermsTpl<DualD>& terms, const PhaseState& state, const DualD& t, LawWorkspaceTpl<DualD>& ws,
+             VectorXdual& dtheta) const override {
+    law.rates(terms, state, t, ws, dtheta);
+  }
+  const Eigen::Matrix2Xd& taskJacobian(const PlanarTerms& terms, LawWorkspace& ws) const override {
+    return law.taskJacobian(terms, ws);
+  }
+  const EndEffectorTarget* target() const override {
+    if constexpr (detail::HasTarget<Law>::value)
+      return &law.target;
+    else
+      return nullptr;
+  }
+  const Law law;  ///< the wrapped parameters
+
+ private:
+  std::string kind_;
+};
+
+/// A shared RateLaw from a law struct, named by the law's kind (Law::kKind).
+template <typename Law>
+std::shared_ptr<const RateLaw> makeLaw(Law law) {
+  return std::make_shared<const LawAdapter<Law>>(std::move(law));
+}
+
+}  // namespace rnsim
