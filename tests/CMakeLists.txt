@@ -15,6 +15,11 @@ rnsim_unit_test(test_model unit/model/test_model.cpp unit/io/test_urdf.cpp unit/
 rnsim_unit_test(test_algorithm unit/algorithm/test_dynamics.cpp unit/algorithm/test_reduced.cpp)
 rnsim_unit_test(test_no_alloc unit/algorithm/test_no_alloc.cpp)
 rnsim_unit_test(test_float unit/algorithm/test_float.cpp)
+# GCC 12 reports a false -Wstringop-overread inside Eigen's vectorized float assignment
+# (a 16-byte packet over a 12-byte Vector3f, guarded at run time); keep the build quiet.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(test_float PRIVATE -Wno-stringop-overread)
+endif()
 rnsim_unit_test(test_integration unit/sim/test_integration.cpp)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/control/CMakeLists.txt)
   include(unit/control/CMakeLists.txt)

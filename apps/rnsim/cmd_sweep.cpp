@@ -66,9 +66,9 @@ void parseShard(const std::string& s, int& k, int& n) {
     n = std::stoi(s.substr(slash + 1), &p2);
     if (p1 != slash || p2 != s.size() - slash - 1) throw std::invalid_argument("");
   } catch (const std::exception&) {
-    throw rnsim::PlanError("--shard '" + s + "': expected K/N, e.g. 2/8");
+    throw UsageError("--shard '" + s + "': expected K/N, e.g. 2/8");
   }
-  if (n < 1 || k < 1 || k > n) throw rnsim::PlanError("--shard '" + s + "': need 1 <= K <= N");
+  if (n < 1 || k < 1 || k > n) throw UsageError("--shard '" + s + "': need 1 <= K <= N");
 }
 
 void writeText(const std::string& path, const std::string& text) {

@@ -20,10 +20,19 @@ enum ExitCode : int {
   kOutputError = 6,       ///< output file not writable
 };
 
+/// A bad command-line value found after CLI11's parse (e.g. --shard 3/2): exit 2.
+class UsageError : public rnsim::Error {
+ public:
+  using rnsim::Error::Error;
+};
+
 /// Runs @p body, maps rnsim errors to exit codes and prints them as one line.
 inline int guarded(const std::function<int()>& body) {
   try {
     return body();
+  } catch (const UsageError& e) {
+    std::cerr << "rnsim: usage error: " << e.what() << " (run 'rnsim --help')\n";
+    return kUsage;
   } catch (const rnsim::PlanError& e) {
     std::cerr << "rnsim: error: " << e.what() << "\n";
     return kInputError;

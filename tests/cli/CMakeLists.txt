@@ -79,7 +79,7 @@ set_tests_properties(cli.sweep_determinism PROPERTIES LABELS cli)
 cli_case(sweep_unknown_key 3 "bad_sweep.yaml:5:29: laws\\[0\\]\\.kpp: unknown key 'kpp'" ${RNSIM} sweep ${CASES}/bad_sweep.yaml -o out.csv)
 cli_case(sweep_bad_region 3 "bad_sweep_region.yaml:5:47: targets\\.random\\.region: unknown value 'middle'" ${RNSIM} sweep ${CASES}/bad_sweep_region.yaml -o out.csv)
 cli_case(sweep_missing_file 3 "nope.yaml: cannot open sweep file" ${RNSIM} sweep nope.yaml -o out.csv)
-cli_case(sweep_bad_shard 3 "--shard '4/3': need 1 <= K <= N" ${RNSIM} sweep ${CASES}/small_sweep.yaml --shard 4/3 -o out.csv)
+cli_case(sweep_bad_shard 2 "usage error: --shard '4/3': need 1 <= K <= N" ${RNSIM} sweep ${CASES}/small_sweep.yaml --shard 4/3 -o out.csv)
 cli_case(sweep_merge_not_csv 3 "small_sweep.yaml:1: not an rnsim sweep CSV" ${RNSIM} sweep-merge -o out.csv ${CASES}/small_sweep.yaml)
 
 # Foundation-issue regressions: a misspelt key is reported as the unknown key with the
