@@ -26,6 +26,12 @@ std::string flagName(int flag) {
   return s;
 }
 
+// A CVodeGet* query: its flag checked (CVODE's getters fail only on a null or
+// uninitialised memory block, which would be a bug here, so say which call failed).
+void checkGet(int flag, const char* what) {
+  if (flag != CV_SUCCESS) throw IntegrationError(std::string("CVODE ") + what + " failed with " + flagName(flag));
+}
+
 }  // namespace
 
 struct Integrator::Impl {
@@ -89,7 +95,7 @@ struct Integrator::Impl {
     const int n = self->n;
     if (CVodeGetErrWeights(self->mem, ewt) != CV_SUCCESS) return -1;
     realtype h = 0;
-    CVodeGetCurrentStep(self->mem, &h);
+    if (CVodeGetCurrentStep(self->mem, &h) != CV_SUCCESS) return -1;
     const double* w = N_VGetArrayPointer(ewt);
     const double* f0 = N_VGetArrayPointer(fy);
     const double* f1 = N_VGetArrayPointer(ftemp);
@@ -134,21 +140,21 @@ struct Integrator::Impl {
     IntegratorStats s;
     if (!initialized) return s;
     long v = 0;
-    CVodeGetNumSteps(mem, &v);
+    checkGet(CVodeGetNumSteps(mem, &v), "CVodeGetNumSteps");
     s.steps = v;
-    CVodeGetNumRhsEvals(mem, &v);
+    checkGet(CVodeGetNumRhsEvals(mem, &v), "CVodeGetNumRhsEvals");
     s.rhs_evals = v;
     if (opt.method == Method::Bdf) {
       s.rhs_evals += dq_rhs_evals;
-      CVodeGetNumJacEvals(mem, &v);
+      checkGet(CVodeGetNumJacEvals(mem, &v), "CVodeGetNumJacEvals");
       s.jacobian_evals = v;
     }
-    CVodeGetNumErrTestFails(mem, &v);
+    checkGet(CVodeGetNumErrTestFails(mem, &v), "CVodeGetNumErrTestFails");
     s.error_test_failures = v;
-    CVodeGetNumNonlinSolvConvFails(mem, &v);
+    checkGet(CVodeGetNumNonlinSolvConvFails(mem, &v), "CVodeGetNumNonlinSolvConvFails");
     s.nonlinear_failures = v;
     realtype h = 0;
-    CVodeGetLastStep(mem, &h);
+    checkGet(CVodeGetLastStep(mem, &h), "CVodeGetLastStep");
     s.last_step = h;
     return s;
   }
@@ -236,7 +242,7 @@ double Integrator::advance(double t_out, Eigen::Ref<Eigen::VectorXd> y) {
   }
   if (flag < 0) {
     realtype tc = t;
-    CVodeGetCurrentTime(d.mem, &tc);
+    if (CVodeGetCurrentTime(d.mem, &tc) != CV_SUCCESS) tc = t;  // keep CVode's own failure as the message
     d.fail("CVode", flag, tc);
   }
   y = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(d.y), d.n);

@@ -1,4 +1,5 @@
 // CSV, text and JSON output, written atomically.
+#include "rnsim/io/format.hpp"
 #include "rnsim/io/output.hpp"
 
 #include <unistd.h>
@@ -17,19 +18,9 @@ namespace rnsim {
 namespace {
 constexpr double kRadToDeg = 180.0 / M_PI;
 
-std::string num(double v, int prec = 6) {
-  if (std::isnan(v)) return "nan";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*g", prec, v);
-  return buf;
-}
+std::string num(double v, int prec = 6) { return formatNumber(v, prec); }
 
-std::string jsonNum(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.12g", v);
-  return buf;
-}
+std::string jsonNum(double v) { return std::isfinite(v) ? formatNumber(v, 12) : "null"; }
 
 std::string jsonStr(const std::string& s) {
   std::string o = "\"";

@@ -1,6 +1,7 @@
 // validatePlan: the checks of a parsed plan that need the robot's geometry.
 #include <sstream>
 
+#include "rnsim/io/format.hpp"
 #include "rnsim/algorithm/terms.hpp"
 #include "rnsim/control/diagnostics.hpp"
 #include "rnsim/io/plan.hpp"
@@ -9,12 +10,7 @@ namespace rnsim {
 
 namespace {
 
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
+std::string num(double v) { return formatNumber(v, 10); }
 
 std::string prefixed(const std::string& where, const std::string& what) {
   return where.empty() ? what : where + ": " + what;

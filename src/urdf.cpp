@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 
+#include "rnsim/io/format.hpp"
 #include "rnsim/io/urdf.hpp"
 
 namespace rnsim {
@@ -31,12 +32,7 @@ std::mutex& parserMutex() {
   return m;
 }
 
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
+std::string num(double v) { return formatNumber(v, 10); }
 
 std::string oneLine(std::string s) {
   for (char& c : s)
@@ -158,6 +154,21 @@ Model build(const urdf::ModelInterface& u, const std::string& src, const UrdfOpt
         fail("joint '" + j.name + "': type 'planar' is not supported (use revolute, prismatic or fixed)");
       default:
         fail("joint '" + j.name + "': unsupported joint type");
+    }
+    if (j.limits && s.joint != JointType::Fixed) {
+      // URDF: lower/upper bound revolute and prismatic joints (not continuous ones);
+      // velocity and effort of 0 mean "not given" here (ROS's convention for passive joints)
+      if (j.type != urdf::Joint::CONTINUOUS && (j.limits->lower != 0 || j.limits->upper != 0)) {
+        s.limits.lower = j.limits->lower;
+        s.limits.upper = j.limits->upper;
+      }
+      if (j.limits->velocity > 0) s.limits.velocity = j.limits->velocity;
+      if (j.limits->effort > 0) s.limits.effort = j.limits->effort;
+      if (!std::isfinite(j.limits->lower) || !std::isfinite(j.limits->upper) || j.limits->velocity < 0 ||
+          j.limits->effort < 0 || j.limits->lower > j.limits->upper)
+        fail("joint '" + j.name + "': <limit lower=\"" + num(j.limits->lower) + "\" upper=\"" + num(j.limits->upper) +
+             "\" velocity=\"" + num(j.limits->velocity) + "\" effort=\"" + num(j.limits->effort) +
+             "\"> needs lower <= upper and velocity, effort >= 0");
     }
     inertialOf(*link, s.mass, s.com, s.izz);
     try {

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "rnsim/io/format.hpp"
 #include "rnsim/io/urdf.hpp"
 #include "rnsim/model/model.hpp"
 #include "rnsim/sim/integrator.hpp"
@@ -21,12 +22,7 @@ namespace yamlio {
 
 constexpr double kDeg = M_PI / 180.0;
 
-inline std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
+inline std::string fmt(double v) { return formatNumber(v, 10); }
 
 inline std::string join(const std::vector<std::string>& v) {
   std::string s;

@@ -39,3 +39,10 @@ namespace detail {
       ::rnsim::detail::argumentSizeError(function, argument, rnsim_expected_, rnsim_actual_);             \
   } while (false)
 #endif
+
+/// Throws ArgumentError unless @p data was built for @p model (DataTpl(model)).
+#define RNSIM_CHECK_DATA(function, model, data)                                            \
+  do {                                                                                     \
+    RNSIM_CHECK_ARGUMENT_SIZE(function, "data (bodies)", (data).angle.size(), (model).nb()); \
+    RNSIM_CHECK_ARGUMENT_SIZE(function, "data (dofs)", (data).H.rows(), (model).nq());       \
+  } while (false)

@@ -170,6 +170,7 @@ const typename DataTpl<Scalar>::VectorX& forwardDynamics(const ModelTpl<Scalar>&
                                                          const Eigen::MatrixBase<DV>& qd,
                                                          const Scalar& tau_rw,
                                                          const Eigen::MatrixBase<DT>& tau_m) {
+  RNSIM_CHECK_ARGUMENT_SIZE("forwardDynamics", "tau_m", tau_m.size(), model.nj());
   forwardKinematics(model, data, q);
   forwardVelocities(model, data, qd);
   massMatrix(model, data);
@@ -348,6 +349,8 @@ const typename DataTpl<Scalar>::VectorX& forwardDynamicsAba(const ModelTpl<Scala
                                                             const Eigen::MatrixBase<DV>& qd,
                                                             const Scalar& tau_rw,
                                                             const Eigen::MatrixBase<DT>& tau_m) {
+  RNSIM_CHECK_ARGUMENT_SIZE("forwardDynamicsAba", "qd", qd.size(), model.nq());
+  RNSIM_CHECK_ARGUMENT_SIZE("forwardDynamicsAba", "tau_m", tau_m.size(), model.nj());
   forwardKinematics(model, data, q);
   const Scalar w = qd(2);
   const auto o = data.origin.col(0);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "rnsim/algorithm/planar.hpp"
+#include "rnsim/check.hpp"
 #include "rnsim/model/data.hpp"
 
 namespace rnsim {
@@ -14,6 +15,8 @@ namespace rnsim {
 template <typename Scalar, typename DQ>
 void forwardKinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
                        const Eigen::MatrixBase<DQ>& q) {
+  RNSIM_CHECK_DATA("forwardKinematics", model, data);
+  RNSIM_CHECK_ARGUMENT_SIZE("forwardKinematics", "q", q.size(), model.nq());
   using planar::rotate;
   using std::cos;
   using std::sin;
@@ -60,6 +63,8 @@ void forwardKinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
 template <typename Scalar, typename DV>
 void forwardVelocities(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
                        const Eigen::MatrixBase<DV>& qd) {
+  RNSIM_CHECK_DATA("forwardVelocities", model, data);
+  RNSIM_CHECK_ARGUMENT_SIZE("forwardVelocities", "qd", qd.size(), model.nq());
   using planar::perp;
   data.omega(0) = qd(2);
   data.v_origin.col(0) = qd.template head<2>();

@@ -44,6 +44,8 @@ template <typename Scalar, typename DR, typename DC>
 Eigen::Matrix<Scalar, 2, 1> reducedKinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
                                               const Eigen::MatrixBase<DR>& r,
                                               const Eigen::MatrixBase<DC>& com, bool full_mass_matrix = true) {
+  RNSIM_CHECK_ARGUMENT_SIZE("reducedKinematics", "r", r.size(), model.nj() + 1);
+  RNSIM_CHECK_ARGUMENT_SIZE("reducedKinematics", "com", com.size(), 2);
   data.q(0) = Scalar(0);
   data.q(1) = Scalar(0);
   data.q.tail(model.nj() + 1) = r;
@@ -108,6 +110,7 @@ const typename DataTpl<Scalar>::MatrixX& reducedDynamics(const ModelTpl<Scalar>&
                                                          const Eigen::MatrixBase<DRD>& rd,
                                                          const Eigen::MatrixBase<DC>& com) {
   const int nr = model.nj() + 1;
+  RNSIM_CHECK_ARGUMENT_SIZE("reducedDynamics", "rd", rd.size(), nr);
   reducedKinematics(model, data, r, com);
   data.qd.template head<2>() = baseVelocityFromMomentum(model, data, rd);
   data.qd.tail(nr) = rd;
@@ -127,6 +130,7 @@ const typename DataTpl<Scalar>::VectorX& reducedForwardDynamics(
     const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const Eigen::MatrixBase<DR>& r,
     const Eigen::MatrixBase<DRD>& rd, const Eigen::MatrixBase<DC>& com, const Scalar& tau_rw,
     const Eigen::MatrixBase<DT>& tau_m) {
+  RNSIM_CHECK_ARGUMENT_SIZE("reducedForwardDynamics", "tau_m", tau_m.size(), model.nj());
   reducedDynamics(model, data, r, rd, com);
   data.rrhs(0) = tau_rw;
   data.rrhs.tail(model.nj()) = tau_m;
@@ -150,6 +154,10 @@ const typename DataTpl<Scalar>::VectorX& reducedForwardDynamicsAba(
     const Eigen::MatrixBase<DT>& tau_m) {
   using Vector2 = Eigen::Matrix<Scalar, 2, 1>;
   const int n = model.nj(), nb = model.nb();
+  RNSIM_CHECK_ARGUMENT_SIZE("reducedForwardDynamicsAba", "r", r.size(), n + 1);
+  RNSIM_CHECK_ARGUMENT_SIZE("reducedForwardDynamicsAba", "rd", rd.size(), n + 1);
+  RNSIM_CHECK_ARGUMENT_SIZE("reducedForwardDynamicsAba", "com", com.size(), 2);
+  RNSIM_CHECK_ARGUMENT_SIZE("reducedForwardDynamicsAba", "tau_m", tau_m.size(), n);
   data.q(0) = Scalar(0);
   data.q(1) = Scalar(0);
   data.q.tail(n + 1) = r;

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <cmath>
 
+#include "rnsim/check.hpp"
 #include "rnsim/errors.hpp"
 
 namespace rnsim {
@@ -20,8 +21,10 @@ void rnsProjector(const Eigen::MatrixBase<DM>& mwm, const Eigen::MatrixBase<DP>&
   using Scalar = typename DM::Scalar;
   auto& P = const_cast<Eigen::MatrixBase<DP>&>(P_out);
   const Eigen::Index n = mwm.size();
+  RNSIM_CHECK_ARGUMENT_SIZE("rnsProjector", "P (rows)", P.rows(), n);
+  RNSIM_CHECK_ARGUMENT_SIZE("rnsProjector", "P (cols)", P.cols(), n);
   const Scalar m2 = mwm.squaredNorm();
-  P.setIdentity();  // caller sizes P (n x n)
+  P.setIdentity();
   if (m2 > Scalar(0))
     for (Eigen::Index i = 0; i < n; ++i)
       for (Eigen::Index j = 0; j < n; ++j) P(i, j) -= mwm(i) * mwm(j) / m2;
@@ -33,6 +36,7 @@ void rnsProjector(const Eigen::MatrixBase<DM>& mwm, const Eigen::MatrixBase<DP>&
 template <typename DJ, typename DP, typename DO>
 void farJacobian(const Eigen::MatrixBase<DJ>& Jv, const Eigen::MatrixBase<DP>& P,
                  const Eigen::MatrixBase<DO>& J_out) {
+  RNSIM_CHECK_ARGUMENT_SIZE("farJacobian", "P (rows)", P.rows(), Jv.cols());
   const_cast<Eigen::MatrixBase<DO>&>(J_out).noalias() = Jv * P;
 }
 
@@ -45,6 +49,8 @@ void dampedPinvApply(const Eigen::MatrixBase<DJ>& J, const Eigen::MatrixBase<DV>
   using Scalar = typename DJ::Scalar;
   using std::abs;
   auto& out = const_cast<Eigen::MatrixBase<DO>&>(out_);
+  RNSIM_CHECK_ARGUMENT_SIZE("dampedPinvApply", "J (rows)", J.rows(), 2);
+  RNSIM_CHECK_ARGUMENT_SIZE("dampedPinvApply", "v", v.size(), 2);
   Eigen::Matrix<Scalar, 2, 2> A = J * J.transpose();
   A(0, 0) += lambda * lambda;
   A(1, 1) += lambda * lambda;

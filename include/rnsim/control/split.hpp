@@ -8,6 +8,7 @@
 #include <cmath>
 #include <string>
 
+#include "rnsim/check.hpp"
 #include "rnsim/errors.hpp"
 #include "rnsim/math/dual.hpp"
 
@@ -33,6 +34,9 @@ void splitJointMap(const Scalar& mw, const Eigen::MatrixBase<DM>& mwm, int a,
   if (a < 0 || a >= n)
     throw ControlError("split-joint law: attitude joint index " + std::to_string(a) + " out of range [0, " +
                        std::to_string(n - 1) + "]");
+  RNSIM_CHECK_ARGUMENT_SIZE("splitJointMap", "G (rows)", G.rows(), n);
+  RNSIM_CHECK_ARGUMENT_SIZE("splitJointMap", "G (cols)", G.cols(), n - 1);
+  RNSIM_CHECK_ARGUMENT_SIZE("splitJointMap", "g_w", gw.size(), n);
   const Scalar ma = mwm(a);
   const Scalar norm = sqrt(mwm.squaredNorm());
   if (!(abs(ma) > Scalar(threshold) * norm))
@@ -59,6 +63,11 @@ void splitJointRates(const Scalar& mw, const Eigen::MatrixBase<DM>& mwm, int a,
   using std::abs;
   auto& dtheta = const_cast<Eigen::MatrixBase<DO>&>(dtheta_out);
   const int n = static_cast<int>(mwm.size());
+  if (a < 0 || a >= n)
+    throw ControlError("split-joint law: attitude joint index " + std::to_string(a) + " out of range [0, " +
+                       std::to_string(n - 1) + "]");
+  RNSIM_CHECK_ARGUMENT_SIZE("splitJointRates", "dtheta_free", dtheta_free.size(), n - 1);
+  RNSIM_CHECK_ARGUMENT_SIZE("splitJointRates", "dtheta", dtheta.size(), n);
   const Scalar ma = mwm(a);
   if (!(abs(ma) > Scalar(kSplitConditionThreshold) * mwm.norm()))
     throw ControlError("split-joint law: m~wm of the attitude joint is ~0: it cannot absorb the reaction");

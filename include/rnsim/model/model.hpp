@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <string>
@@ -33,6 +34,19 @@ inline const char* jointTypeName(JointType t) {
   }
 }
 
+/// Limits of a moving joint (URDF <limit>), in SI units: [rad], [rad/s], [N m] for
+/// revolute joints, [m], [m/s], [N] for prismatic ones. Infinite means none.
+struct JointLimits {
+  double lower = -std::numeric_limits<double>::infinity();   ///< position lower bound
+  double upper = std::numeric_limits<double>::infinity();    ///< position upper bound
+  double velocity = std::numeric_limits<double>::infinity(); ///< max |rate|
+  double effort = std::numeric_limits<double>::infinity();   ///< max |torque or force|
+  /// True if any limit is finite.
+  bool any() const {
+    return std::isfinite(lower) || std::isfinite(upper) || std::isfinite(velocity) || std::isfinite(effort);
+  }
+};
+
 /// One rigid body and the joint that attaches it to its parent.
 template <typename Scalar>
 struct BodyTpl {
@@ -48,6 +62,7 @@ struct BodyTpl {
   Scalar mass = Scalar(0);             ///< [kg]
   Vector2 com = Vector2::Zero();       ///< centre of mass in the body frame [m]
   Scalar izz = Scalar(0);              ///< rotational inertia about the CoM [kg m^2]
+  JointLimits limits;                  ///< limits of the joint to the parent (moving joints)
   int dof = -1;              ///< index into theta (0-based), -1 for the base and fixed joints
   int last_descendant = -1;  ///< subtree of this body is [index, last_descendant]
 };
@@ -95,6 +110,8 @@ struct ModelTpl {
       if (bodies[dof_body[k]].joint_name == joint_name) return k;
     throw ModelError("model '" + name + "': no moving joint named '" + joint_name + "'");
   }
+  /// Limits of joint k (0-based).
+  const JointLimits& jointLimits(int k) const { return bodies[dof_body[k]].limits; }
   /// Name of joint k.
   const std::string& jointName(int k) const { return bodies[dof_body[k]].joint_name; }
   /// Body whose joint is the origin of frame {A}: the first moving joint on the path
@@ -132,6 +149,7 @@ struct ModelTpl {
       c.mass = NewScalar(b.mass);
       c.com = b.com.template cast<NewScalar>();
       c.izz = NewScalar(b.izz);
+      c.limits = b.limits;
       c.dof = b.dof;
       c.last_descendant = b.last_descendant;
       m.bodies.push_back(c);
@@ -156,6 +174,7 @@ struct BodySpec {
   double mass = 0;                                     ///< [kg], > 0
   Eigen::Vector2d com = Eigen::Vector2d::Zero();       ///< CoM in body frame [m]
   double izz = 0;                                      ///< about the CoM [kg m^2], >= 0
+  JointLimits limits;                                  ///< joint limits (SI), none by default
 };
 
 /// Programmatic construction of a Model. Validates masses, inertias, names and the tree,

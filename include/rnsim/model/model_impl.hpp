@@ -2,6 +2,7 @@
 /// Inline definitions of ModelBuilder, addPointMass and planarChain (included by
 /// model.hpp; kept apart so the declarations stay readable).
 #pragma once
+#include "rnsim/io/format.hpp"
 #include <cmath>
 #include <functional>
 #include <map>
@@ -12,12 +13,7 @@ namespace rnsim {
 
 namespace detail {
 
-inline std::string num(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
+inline std::string num(double v) { return formatNumber(v, 10); }
 
 inline void checkInertial(const std::string& model, const BodySpec& s) {
   if (!std::isfinite(s.mass) || s.mass <= 0)
@@ -45,6 +41,13 @@ inline ModelBuilder::ModelBuilder(std::string model_name, std::string base_name,
 }
 
 inline ModelBuilder& ModelBuilder::addBody(const BodySpec& s) {
+  const JointLimits& l = s.limits;
+  if (std::isnan(l.lower) || std::isnan(l.upper) || !(l.lower <= l.upper))
+    throw ModelError("model '" + name_ + "': joint '" + s.joint_name + "': position limits [" + detail::num(l.lower) +
+                     ", " + detail::num(l.upper) + "] must satisfy lower <= upper");
+  if (!(l.velocity > 0) || !(l.effort > 0))
+    throw ModelError("model '" + name_ + "': joint '" + s.joint_name + "': velocity and effort limits must be > 0 (got " +
+                     detail::num(l.velocity) + ", " + detail::num(l.effort) + ")");
   detail::checkInertial(name_, s);
   bool parent_found = false;
   for (const auto& e : specs_) {
@@ -111,6 +114,7 @@ inline Model ModelBuilder::build() const {
     b.mass = s.mass;
     b.com = s.com;
     b.izz = s.izz;
+    b.limits = s.limits;
     if (b.joint != JointType::Fixed) {
       b.dof = static_cast<int>(m.dof_body.size());
       m.dof_body.push_back(i);

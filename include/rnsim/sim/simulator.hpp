@@ -80,6 +80,16 @@ struct Sample {
   double sigma_min = 0;  ///< smallest singular value of the phase's task Jacobian [m]
 };
 
+/// A joint limit (URDF <limit> or the plan's joint_limits) exceeded in a phase.
+struct LimitViolation {
+  int joint = 0;            ///< 0-based joint index
+  std::string joint_name;
+  std::string kind;         ///< "position", "velocity" or "effort"
+  double first_time = 0;    ///< first sample beyond the limit [s]
+  double worst = 0;         ///< the value furthest beyond it (SI: rad, rad/s, N m or m, m/s, N)
+  double limit = 0;         ///< the bound it crossed (SI)
+};
+
 /// Per-phase figures.
 struct PhaseReport {
   std::string name, controller;
@@ -97,8 +107,9 @@ struct PhaseReport {
   double momentum_drift = 0;          ///< max |L_total - L_total(0)| [N m s]
   long steps = 0, rhs_evals = 0;
   double wall_time = 0;               ///< [s]
-  bool constraint_violated = false;
+  bool constraint_violated = false;   ///< a task constraint or a joint limit was exceeded
   std::string constraint_message;
+  std::vector<LimitViolation> limit_violations;  ///< one per joint and kind, in order of first time
 };
 
 /// Result of a run.
@@ -138,6 +149,7 @@ class Simulator {
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  bool started_ = false;  // startPhase was called (rhs may be evaluated)
 };
 
 }  // namespace rnsim

@@ -189,3 +189,42 @@ TEST(Dynamics, MassMatrixBaseRowsMatchFullMatrix) {
     }
   }
 }
+
+// Defect 9 of the foundation issue: wrong argument sizes are ArgumentErrors naming the
+// function and the argument, never out-of-bounds reads.
+TEST(ArgumentChecks, WrongSizesThrowNamedErrors) {
+  const Model m = rnsim_test::paperModel();
+  Data d(m);
+  const Model other = planarChain(5);
+  Data d_other(other);
+  auto expectError = [](auto&& f, const std::string& needle) {
+    try {
+      f();
+      ADD_FAILURE() << "no ArgumentError for " << needle;
+    } catch (const ArgumentError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  expectError([&] { forwardKinematics(m, d, Eigen::VectorXd::Zero(5)); }, "forwardKinematics: argument 'q' has size 5, expected 6");
+  expectError([&] { forwardKinematics(m, d_other, Eigen::VectorXd::Zero(6)); }, "forwardKinematics: argument 'data (bodies)'");
+  forwardKinematics(m, d, Eigen::VectorXd::Zero(6));
+  expectError([&] { forwardVelocities(m, d, Eigen::VectorXd::Zero(4)); }, "forwardVelocities: argument 'qd'");
+  expectError([&] { forwardDynamics(m, d, Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6), 0.0, Eigen::VectorXd::Zero(2)); },
+              "forwardDynamics: argument 'tau_m' has size 2, expected 3");
+  expectError([&] { forwardDynamicsAba(m, d, Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(3), 0.0, Eigen::VectorXd::Zero(3)); },
+              "forwardDynamicsAba: argument 'qd'");
+  expectError([&] { reducedKinematics(m, d, Eigen::VectorXd::Zero(3), Eigen::Vector2d::Zero()); }, "reducedKinematics: argument 'r'");
+  expectError([&] { reducedKinematics(m, d, Eigen::VectorXd::Zero(4), Eigen::VectorXd::Zero(3)); }, "argument 'com'");
+  expectError([&] { reducedDynamics(m, d, Eigen::VectorXd::Zero(4), Eigen::VectorXd::Zero(2), Eigen::Vector2d::Zero()); },
+              "reducedDynamics: argument 'rd'");
+  expectError([&] { reducedForwardDynamicsAba(m, d, Eigen::VectorXd::Zero(4), Eigen::VectorXd::Zero(4), Eigen::Vector2d::Zero(), 0.0,
+                                              Eigen::VectorXd::Zero(4)); }, "argument 'tau_m'");
+  Eigen::MatrixXd P(2, 2);
+  expectError([&] { rnsProjector(Eigen::RowVector3d(1, 2, 3), P); }, "rnsProjector: argument 'P (rows)'");
+  Eigen::MatrixXd G(3, 3);
+  Eigen::VectorXd gw(3);
+  expectError([&] { splitJointMap(1.0, Eigen::RowVector3d(1, 2, 3), 0, G, gw); }, "splitJointMap: argument 'G (cols)'");
+  PlanarTerms terms(2);
+  expectError([&] { computeFloatingBaseTerms(m, d, 0.0, Eigen::VectorXd::Zero(3), Eigen::Vector2d::Zero().eval(),
+                                             TaskFrame::A, terms); }, "argument 'terms (joints)'");
+}

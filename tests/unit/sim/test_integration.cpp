@@ -208,7 +208,10 @@ TEST(Integration, ErrorsCarryFlagNameAndTime) {
   opt.rtol = -1;
   EXPECT_THROW(makeIntegrator(red, opt), IntegrationError);
   // an exception in the right-hand side is rethrown, not lost in C
-  Integrator bad(3, [](double t, const auto&, auto) { if (t > 0.5) throw ControlError("boom at t > 0.5"); }, {});
+  Integrator bad(3, [](double t, const auto& yy, auto yd) {
+    if (t > 0.5) throw ControlError("boom at t > 0.5");
+    yd = -yy;
+  }, {});
   Eigen::VectorXd z = Eigen::VectorXd::Ones(3);
   bad.reset(0, z);
   EXPECT_THROW(bad.advance(1.0, z), ControlError);
