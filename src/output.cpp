@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <charconv>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -221,20 +222,26 @@ std::string formatReport(const Plan& plan, const SimResult& r) {
   o << "rnsim " << RNSIM_VERSION_STRING << ": plan '" << plan.name << "' (" << plan.model.name << ", "
     << simModeName(plan.options.mode) << " mode, " << methodName(io.method) << " rtol " << num(io.rtol) << " atol "
     << num(io.atol) << ")\n";
-  char line[512];
-  std::snprintf(line, sizeof line, "%-8s %-16s %-11s %12s %10s %7s %-16s %-7s %11s %10s %7s %7s %8s\n", "phase",
+  // name and controller columns as wide as their longest entry (at least 8 and 16)
+  int wn = 8, wc = 16;
+  for (const PhaseReport& p : r.phases) {
+    wn = std::max(wn, static_cast<int>(p.name.size()));
+    wc = std::max(wc, static_cast<int>(p.controller.size()));
+  }
+  char line[1024];
+  std::snprintf(line, sizeof line, "%-*s %-*s %-11s %12s %10s %7s %-16s %-7s %11s %10s %7s %7s %8s\n", wn, "phase", wc,
                 "controller", "t [s]", "max|phi_b|", "peak|tRW|", "sat", "final error", "goal", "min|th_n|",
                 "L drift", "steps", "rhs", "wall");
   o << line;
-  std::snprintf(line, sizeof line, "%-8s %-16s %-11s %12s %10s %7s %-16s %-7s %11s %10s %7s %7s %8s\n", "", "", "",
-                "[deg]", "[N m]", "[s]", "", "", "[deg]", "[N m s]", "", "", "[ms]");
+  std::snprintf(line, sizeof line, "%-*s %-*s %-11s %12s %10s %7s %-16s %-7s %11s %10s %7s %7s %8s\n", wn, "", wc, "",
+                "", "[deg]", "[N m]", "[s]", "", "", "[deg]", "[N m s]", "", "", "[ms]");
   o << line;
   for (const PhaseReport& p : r.phases) {
     const std::string span = num(p.t_start, 4) + "-" + num(p.t_end, 4);
     const std::string err = p.has_goal ? num(p.final_error, 3) + " " + p.error_unit : "-";
     const std::string goal = !p.has_goal ? "-" : p.goal_met ? "met" : p.stalled ? "STALLED" : "MISSED";
-    std::snprintf(line, sizeof line, "%-8s %-16s %-11s %12.3g %10.4f %7.2f %-16s %-7s %11.2f %10.2g %7ld %7ld %8.2f\n",
-                  p.name.c_str(), p.controller.c_str(), span.c_str(), p.max_attitude_deg, p.peak_wheel_torque,
+    std::snprintf(line, sizeof line, "%-*s %-*s %-11s %12.3g %10.4f %7.2f %-16s %-7s %11.2f %10.2g %7ld %7ld %8.2f\n",
+                  wn, p.name.c_str(), wc, p.controller.c_str(), span.c_str(), p.max_attitude_deg, p.peak_wheel_torque,
                   p.time_saturated, err.c_str(), goal.c_str(), p.min_abs_last_joint_deg, p.momentum_drift, p.steps,
                   p.rhs_evals, p.wall_time * 1e3);
     o << line;
@@ -273,7 +280,14 @@ std::string reportJson(const Plan& plan, const SimResult& r, const std::string& 
       << ", \"min_sigma_m\": " << jsonNum(p.min_sigma) << ", \"momentum_drift_Nms\": " << jsonNum(p.momentum_drift)
       << ", \"steps\": " << p.steps << ", \"rhs_evals\": " << p.rhs_evals << ", \"wall_time_s\": " << jsonNum(p.wall_time)
       << ", \"constraint_violated\": " << (p.constraint_violated ? "true" : "false")
-      << ", \"constraint_message\": " << jsonStr(p.constraint_message) << "}";
+      << ", \"constraint_message\": " << jsonStr(p.constraint_message) << ", \"limit_violations\": [";
+    for (size_t j = 0; j < p.limit_violations.size(); ++j) {
+      const LimitViolation& v = p.limit_violations[j];
+      o << (j ? ", " : "") << "{\"joint\": " << jsonStr(v.joint_name) << ", \"kind\": " << jsonStr(v.kind)
+        << ", \"first_time_s\": " << jsonNum(v.first_time) << ", \"worst_si\": " << jsonNum(v.worst)
+        << ", \"limit_si\": " << jsonNum(v.limit) << "}";
+    }
+    o << "]}";
   }
   o << "\n  ],\n  \"steps\": " << r.stats.steps << ",\n  \"rhs_evals\": " << r.stats.rhs_evals
     << ",\n  \"wall_time_s\": " << jsonNum(r.wall_time) << "\n}\n";

@@ -53,6 +53,30 @@ void parsePhaseController(const Field& f, const ControllerSpec& spec, const Mode
   ph.wheel = spec.uses_wheel;
 }
 
+// `joint_limits: {JOINT: {position_deg: [lo, hi], velocity_deg_s: v, effort: e}}`: overrides
+// of the URDF's <limit> per joint (name or number); *_deg keys are metres for prismatic
+// joints, effort is N m or N. `.inf` removes a limit.
+void parseJointLimits(const Field& f, Model& m) {
+  f.requireMap();
+  for (auto it = f.node().begin(); it != f.node().end(); ++it) {
+    const Field key(f.file(), it->first, f.key() + "." + it->first.Scalar(), it->first.Mark());
+    const int k = jointRef(key, m);
+    const Field lim = f[it->first.Scalar()];
+    lim.allowOnly({"position_deg", "velocity_deg_s", "effort"});
+    JointLimits& l = m.bodies[m.dof_body[k]].limits;
+    const double sc = planUnitToSI(m, k);
+    if (lim.has("position_deg")) {
+      const Field pf = lim["position_deg"];
+      if (!pf.node().IsSequence() || pf.size() != 2) pf.fail("expected [lower, upper], got " + pf.shown());
+      l.lower = pf.at(0).numberOrInfinity() * sc;
+      l.upper = pf.at(1).numberOrInfinity() * sc;
+      if (!(l.lower <= l.upper)) pf.fail("lower must be <= upper");
+    }
+    if (lim.has("velocity_deg_s")) l.velocity = lim["velocity_deg_s"].positiveOrInfinity() * sc;
+    if (lim.has("effort")) l.effort = lim["effort"].positiveOrInfinity();
+  }
+}
+
 }  // namespace
 
 std::string Plan::defaultCsvPath() const {
@@ -65,7 +89,7 @@ Plan loadPlanString(const std::string& yaml, const std::string& path) {
   const YAML::Node root = parseYaml(yaml, path);
   const Field top(path, root, "", root.Mark());
   if (!root.IsMap()) top.fail("a plan must be a mapping with keys model, initial, phases, ...");
-  top.allowOnly({"name", "model", "initial", "simulation", "integrator", "constraints", "phases"});
+  top.allowOnly({"name", "model", "initial", "simulation", "integrator", "constraints", "joint_limits", "phases"});
 
   Plan plan;
   plan.path = path;
@@ -77,6 +101,8 @@ Plan loadPlanString(const std::string& yaml, const std::string& path) {
   const Model& m = plan.model;
   const int n = m.nj();
   if (n < 1) mf["urdf"].fail("the robot has no moving joint");
+
+  if (top.has("joint_limits")) parseJointLimits(top["joint_limits"], plan.model);
 
   // initial state
   const Field in = top["initial"];

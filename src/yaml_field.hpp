@@ -133,6 +133,25 @@ class Field {
     if (!std::isfinite(v)) fail("expected a finite number, got " + shown());
     return v;
   }
+  /// A number that may also be .inf or -.inf (a limit that is absent); never NaN.
+  double numberOrInfinity() const {
+    if (!node_.IsScalar()) fail("expected a number, got " + shown());
+    double v;
+    try {
+      v = node_.as<double>();
+    } catch (const YAML::Exception&) {
+      fail("expected a number, got " + shown());
+    }
+    if (std::isnan(v)) fail("expected a number or .inf, got " + shown());
+    return v;
+  }
+  /// A number > 0, or .inf.
+  double positiveOrInfinity() const {
+    const double v = numberOrInfinity();
+    if (!(v > 0)) fail("must be > 0, got " + shown());
+    return v;
+  }
+  const std::string& file() const { return file_; }
   double positive() const {
     const double v = number();
     if (!(v > 0)) fail("must be > 0, got " + shown());

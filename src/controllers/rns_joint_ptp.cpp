@@ -1,11 +1,18 @@
 // Controller `rns_joint_ptp`: reactionless joint-space PTP, the RNS projection of a
-// joint P law: dtheta = P_RNS K (theta_des - theta).
+// joint P law: dtheta = P_RNS K e, e = theta_des - theta on the controlled joints and 0
+// on the others.
 //
 // Reactionless: P_RNS projects onto the null space of m~wm (eq. 3), so m~wm dtheta = 0.
-// Lyapunov: with V = |theta_des - theta|^2 / 2 and K > 0 scalar, dV/dt = -K e^T P e <= 0
-// (P symmetric and idempotent), so the posture error never grows; it stops decreasing
-// only where P e = 0, i.e. where e is parallel to m~wm^T (the motion that would rotate
-// the base).
+// Lyapunov: with V = |e|^2 / 2 and K > 0 scalar, dV/dt = -K e^T P e <= 0 (P symmetric
+// and idempotent), so the posture error never grows; it stops decreasing only where
+// P e = 0, i.e. where e is parallel to m~wm^T (the motion that would rotate the base).
+// With every joint controlled that happens generically short of the goal (the RNS has
+// dimension n - 1: not every posture is reachable reactionlessly along a straight
+// descent); with at least one joint left free (its entry of e is 0) e can be parallel to
+// m~wm^T only if m~wm vanishes on the free joints, so the goal is reached.
+#include <cmath>
+#include <limits>
+
 #include "rnsim/control/registry.hpp"
 
 namespace rnsim::controllers_ {
@@ -14,7 +21,7 @@ namespace {
 
 struct RnsJointPtpLaw {
   static constexpr const char* kKind = "rns_joint_ptp";
-  Eigen::VectorXd goal;  ///< theta_des (dim n) [rad or m]
+  Eigen::VectorXd goal;  ///< theta_des (dim n) [rad or m], NaN for free joints
   double gain = 1.0;     ///< K [1/s]
 
   TaskFrame taskFrame() const { return TaskFrame::Inertial; }
@@ -24,7 +31,8 @@ struct RnsJointPtpLaw {
              Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& dtheta) const {
     const int n = terms.nj();
     rnsProjector(terms.Hwm, ws.P);
-    for (int i = 0; i < n; ++i) ws.p(i) = Scalar(gain) * (Scalar(goal(i)) - terms.theta(i));
+    for (int i = 0; i < n; ++i)
+      ws.p(i) = std::isnan(goal(i)) ? Scalar(0) : Scalar(gain) * (Scalar(goal(i)) - terms.theta(i));
     dtheta.resize(n);
     dtheta.noalias() = ws.P * ws.p;
   }
@@ -40,13 +48,18 @@ ControllerSpec spec_rns_joint_ptp() {
   c.name = RnsJointPtpLaw::kKind;
   c.summary = "Reactionless joint-space PTP: dtheta = P_RNS K (theta_des - theta), the RNS projection (eq. 3) of a "
               "joint P law; the posture error never grows.";
-  c.params = {{"gain", ParamType::Positive, 1.0, "1/s", "K"}};
+  c.params = {{"gain", ParamType::Positive, 1.0, "1/s", "K"},
+              {"joints", ParamType::JointList, std::numeric_limits<double>::quiet_NaN(), "",
+               "controlled joints (default: all); the others move freely"}};
   c.goal = GoalKind::Joints;
   c.make = [](const ControllerParams& p, const Model& m) {
     RnsJointPtpLaw law;
-    std::vector<int> all(static_cast<size_t>(m.nj()));
-    for (int k = 0; k < m.nj(); ++k) all[static_cast<size_t>(k)] = k;
-    law.goal = p.goalJointsSI(all, m);
+    std::vector<int> js;
+    if (p.joint_lists.count("joints")) js = p.joint_lists.at("joints");
+    for (int k = 0; js.size() < static_cast<size_t>(m.nj()) && !p.joint_lists.count("joints"); ++k) js.push_back(k);
+    const Eigen::VectorXd g = p.goalJointsSI(js, m);
+    law.goal = Eigen::VectorXd::Constant(m.nj(), std::numeric_limits<double>::quiet_NaN());
+    for (size_t i = 0; i < js.size(); ++i) law.goal(js[i]) = g(static_cast<Eigen::Index>(i));
     law.gain = p.number("gain");
     return BuiltController{makeLaw(law), law.goal};
   };

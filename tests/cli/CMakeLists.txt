@@ -55,8 +55,11 @@ cli_case(check_capture 0 "ok: plan 'capture', robot 'paper_3r' \\(3 joints\\), 4
 cli_case(check_outside_area 0 "warning: .*outside the accessible area" ${RNSIM} check ${CASES}/outside_area.yaml)
 cli_case(stall_reported 0 "STALLED" ${RNSIM} ${PLANS}/stall.yaml -o out.csv)
 cli_case(torque_open_loop 0 "push +torque" ${RNSIM} ${CASES}/torque_ok.yaml -o out.csv)
-foreach(p compare_far compare_split awkward_start rns_pinv)
-  cli_case(plan_${p} 0 "ptp|line" ${RNSIM} ${PLANS}/${p}.yaml -o out.csv --strict)
+# Every other shipped plan: goals met, attitude below 1e-8 deg (all are reactionless), no
+# constraint violated, a well-formed CSV (check_report.py).
+foreach(p compare_far compare_split awkward_start rns_pinv rns_joint_ptp)
+  add_test(NAME cli.plan_${p} COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_report.py ${RNSIM} ${PLANS}/${p}.yaml 1e-8)
+  set_tests_properties(cli.plan_${p} PROPERTIES LABELS cli)
 endforeach()
 
 # The capture plan's report against the paper's figures, in both modes.
@@ -89,3 +92,7 @@ add_test(NAME cli.prismatic_units
          COMMAND ${CMAKE_COMMAND} -DRNSIM=${RNSIM} -DPLAN=${CASES}/prismatic_units.yaml -DOUT=prismatic_units.csv
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_prismatic.cmake)
 set_tests_properties(cli.prismatic_units PROPERTIES LABELS cli)
+# Joint limits (URDF <limit> and the plan's joint_limits), checked per phase, --strict exit 5.
+add_test(NAME cli.joint_limits COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_limits.py ${RNSIM} ${CASES})
+set_tests_properties(cli.joint_limits PROPERTIES LABELS cli)
+bad_plan(joint_limits_bad 3 "joint_limits_bad.yaml:6:26: joint_limits.joint1.position_deg: lower must be <= upper")

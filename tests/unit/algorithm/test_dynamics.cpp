@@ -133,20 +133,46 @@ TEST(Dynamics, MomentaFromJacobiansAndMassMatrix) {
   }
 }
 
-TEST(Dynamics, ForwardDynamicsInvertsInverseDynamics) {
+// forwardDynamics against Lagrange's equations evaluated without H or c: the kinetic
+// energy T(q, qd) summed body by body (kineticEnergy), its partial derivatives by central
+// differences (exact in qd: T is quadratic there), and d/dt(dT/dqd) by central differences
+// along the computed motion. Q = d/dt(dT/dqd) - dT/dq must be [0, 0, tau_rw, tau_m].
+TEST(Dynamics, ForwardDynamicsSatisfiesLagrangeEquations) {
   std::mt19937 rng(6);
   for (const Model& m : models()) {
     Data d(m);
-    const Eigen::VectorXd q = randomVector(rng, m.nq(), -3, 3);
-    const Eigen::VectorXd qd = randomVector(rng, m.nq(), -1, 1);
+    const int nq = m.nq();
+    const Eigen::VectorXd q = randomVector(rng, nq, -3, 3);
+    const Eigen::VectorXd qd = randomVector(rng, nq, -1, 1);
     const Eigen::VectorXd tau = randomVector(rng, m.nj(), -5, 5);
     const double trw = 0.7;
     const Eigen::VectorXd qdd = forwardDynamics(m, d, q, qd, trw, tau);
-    Eigen::VectorXd Q = d.H * qdd + d.c;
-    EXPECT_NEAR(Q(0), 0.0, 1e-9);
-    EXPECT_NEAR(Q(1), 0.0, 1e-9);
-    EXPECT_NEAR(Q(2), trw, 1e-9);
-    EXPECT_LT((Q.tail(m.nj()) - tau).norm(), 1e-9);
+    Data e(m);
+    auto T = [&](const Eigen::VectorXd& qq, const Eigen::VectorXd& vv) {
+      forwardKinematics(m, e, qq);
+      forwardVelocities(m, e, vv);
+      return kineticEnergy(m, e);
+    };
+    auto dTdqd = [&](const Eigen::VectorXd& qq, const Eigen::VectorXd& vv, int i) {
+      const double h = 1e-3;
+      Eigen::VectorXd vp = vv, vm = vv;
+      vp(i) += h;
+      vm(i) -= h;
+      return (T(qq, vp) - T(qq, vm)) / (2 * h);
+    };
+    Eigen::VectorXd Q(nq), expected = Eigen::VectorXd::Zero(nq);
+    expected(2) = trw;
+    expected.tail(m.nj()) = tau;
+    const double h = 1e-4;
+    for (int i = 0; i < nq; ++i) {
+      const Eigen::VectorXd qp = q + h * qd + 0.5 * h * h * qdd, qm = q - h * qd + 0.5 * h * h * qdd;
+      const double ddt = (dTdqd(qp, qd + h * qdd, i) - dTdqd(qm, qd - h * qdd, i)) / (2 * h);
+      Eigen::VectorXd q1 = q, q2 = q;
+      q1(i) += h;
+      q2(i) -= h;
+      Q(i) = ddt - (T(q1, qd) - T(q2, qd)) / (2 * h);
+    }
+    EXPECT_LT((Q - expected).norm(), 1e-5 * (1 + expected.norm())) << m.name << ": Q = " << Q.transpose();
   }
 }
 

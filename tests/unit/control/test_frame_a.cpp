@@ -156,21 +156,23 @@ TEST(FrameA, ErrorNeverIncreasesAlongPtpRuns) {
   EXPECT_GE(cases, 100);
 }
 
-// The registry's rns_joint_ptp: dtheta = P_RNS K (theta_des - theta). Reactionless (the
-// base does not move), and the posture error never increases.
+// The registry's rns_joint_ptp: dtheta = P_RNS K (theta_des - theta) on joints 2, 3 with
+// joint 1 free. Reactionless (the base does not move), the posture error never increases,
+// and (one joint free) it goes to zero.
 TEST(RnsJointPtp, ReactionlessAndPostureErrorDecreasing) {
   const Model m = rnsim_test::paperModel();
   const ControllerSpec& spec = controller("rns_joint_ptp");
   ControllerParams p;
   p.spec = &spec;
-  p.goal_joints = Eigen::Vector3d(20, 100, 40);  // plan units: degrees
+  p.goal_joints = Eigen::Vector2d(100, 40);  // plan units: degrees; joint 1 free
+  p.joint_lists["joints"] = {1, 2};
   p.numbers["gain"] = 2.0;
   std::vector<Phase> ph(1);
   ph[0].name = "joint";
   ph[0].duration = 20;
   ph[0].law = spec.make(p, m).law;
   ASSERT_EQ(ph[0].law->kind(), "rns_joint_ptp");
-  const Eigen::Vector3d goal = Eigen::Vector3d(20, 100, 40) * M_PI / 180;
+  const Eigen::Vector2d goal = Eigen::Vector2d(100, 40) * M_PI / 180;
   for (SimMode mode : {SimMode::Kinematic, SimMode::Dynamic}) {
     SimOptions o;
     o.mode = mode;
@@ -179,7 +181,7 @@ TEST(RnsJointPtp, ReactionlessAndPostureErrorDecreasing) {
     Simulator sim(m, o);
     double prev = INFINITY, worst_increase = 0, max_att = 0, first = -1, last = 0;
     sim.run(Eigen::Vector3d(0.3, 1.0, 1.2), Eigen::Vector3d::Zero(), ph, [&](const Sample& s) {
-      const double e = (s.theta - goal).norm();
+      const double e = (s.theta.tail(2) - goal).norm();
       if (first < 0) first = e;
       last = e;
       worst_increase = std::max(worst_increase, e - prev);
@@ -190,6 +192,6 @@ TEST(RnsJointPtp, ReactionlessAndPostureErrorDecreasing) {
     // the servo's lag T_s lets the base turn by ~1e-5 rad; kinematic mode is exact
     EXPECT_LT(max_att, mode == SimMode::Kinematic ? 1e-12 : 1e-4) << simModeName(mode);
     EXPECT_LE(worst_increase, mode == SimMode::Kinematic ? 1e-10 : 1e-6) << simModeName(mode);
-    EXPECT_LT(last, 0.5 * first) << "the error decreases along the null space";
+    EXPECT_LT(last, 1e-4 * first) << "with joint 1 free the goal of joints 2, 3 is reached";
   }
 }

@@ -97,3 +97,16 @@ TEST(Urdf, MissingFile) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/robot.urdf: cannot open"), std::string::npos);
   }
 }
+
+// URDF <limit> is loaded into the model's joint limits (SI); continuous joints have no
+// position limit; velocity and effort of 0 mean none.
+TEST(Urdf, JointLimitsAreLoaded) {
+  const Model m = loadUrdf(RNSIM_MODELS_DIR "/../tests/cli/cases/prismatic.urdf");
+  const JointLimits& l = m.jointLimits(m.jointIndex("joint2"));
+  EXPECT_EQ(l.lower, -1.0);
+  EXPECT_EQ(l.upper, 1.0);
+  EXPECT_EQ(l.velocity, 1.0);
+  EXPECT_EQ(l.effort, 100.0);
+  EXPECT_FALSE(m.jointLimits(m.jointIndex("joint1")).any());
+  EXPECT_TRUE(std::isinf(m.jointLimits(m.jointIndex("joint3")).upper));
+}
