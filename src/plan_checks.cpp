@@ -24,7 +24,7 @@ double reachFromJoint1(const Model& m, const Eigen::VectorXd& theta0, Eigen::Vec
   forwardKinematics(m, d, q);
   joint1 = d.origin.col(m.frameABody());
   std::vector<int> chain;
-  for (int b = m.ee_body; b > 0; b = m.bodies[b].parent)
+  for (int b = m.endEffector().body; b > 0; b = m.bodies[b].parent)
     if (m.bodies[b].joint != JointType::Fixed) chain.insert(chain.begin(), b);
   double reach = 0;
   for (size_t k = 0; k < chain.size(); ++k) {

@@ -179,30 +179,35 @@ Model build(const urdf::ModelInterface& u, const std::string& src, const UrdfOpt
     body_order.push_back(link->name);
   }
 
-  // End-effector
+  // Named frames: every massless link on a fixed joint (a tool point).
+  for (const auto& [fname, f] : frames) builder.addFrame(fname, f.body, f.xy);
+  // End-effector: the frame or link the options name; else the only frame; else the
+  // origin of the last leaf body. Two or more frames and no choice: an error.
   std::string ee_link = opt.end_effector_link;
   if (ee_link.empty()) {
-    if (frames.size() == 1) {
-      ee_link = frames.begin()->first;
-    } else {
-      // last leaf body (depth-first), tip at the given offset
-      ee_link = body_order.back();
+    if (frames.size() > 1) {
+      std::string list;
+      for (const auto& fr : frames) list += (list.empty() ? "" : ", ") + fr.first;
+      fail(std::to_string(frames.size()) + " massless tool frames (" + list +
+           ") and no end-effector chosen: set model.end_effector.link in the plan (rnsim model --ee-link) to one of them");
     }
+    ee_link = frames.size() == 1 ? frames.begin()->first : body_order.back();
   }
   auto f = frames.find(ee_link);
-  Eigen::Vector2d off;
-  std::string body;
   if (f != frames.end()) {
-    body = f->second.body;
-    const double c = std::cos(f->second.yaw), s = std::sin(f->second.yaw);
-    off = f->second.xy + Eigen::Vector2d(c * opt.end_effector_offset.x() - s * opt.end_effector_offset.y(),
+    if (opt.end_effector_offset.isZero()) {
+      builder.selectEndEffector(ee_link);
+    } else {  // a point offset from the frame, in the frame's axes
+      const double c = std::cos(f->second.yaw), s = std::sin(f->second.yaw);
+      const Eigen::Vector2d off =
+          f->second.xy + Eigen::Vector2d(c * opt.end_effector_offset.x() - s * opt.end_effector_offset.y(),
                                          s * opt.end_effector_offset.x() + c * opt.end_effector_offset.y());
+      builder.setEndEffector(f->second.body, off, ee_link + "+offset");
+    }
   } else {
     if (!u.getLink(ee_link)) fail("end-effector link '" + ee_link + "' does not exist");
-    body = ee_link;
-    off = opt.end_effector_offset;
+    builder.setEndEffector(ee_link, opt.end_effector_offset, ee_link);
   }
-  builder.setEndEffector(body, off, ee_link);
   try {
     return builder.build();
   } catch (const ModelError& e) {

@@ -261,7 +261,7 @@ inline Model parseModel(const Field& mf, const std::string& source_path, std::st
     return loadUrdf(urdf_out, uo);
   } catch (const ModelError& e) {
     const std::string what = e.what();
-    if (what.find("end-effector link") != std::string::npos) mf["end_effector"]["link"].fail(what);
+    if (what.find("end-effector link") != std::string::npos && mf.has("end_effector")) mf["end_effector"]["link"].fail(what);
     mf["urdf"].fail(what);
   }
 }

@@ -42,8 +42,11 @@ void setupModel(CLI::App& app, std::function<int()>& action) {
                     i == 0 ? "-" : b.joint_name.c_str(), b.mass, com, b.izz, i == 0 ? "-" : org,
                     b.joint_angle * 180 / M_PI);
       }
-      std::printf("end-effector '%s': (%.6g, %.6g) m in body '%s'\n", m.ee_name.c_str(), m.ee_offset.x(),
-                  m.ee_offset.y(), m.bodies[m.ee_body].name.c_str());
+      for (const auto& f : m.frames)
+        std::printf("frame '%s': (%.6g, %.6g) m in body '%s'\n", f.name.c_str(), f.offset.x(), f.offset.y(),
+                    m.bodies[f.body].name.c_str());
+      std::printf("end-effector '%s': (%.6g, %.6g) m in body '%s'\n", m.endEffector().name.c_str(), m.endEffector().offset.x(),
+                  m.endEffector().offset.y(), m.bodies[m.endEffector().body].name.c_str());
       try {
         const rnsim::AccessibleArea a = rnsim::accessibleArea(m);
         std::printf("accessible area (eq. 10): R_ex = -l_1 + sum l_free = -%.6g + %.6g = %.6g m (%s)\n",

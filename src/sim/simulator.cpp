@@ -88,7 +88,7 @@ struct Simulator::Impl {
     const Eigen::MatrixXd H_minus = d.H;
     const Eigen::Vector2d ee = d.ee;
     const double M = eq.model().totalMass();
-    Model captured = addPointMass(eq.model(), eq.model().ee_body, eq.model().ee_offset, mass);
+    Model captured = addPointMass(eq.model(), eq.model().endEffector().body, eq.model().endEffector().offset, mass);
     eq.com = (M * eq.com + mass * ee) / (M + mass);
     eq.setModel(std::move(captured));
     if (!L.kinematic) {

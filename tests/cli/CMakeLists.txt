@@ -96,3 +96,8 @@ set_tests_properties(cli.prismatic_units PROPERTIES LABELS cli)
 add_test(NAME cli.joint_limits COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_limits.py ${RNSIM} ${CASES})
 set_tests_properties(cli.joint_limits PROPERTIES LABELS cli)
 bad_plan(joint_limits_bad 3 "joint_limits_bad.yaml:6:26: joint_limits.joint1.position_deg: lower must be <= upper")
+# An ambiguous end-effector (two tool frames) is an error listing them and the key to set.
+bad_plan(two_tools 3 "two_tools.yaml:3:9: model\\.urdf: .*2 massless tool frames \\(camera, end_effector\\).*set model\\.end_effector\\.link")
+cli_case(model_two_tools 3 "2 massless tool frames \\(camera, end_effector\\)" ${RNSIM} model ${CASES}/two_tools.urdf)
+cli_case(model_two_tools_chosen 0 "end-effector 'camera'" ${RNSIM} model ${CASES}/two_tools.urdf --ee-link camera)
+cli_case(two_tools_chosen 0 "hold +hold" ${RNSIM} ${CASES}/two_tools_chosen.yaml -o out.csv)

@@ -53,8 +53,8 @@ void forwardKinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
     data.cs(1, i) = s;
     data.com.col(i) = data.origin.col(i) + rotate(c, s, b.com);
   }
-  const int e = model.ee_body;
-  data.ee = data.origin.col(e) + rotate(data.cs(0, e), data.cs(1, e), model.ee_offset);
+  const int e = model.endEffector().body;
+  data.ee = data.origin.col(e) + rotate(data.cs(0, e), data.cs(1, e), model.endEffector().offset);
 }
 
 /// Body velocities and the velocity-product accelerations (qddot = 0) for qdot (dim nq).
@@ -116,7 +116,7 @@ void pointJacobian(const ModelTpl<Scalar>& model, const DataTpl<Scalar>& data, i
 template <typename Scalar>
 const Eigen::Matrix<Scalar, 2, Eigen::Dynamic>& endEffectorJacobian(const ModelTpl<Scalar>& model,
                                                                      DataTpl<Scalar>& data) {
-  pointJacobian(model, data, model.ee_body, data.ee, data.J_ee);
+  pointJacobian(model, data, model.endEffector().body, data.ee, data.J_ee);
   return data.J_ee;
 }
 

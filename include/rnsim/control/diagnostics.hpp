@@ -63,7 +63,7 @@ inline AccessibleArea accessibleArea(const Model& model) {
   Data data(model);
   forwardKinematics(model, data, Eigen::VectorXd::Zero(model.nq()));
   std::vector<int> chain;  // moving bodies from the base to the EE body
-  for (int b = model.ee_body; b > 0; b = model.bodies[b].parent)
+  for (int b = model.endEffector().body; b > 0; b = model.bodies[b].parent)
     if (model.bodies[b].joint != JointType::Fixed) chain.insert(chain.begin(), b);
   if (chain.size() < 2)
     throw ModelError("accessible area: the end-effector chain of '" + model.name + "' needs at least two joints");

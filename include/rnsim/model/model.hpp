@@ -67,6 +67,16 @@ struct BodyTpl {
   int last_descendant = -1;  ///< subtree of this body is [index, last_descendant]
 };
 
+/// A named point rigidly attached to a body (a tool frame: end-effector, camera, grasp
+/// point). A model can carry several (dual-arm robots); one is the end-effector that
+/// the plans' end-effector tasks use.
+template <typename Scalar>
+struct FrameTpl {
+  std::string name;                                            ///< unique frame name
+  int body = 0;                                                ///< body it is attached to
+  Eigen::Matrix<Scalar, 2, 1> offset = Eigen::Matrix<Scalar, 2, 1>::Zero();  ///< in the body frame [m]
+};
+
 /// Immutable planar multibody model. Build it with ModelBuilder or loadUrdf().
 template <typename Scalar>
 struct ModelTpl {
@@ -79,13 +89,23 @@ struct ModelTpl {
   /// support[b]: generalized velocity indices (into qdot, dim nq()) that move body b,
   /// root first: {0, 1, 2, then the joint dofs on the path to b}.
   std::vector<std::vector<int>> support;
-  int ee_body = 0;                  ///< end-effector body index
-  Vector2 ee_offset = Vector2::Zero();  ///< end-effector point in that body's frame [m]
-  std::string ee_name;              ///< name of the end-effector point
+  std::vector<FrameTpl<Scalar>> frames;  ///< named points on bodies (at least the end-effector)
+  int ee_frame = 0;                       ///< index into frames of the end-effector
   /// First moving body on the path from the base to the end-effector (its joint is the
   /// origin of frame {A}; joint 1 for the paper), -1 if there is none. Set by build().
   int first_ee_joint_body = -1;
 
+  /// The end-effector frame.
+  const FrameTpl<Scalar>& endEffector() const { return frames[static_cast<size_t>(ee_frame)]; }
+  /// Index of the frame called @p frame_name; ModelError listing the frames otherwise.
+  int frameIndex(const std::string& frame_name) const {
+    std::string list;
+    for (size_t i = 0; i < frames.size(); ++i) {
+      if (frames[i].name == frame_name) return static_cast<int>(i);
+      list += (i ? ", " : "") + frames[i].name;
+    }
+    throw ModelError("model '" + name + "': no frame named '" + frame_name + "' (frames: " + list + ")");
+  }
   /// Number of actuated joints n (revolute + prismatic).
   int nj() const { return static_cast<int>(dof_body.size()); }
   /// Number of generalized coordinates of the full model, 3 + n.
@@ -131,9 +151,8 @@ struct ModelTpl {
     m.name = name;
     m.dof_body = dof_body;
     m.support = support;
-    m.ee_body = ee_body;
-    m.ee_offset = ee_offset.template cast<NewScalar>();
-    m.ee_name = ee_name;
+    for (const auto& f : frames) m.frames.push_back({f.name, f.body, f.offset.template cast<NewScalar>()});
+    m.ee_frame = ee_frame;
     m.first_ee_joint_body = first_ee_joint_body;
     m.bodies.reserve(bodies.size());
     for (const auto& b : bodies) {
@@ -186,18 +205,25 @@ class ModelBuilder {
                const Eigen::Vector2d& com, double izz);
   /// Adds a body under an existing one. Returns *this for chaining.
   ModelBuilder& addBody(const BodySpec& spec);
-  /// Sets the end-effector: a point @p offset [m] in the frame of body @p body.
+  /// Adds a named frame: a point @p offset [m] in the frame of body @p body.
+  ModelBuilder& addFrame(std::string name, const std::string& body, const Eigen::Vector2d& offset);
+  /// Adds a frame (as addFrame) and makes it the end-effector.
   ModelBuilder& setEndEffector(const std::string& body, const Eigen::Vector2d& offset,
                                std::string name = "end_effector");
+  /// Makes the existing frame @p name the end-effector.
+  ModelBuilder& selectEndEffector(const std::string& name);
   /// Validates and returns the model (bodies in depth-first preorder).
   Model build() const;
 
  private:
   std::string name_;
   std::vector<BodySpec> specs_;  // specs_[0] is the base (parent empty)
-  std::string ee_body_;
-  Eigen::Vector2d ee_offset_ = Eigen::Vector2d::Zero();
-  std::string ee_name_ = "end_effector";
+  struct FrameSpec {
+    std::string name, body;
+    Eigen::Vector2d offset;
+  };
+  std::vector<FrameSpec> frames_;
+  std::string ee_frame_;  // empty: the base origin
 };
 
 /// A copy of @p model with a point mass @p mass [kg] rigidly attached at @p point [m]

@@ -37,7 +37,6 @@ inline ModelBuilder::ModelBuilder(std::string model_name, std::string base_name,
   b.izz = izz;
   detail::checkInertial(name_, b);
   specs_.push_back(b);
-  ee_body_ = specs_[0].name;
 }
 
 inline ModelBuilder& ModelBuilder::addBody(const BodySpec& s) {
@@ -75,11 +74,22 @@ inline ModelBuilder& ModelBuilder::addBody(const BodySpec& s) {
   return *this;
 }
 
+inline ModelBuilder& ModelBuilder::addFrame(std::string name, const std::string& body, const Eigen::Vector2d& offset) {
+  for (const FrameSpec& f : frames_)
+    if (f.name == name) throw ModelError("model '" + name_ + "': frame '" + name + "' defined twice");
+  if (!offset.allFinite()) throw ModelError("model '" + name_ + "': frame '" + name + "': offset must be finite");
+  frames_.push_back({std::move(name), body, offset});
+  return *this;
+}
+
 inline ModelBuilder& ModelBuilder::setEndEffector(const std::string& body, const Eigen::Vector2d& offset,
-                                           std::string name) {
-  ee_body_ = body;
-  ee_offset_ = offset;
-  ee_name_ = std::move(name);
+                                                  std::string name) {
+  ee_frame_ = name;
+  return addFrame(std::move(name), body, offset);
+}
+
+inline ModelBuilder& ModelBuilder::selectEndEffector(const std::string& name) {
+  ee_frame_ = name;
   return *this;
 }
 
@@ -138,10 +148,14 @@ inline Model ModelBuilder::build() const {
     m.support[i] = {0, 1, 2};
     m.support[i].insert(m.support[i].end(), path.rbegin(), path.rend());
   }
-  m.ee_body = m.bodyIndex(ee_body_);
-  m.ee_offset = ee_offset_;
-  m.ee_name = ee_name_;
-  for (int b = m.ee_body; b > 0; b = m.bodies[b].parent)
+  for (const FrameSpec& f : frames_) m.frames.push_back({f.name, m.bodyIndex(f.body), f.offset});
+  if (ee_frame_.empty()) {  // no end-effector given: the base origin
+    m.frames.push_back({"end_effector", 0, Eigen::Vector2d::Zero()});
+    m.ee_frame = static_cast<int>(m.frames.size()) - 1;
+  } else {
+    m.ee_frame = m.frameIndex(ee_frame_);
+  }
+  for (int b = m.endEffector().body; b > 0; b = m.bodies[b].parent)
     if (m.bodies[b].joint != JointType::Fixed) m.first_ee_joint_body = b;
   return m;
 }

@@ -52,15 +52,15 @@ TEST(Urdf, AcceptsRevolutePrismaticFixedAndNegativeAxis) {
   EXPECT_EQ(m.nj(), 3);
   EXPECT_EQ(m.bodies[2].joint, JointType::Prismatic);
   EXPECT_EQ(m.bodies[3].axis_sign, -1.0);
-  EXPECT_EQ(m.ee_name, "tool");
-  EXPECT_EQ(m.ee_body, 3);
-  EXPECT_EQ(m.ee_offset, Eigen::Vector2d(1, 0));
+  EXPECT_EQ(m.endEffector().name, "tool");
+  EXPECT_EQ(m.endEffector().body, 3);
+  EXPECT_EQ(m.endEffector().offset, Eigen::Vector2d(1, 0));
   UrdfOptions o;
   o.end_effector_link = "l2";
   o.end_effector_offset = Eigen::Vector2d(0.25, 0);
   const Model m2 = loadUrdfString(xml, "test.urdf", o);
-  EXPECT_EQ(m2.ee_body, 2);
-  EXPECT_EQ(m2.ee_offset, Eigen::Vector2d(0.25, 0));
+  EXPECT_EQ(m2.endEffector().body, 2);
+  EXPECT_EQ(m2.endEffector().offset, Eigen::Vector2d(0.25, 0));
 }
 
 TEST(Urdf, RejectsNonPlanarAndInvalidModels) {

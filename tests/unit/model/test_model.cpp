@@ -24,9 +24,9 @@ TEST(PaperRobot, MatchesConventions) {
   EXPECT_EQ(m.bodies[1].joint_xy, Eigen::Vector2d(0, 0.3));
   EXPECT_NEAR(m.bodies[1].joint_angle, M_PI, 1e-15);
   EXPECT_EQ(m.bodies[2].joint_xy, Eigen::Vector2d(1, 0));
-  EXPECT_EQ(m.ee_body, 3);
-  EXPECT_EQ(m.ee_offset, Eigen::Vector2d(1, 0));
-  EXPECT_EQ(m.ee_name, "end_effector");
+  EXPECT_EQ(m.endEffector().body, 3);
+  EXPECT_EQ(m.endEffector().offset, Eigen::Vector2d(1, 0));
+  EXPECT_EQ(m.endEffector().name, "end_effector");
   EXPECT_EQ(m.first_ee_joint_body, 1);  // frame {A} at joint 1
 
   // theta = 0: link 1 points along -x from (0, 0.3); the arm lies along -x.
@@ -83,12 +83,12 @@ TEST(Builder, RejectsBadInput) {
 
 TEST(Builder, PointMassParallelAxis) {
   const Model m = rnsim_test::paperModel();
-  const Model p = addPointMass(m, m.ee_body, m.ee_offset, 10.0);
-  const Body& b = p.bodies[m.ee_body];
+  const Model p = addPointMass(m, m.endEffector().body, m.endEffector().offset, 10.0);
+  const Body& b = p.bodies[m.endEffector().body];
   EXPECT_DOUBLE_EQ(b.mass, 30.0);
   EXPECT_NEAR(b.com.x(), (20 * 0.5 + 10 * 1.0) / 30, 1e-15);
   // rod about its own CoM + parallel axis for rod and point
   const double c = (20 * 0.5 + 10.0) / 30;
   EXPECT_NEAR(b.izz, 20.0 / 12 + 20 * (0.5 - c) * (0.5 - c) + 10 * (1 - c) * (1 - c), 1e-13);
-  EXPECT_THROW(addPointMass(m, m.ee_body, m.ee_offset, -25.0), ModelError);
+  EXPECT_THROW(addPointMass(m, m.endEffector().body, m.endEffector().offset, -25.0), ModelError);
 }
