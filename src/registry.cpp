@@ -101,10 +101,12 @@ std::string controllerTableMarkdown() {
     if (c.uses_wheel) os << " Reaction wheel on.";
     if (c.needs_dynamic) os << " Dynamic mode only.";
     os << " | "
-       << (c.goal == GoalKind::Joints ? "`joints_deg`, `tolerance_deg`"
-           : c.goal == GoalKind::EndEffector ? (c.goal_frame_A ? "`ee`, `frame` (inertial or A), `tolerance`"
-                                                               : "`ee` (inertial), `tolerance`")
-                                             : "none")
+       << (c.goal == GoalKind::Joints
+               ? "`joints_deg` (one per controlled joint; metres for prismatic ones), `tolerance_deg` (0.1)"
+           : c.goal == GoalKind::EndEffector
+               ? (c.goal_frame_A ? "`ee` [x, y] m, `frame` (`inertial` or `A`), `tolerance` m (0.001)"
+                                 : "`ee` [x, y] m (inertial), `tolerance` m (0.001)")
+               : "none")
        << " | ";
     for (size_t i = 0; i < c.params.size(); ++i) {
       const ParamSpec& p = c.params[i];

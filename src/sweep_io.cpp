@@ -1,5 +1,6 @@
 // Sweep files (yaml-cpp) and sweep CSVs.
 #include <cmath>
+#include <functional>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -42,6 +43,177 @@ std::string num(double v) {
 
 }  // namespace
 
+namespace {
+
+// mode, integrator, time_limit, tolerance, sample_dt (defaults: SweepSpec's)
+void parseSweepSettings(const Field& top, SweepSpec& spec) {
+  if (top.has("mode"))
+    spec.options.mode = top["mode"].choice({"kinematic", "dynamic"}) == "dynamic" ? SimMode::Dynamic : SimMode::Kinematic;
+  if (top.has("integrator")) parseIntegrator(top["integrator"], spec.options.integrator);
+  spec.time_limit = positiveOr(top, "time_limit", spec.time_limit);
+  spec.tolerance = positiveOr(top, "tolerance", spec.tolerance);
+  spec.options.output_dt = positiveOr(top, "sample_dt", spec.options.output_dt);
+}
+
+// laws: registered controllers with an end-effector goal in frame {A}, each once
+std::vector<SweepLaw> parseSweepLaws(const Field& lf, const Model& m) {
+  if (!lf.node().IsSequence() || lf.size() == 0) lf.fail("expected a non-empty list of laws, got " + lf.shown());
+  std::vector<std::string> sweepable;
+  for (const ControllerSpec& c : controllers())
+    if (c.goal == GoalKind::EndEffector && c.goal_frame_A) sweepable.push_back(c.name);
+  std::set<std::string> seen;
+  std::vector<SweepLaw> laws;
+  for (size_t i = 0; i < lf.size(); ++i) {
+    const Field f = lf.at(i);
+    f.requireMap();
+    SweepLaw l;
+    l.kind = f["controller"].choice(sweepable);
+    if (!seen.insert(l.kind).second) f["controller"].fail("law '" + l.kind + "' listed twice");
+    const ControllerSpec& cs = controller(l.kind);
+    std::vector<std::string> allowed = {"controller"};
+    for (const ParamSpec& ps : cs.params) allowed.push_back(ps.key);
+    f.allowOnly(allowed);
+    l.params = readControllerParams(f, cs, m);
+    laws.push_back(l);
+  }
+  return laws;
+}
+
+// Plan units (deg, or m for prismatic joints) to SI.
+Eigen::VectorXd toSI(const Eigen::VectorXd& plan_units, const Model& m) {
+  Eigen::VectorXd v = plan_units;
+  for (int k = 0; k < m.nj(); ++k) v(k) *= planUnitToSI(m, k);
+  return v;
+}
+
+// starts.ranges_deg: [min, max] per joint (default [-180, 180]; metres for prismatic joints)
+Eigen::MatrixXd startRanges(const Field& sf, int n) {
+  Eigen::MatrixXd ranges(n, 2);
+  for (int k = 0; k < n; ++k) ranges.row(k) << -180, 180;
+  if (!sf.has("ranges_deg")) return ranges;
+  const Field rf = sf["ranges_deg"];
+  if (!rf.node().IsSequence() || static_cast<int>(rf.size()) != n) rf.fail("expected " + std::to_string(n) + " [min, max] pairs");
+  for (int k = 0; k < n; ++k) {
+    const Eigen::VectorXd r = rf.at(k).vector(2);
+    if (!(r(0) <= r(1))) rf.at(k).fail("min must be <= max");
+    ranges.row(k) = r.transpose();
+  }
+  return ranges;
+}
+
+// starts.exclude: keep only starts whose |joint| (wrapped to [-180, 180]) is in [min, max] deg
+std::function<bool(const Eigen::VectorXd&)> startFilter(const Field& sf, const Model& m) {
+  if (!sf.has("exclude")) return [](const Eigen::VectorXd&) { return true; };
+  const Field ef = sf["exclude"];
+  ef.allowOnly({"joint", "min_abs_deg", "max_abs_deg"});
+  const int joint = jointRef(ef["joint"], m);
+  const double lo = nonNegativeOr(ef, "min_abs_deg", 0), hi = positiveOr(ef, "max_abs_deg", 180);
+  if (!(lo < hi)) ef.fail("min_abs_deg must be < max_abs_deg");
+  return [joint, lo, hi](const Eigen::VectorXd& th_deg) {
+    const double a = std::abs(std::remainder(th_deg(joint), 360.0));
+    return a >= lo && a <= hi;
+  };
+}
+
+// starts.random {count, seed} within the ranges, or starts.grid {steps per joint}
+std::vector<Eigen::VectorXd> parseStarts(const Field& sf, const Model& m) {
+  sf.allowOnly({"random", "grid", "ranges_deg", "exclude"});
+  const int n = m.nj();
+  const Eigen::MatrixXd ranges = startRanges(sf, n);
+  const auto keep = startFilter(sf, m);
+  if (sf.has("random") == sf.has("grid")) sf.fail("give exactly one of 'random' or 'grid'");
+  std::vector<Eigen::VectorXd> starts;
+  if (sf.has("random")) {
+    const Field rf = sf["random"];
+    rf.allowOnly({"count", "seed"});
+    const long count = static_cast<long>(rf["count"].positive());
+    std::mt19937_64 rng(static_cast<uint64_t>(nonNegativeOr(rf, "seed", 1)));
+    std::uniform_real_distribution<double> u(0, 1);
+    for (long tries = 0; static_cast<long>(starts.size()) < count;) {
+      Eigen::VectorXd th(n);
+      for (int k = 0; k < n; ++k) th(k) = ranges(k, 0) + u(rng) * (ranges(k, 1) - ranges(k, 0));
+      if (keep(th)) starts.push_back(toSI(th, m));
+      if (++tries > 1000 * count) sf["exclude"].fail("the exclusion rejects (almost) every random start");
+    }
+  } else {
+    const Field gf = sf["grid"];
+    gf.allowOnly({"steps"});
+    const Eigen::VectorXd steps = gf["steps"].vector(n);
+    std::vector<int> st(n), idx(n, 0);
+    for (int k = 0; k < n; ++k) {
+      if (steps(k) < 1 || steps(k) != std::floor(steps(k))) gf["steps"].fail("steps must be whole numbers >= 1");
+      st[k] = static_cast<int>(steps(k));
+    }
+    for (int k = 0; k >= 0;) {
+      Eigen::VectorXd th(n);
+      for (int j = 0; j < n; ++j)
+        th(j) = st[j] == 1 ? 0.5 * (ranges(j, 0) + ranges(j, 1))
+                           : ranges(j, 0) + idx[j] * (ranges(j, 1) - ranges(j, 0)) / (st[j] - 1);
+      if (keep(th)) starts.push_back(toSI(th, m));
+      for (k = n - 1; k >= 0 && ++idx[k] == st[k]; --k) idx[k] = 0;
+    }
+  }
+  if (starts.empty()) sf.fail("no start posture is left after the exclusion");
+  return starts;
+}
+
+// Radius of a uniform random target in the region's disc or annulus (area-uniform) for
+// the accessible radius R and the full reach F: inside [0, R), between [R, F),
+// outside [F, kOutsideShell F), any [0, kOutsideShell F).
+double regionRadius(const std::string& region, double R, double F, double v) {
+  if (region == "inside") return R * std::sqrt(v);
+  if (region == "between") return std::sqrt(R * R + v * (F * F - R * R));
+  if (region == "outside") return std::sqrt(F * F + v * (kOutsideShellSquared * F * F - F * F));
+  return kOutsideShell * F * std::sqrt(v);
+}
+
+// One target set in frame {A}: random {count, seed, region} or grid {x, y: [min, max, count]}
+void parseTargetSet(const Field& tf, const SweepSpec& spec, std::vector<Eigen::Vector2d>& targets) {
+  tf.allowOnly({"random", "grid"});
+  if (tf.has("random") == tf.has("grid")) tf.fail("give exactly one of 'random' or 'grid'");
+  if (tf.has("random")) {
+    const Field rf = tf["random"];
+    rf.allowOnly({"count", "seed", "region"});
+    const long count = static_cast<long>(rf["count"].positive());
+    const std::string region = rf.has("region") ? rf["region"].choice({"inside", "between", "outside", "any"}) : "inside";
+    std::mt19937_64 rng(static_cast<uint64_t>(nonNegativeOr(rf, "seed", 2)));
+    std::uniform_real_distribution<double> u(0, 1);
+    const double R = std::max(spec.r_ex, 0.0);
+    if (region == "inside" && !(R > 0)) rf["region"].fail("this robot has no accessible disc (R_ex <= 0)");
+    for (long i = 0; i < count; ++i) {
+      const double a = 2 * M_PI * u(rng), v = u(rng);
+      const double r = regionRadius(region, R, spec.reach, v);
+      targets.emplace_back(r * std::cos(a), r * std::sin(a));
+    }
+    return;
+  }
+  const Field gf = tf["grid"];
+  gf.allowOnly({"x", "y"});
+  const Eigen::VectorXd gx = gf["x"].vector(3), gy = gf["y"].vector(3);
+  for (const auto* g : {&gx, &gy})
+    if ((*g)(2) < 1 || (*g)(2) != std::floor((*g)(2)) || (*g)(0) > (*g)(1))
+      gf.fail("x and y are [min, max, count] with min <= max and a whole count >= 1");
+  const int nx = static_cast<int>(gx(2)), ny = static_cast<int>(gy(2));
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j)
+      targets.emplace_back(nx == 1 ? gx(0) : gx(0) + i * (gx(1) - gx(0)) / (nx - 1),
+                           ny == 1 ? gy(0) : gy(0) + j * (gy(1) - gy(0)) / (ny - 1));
+}
+
+// targets: one target set or a list of them
+std::vector<Eigen::Vector2d> parseTargets(const Field& tf, const SweepSpec& spec) {
+  std::vector<Eigen::Vector2d> targets;
+  if (!tf.node().IsSequence()) {
+    parseTargetSet(tf, spec, targets);
+    return targets;
+  }
+  if (tf.size() == 0) tf.fail("expected at least one target set");
+  for (size_t i = 0; i < tf.size(); ++i) parseTargetSet(tf.at(i), spec, targets);
+  return targets;
+}
+
+}  // namespace
+
 SweepPlan loadSweepString(const std::string& yaml, const std::string& path) {
   const YAML::Node root = parseYaml(yaml, path);
   const Field top(path, root, "", root.Mark());
@@ -52,7 +224,6 @@ SweepPlan loadSweepString(const std::string& yaml, const std::string& path) {
   sp.path = path;
   SweepSpec& spec = sp.spec;
   spec.name = top.has("name") ? top["name"].text() : fs::path(path).stem().string();
-
   const Field mf = top["model"];
   std::string urdf_path;
   spec.model = parseModel(mf, path, urdf_path);
@@ -61,157 +232,11 @@ SweepPlan loadSweepString(const std::string& yaml, const std::string& path) {
   } catch (const ModelError& e) {
     mf["urdf"].fail(e.what());
   }
-  const Model& m = spec.model;
-  const int n = m.nj();
-
-  spec.options.mode = SimMode::Kinematic;
-  if (top.has("mode")) spec.options.mode = top["mode"].choice({"kinematic", "dynamic"}) == "dynamic" ? SimMode::Dynamic : SimMode::Kinematic;
-  spec.options.integrator.method = Method::Bdf;  // converged PTP cases are mildly stiff
-  spec.options.integrator.rtol = 1e-10;
-  spec.options.integrator.atol = 1e-12;
-  if (top.has("integrator")) parseIntegrator(top["integrator"], spec.options.integrator);
-  spec.time_limit = positiveOr(top, "time_limit", 60);
-  spec.tolerance = positiveOr(top, "tolerance", 1e-3);
-  spec.options.output_dt = positiveOr(top, "sample_dt", 0.1);
-
-  // laws
-  const Field lf = top["laws"];
-  if (!lf.node().IsSequence() || lf.size() == 0) lf.fail("expected a non-empty list of laws, got " + lf.shown());
-  std::set<std::string> seen;
-  for (size_t i = 0; i < lf.size(); ++i) {
-    const Field f = lf.at(i);
-    f.requireMap();
-    SweepLaw l;
-    std::vector<std::string> sweepable;
-    for (const ControllerSpec& c : controllers())
-      if (c.goal == GoalKind::EndEffector && c.goal_frame_A) sweepable.push_back(c.name);
-    l.kind = f["controller"].choice(sweepable);
-    if (!seen.insert(l.kind).second) f["controller"].fail("law '" + l.kind + "' listed twice");
-    const ControllerSpec& cs = controller(l.kind);
-    std::vector<std::string> allowed = {"controller"};
-    for (const ParamSpec& ps : cs.params) allowed.push_back(ps.key);
-    f.allowOnly(allowed);
-    l.params = readControllerParams(f, cs, m);
-    spec.laws.push_back(l);
-  }
-
-  // starts
-  std::vector<Eigen::VectorXd> starts;
-  {
-    const Field sf = top["starts"];
-    sf.allowOnly({"random", "grid", "ranges_deg", "exclude"});
-    Eigen::MatrixXd ranges(n, 2);
-    for (int k = 0; k < n; ++k) ranges.row(k) << -180, 180;
-    if (sf.has("ranges_deg")) {
-      const Field rf = sf["ranges_deg"];
-      if (!rf.node().IsSequence() || static_cast<int>(rf.size()) != n) rf.fail("expected " + std::to_string(n) + " [min, max] pairs");
-      for (int k = 0; k < n; ++k) {
-        const Eigen::VectorXd r = rf.at(k).vector(2);
-        if (!(r(0) <= r(1))) rf.at(k).fail("min must be <= max");
-        ranges.row(k) = r.transpose();
-      }
-    }
-    int ex_joint = -1;
-    double ex_lo = 0, ex_hi = 180;
-    if (sf.has("exclude")) {
-      const Field ef = sf["exclude"];
-      ef.allowOnly({"joint", "min_abs_deg", "max_abs_deg"});
-      ex_joint = jointRef(ef["joint"], m);
-      ex_lo = nonNegativeOr(ef, "min_abs_deg", 0);
-      ex_hi = positiveOr(ef, "max_abs_deg", 180);
-      if (!(ex_lo < ex_hi)) ef.fail("min_abs_deg must be < max_abs_deg");
-    }
-    auto keep = [&](const Eigen::VectorXd& th) {
-      if (ex_joint < 0) return true;
-      const double a = std::abs(std::remainder(th(ex_joint), 360.0));
-      return a >= ex_lo && a <= ex_hi;
-    };
-    if (sf.has("random") == sf.has("grid")) sf.fail("give exactly one of 'random' or 'grid'");
-    if (sf.has("random")) {
-      const Field rf = sf["random"];
-      rf.allowOnly({"count", "seed"});
-      const long count = static_cast<long>(rf["count"].positive());
-      std::mt19937_64 rng(static_cast<uint64_t>(nonNegativeOr(rf, "seed", 1)));
-      std::uniform_real_distribution<double> u(0, 1);
-      long tries = 0;
-      while (static_cast<long>(starts.size()) < count) {
-        Eigen::VectorXd th(n);
-        for (int k = 0; k < n; ++k) th(k) = ranges(k, 0) + u(rng) * (ranges(k, 1) - ranges(k, 0));
-        if (keep(th)) starts.push_back(th * kDeg);
-        if (++tries > 1000 * count) sf["exclude"].fail("the exclusion rejects (almost) every random start");
-      }
-    } else {
-      const Field gf = sf["grid"];
-      gf.allowOnly({"steps"});
-      const Eigen::VectorXd steps = gf["steps"].vector(n);
-      std::vector<int> st(n);
-      for (int k = 0; k < n; ++k) {
-        if (steps(k) < 1 || steps(k) != std::floor(steps(k))) gf["steps"].fail("steps must be whole numbers >= 1");
-        st[k] = static_cast<int>(steps(k));
-      }
-      std::vector<int> idx(n, 0);
-      for (;;) {
-        Eigen::VectorXd th(n);
-        for (int k = 0; k < n; ++k)
-          th(k) = st[k] == 1 ? 0.5 * (ranges(k, 0) + ranges(k, 1))
-                             : ranges(k, 0) + idx[k] * (ranges(k, 1) - ranges(k, 0)) / (st[k] - 1);
-        if (keep(th)) starts.push_back(th * kDeg);
-        int k = n - 1;
-        while (k >= 0 && ++idx[k] == st[k]) idx[k--] = 0;
-        if (k < 0) break;
-      }
-    }
-    if (starts.empty()) sf.fail("no start posture is left after the exclusion");
-  }
-
-  // targets, frame {A}: one target set, or a list of them
-  std::vector<Eigen::Vector2d> targets;
-  auto targetSet = [&](const Field& tf) {
-    tf.allowOnly({"random", "grid"});
-    if (tf.has("random") == tf.has("grid")) tf.fail("give exactly one of 'random' or 'grid'");
-    if (tf.has("random")) {
-      const Field rf = tf["random"];
-      rf.allowOnly({"count", "seed", "region"});
-      const long count = static_cast<long>(rf["count"].positive());
-      const std::string region = rf.has("region") ? rf["region"].choice({"inside", "between", "outside", "any"}) : "inside";
-      std::mt19937_64 rng(static_cast<uint64_t>(nonNegativeOr(rf, "seed", 2)));
-      std::uniform_real_distribution<double> u(0, 1);
-      const double R = std::max(spec.r_ex, 0.0), F = spec.reach;
-      if (region == "inside" && !(R > 0)) rf["region"].fail("this robot has no accessible disc (R_ex <= 0)");
-      for (long i = 0; i < count; ++i) {
-        const double a = 2 * M_PI * u(rng), v = u(rng);
-        double r;
-        if (region == "inside") r = R * std::sqrt(v);
-        else if (region == "between") r = std::sqrt(R * R + v * (F * F - R * R));
-        else if (region == "outside") r = std::sqrt(F * F + v * (1.44 * F * F - F * F));
-        else r = 1.2 * F * std::sqrt(v);
-        targets.emplace_back(r * std::cos(a), r * std::sin(a));
-      }
-    } else {
-      const Field gf = tf["grid"];
-      gf.allowOnly({"x", "y"});
-      const Eigen::VectorXd gx = gf["x"].vector(3), gy = gf["y"].vector(3);
-      for (const auto* g : {&gx, &gy})
-        if ((*g)(2) < 1 || (*g)(2) != std::floor((*g)(2)) || (*g)(0) > (*g)(1))
-          gf.fail("x and y are [min, max, count] with min <= max and a whole count >= 1");
-      const int nx = static_cast<int>(gx(2)), ny = static_cast<int>(gy(2));
-      for (int i = 0; i < nx; ++i)
-        for (int j = 0; j < ny; ++j)
-          targets.emplace_back(nx == 1 ? gx(0) : gx(0) + i * (gx(1) - gx(0)) / (nx - 1),
-                               ny == 1 ? gy(0) : gy(0) + j * (gy(1) - gy(0)) / (ny - 1));
-    }
-  };
-  {
-    const Field tf = top["targets"];
-    if (tf.node().IsSequence()) {
-      if (tf.size() == 0) tf.fail("expected at least one target set");
-      for (size_t i = 0; i < tf.size(); ++i) targetSet(tf.at(i));
-    } else {
-      targetSet(tf);
-    }
-  }
-
-  long id = 0;
+  parseSweepSettings(top, spec);
+  spec.laws = parseSweepLaws(top["laws"], spec.model);
+  const std::vector<Eigen::VectorXd> starts = parseStarts(top["starts"], spec.model);
+  const std::vector<Eigen::Vector2d> targets = parseTargets(top["targets"], spec);
+  long id = 0;  // case order: start, then target, then law
   for (const auto& s : starts)
     for (const auto& t : targets)
       for (int l = 0; l < static_cast<int>(spec.laws.size()); ++l) {
@@ -236,20 +261,25 @@ std::vector<size_t> shardIndices(size_t total, int k, int n) {
 
 std::string sweepCsvHeader(const SweepPlan& plan) {
   std::string h = "case,law";
-  for (int k = 0; k < plan.spec.model.nj(); ++k) h += ",start_" + plan.spec.model.jointName(k) + "_deg";
+  const Model& m = plan.spec.model;
+  auto unit = [&](int k) { return m.bodies[m.dof_body[k]].joint == JointType::Prismatic ? "_m" : "_deg"; };
+  for (int k = 0; k < m.nj(); ++k) h += ",start_" + m.jointName(k) + unit(k);
   h += ",target_A_x_m,target_A_y_m,region,outcome,final_error_m,time_to_tol_s,max_attitude_deg,min_sigma_m,steps,rhs_evals";
-  for (int k = 0; k < plan.spec.model.nj(); ++k) h += ",final_" + plan.spec.model.jointName(k) + "_deg";
+  for (int k = 0; k < m.nj(); ++k) h += ",final_" + m.jointName(k) + unit(k);
+  h += ",r_ex_m,reach_m";
   return h;
 }
 
 std::string sweepCsvRow(const SweepPlan& plan, const SweepCase& c, const CaseResult& r) {
+  const Model& m = plan.spec.model;
   std::string s = std::to_string(c.id) + "," + plan.spec.laws[static_cast<size_t>(c.law)].kind;
-  for (int k = 0; k < c.theta0.size(); ++k) s += "," + num(c.theta0(k) / kDeg);
+  for (int k = 0; k < c.theta0.size(); ++k) s += "," + num(c.theta0(k) / planUnitToSI(m, k));
   s += "," + num(c.target_A(0)) + "," + num(c.target_A(1)) + "," + regionName(c.region) + "," + outcomeName(r.outcome);
   s += "," + num(r.final_error) + "," + (r.time_to_tol < 0 ? std::string("") : num(r.time_to_tol)) + "," +
        num(r.max_attitude_deg) + "," + num(r.min_sigma) + "," + std::to_string(r.steps) + "," + std::to_string(r.rhs_evals);
   for (int k = 0; k < c.theta0.size(); ++k)
-    s += "," + (r.theta_final.size() == c.theta0.size() ? num(r.theta_final(k) / kDeg) : std::string(""));
+    s += "," + (r.theta_final.size() == c.theta0.size() ? num(r.theta_final(k) / planUnitToSI(m, k)) : std::string(""));
+  s += "," + num(plan.spec.r_ex) + "," + num(plan.spec.reach);  // for tools/plot: the robot actually swept
   return s;
 }
 

@@ -11,7 +11,8 @@ function(rnsim_unit_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endfunction()
 
-rnsim_unit_test(test_model unit/model/test_model.cpp unit/io/test_urdf.cpp unit/io/test_output.cpp)
+rnsim_unit_test(test_model unit/model/test_model.cpp unit/io/test_urdf.cpp unit/io/test_output.cpp
+                unit/io/test_plan.cpp)
 rnsim_unit_test(test_algorithm unit/algorithm/test_dynamics.cpp unit/algorithm/test_reduced.cpp)
 rnsim_unit_test(test_no_alloc unit/algorithm/test_no_alloc.cpp)
 rnsim_unit_test(test_float unit/algorithm/test_float.cpp)

@@ -58,5 +58,6 @@ void setupRun(CLI::App& app, std::function<int()>& action);
 void setupCheck(CLI::App& app, std::function<int()>& action);
 void setupModel(CLI::App& app, std::function<int()>& action);
 void setupSweep(CLI::App& app, std::function<int()>& action);
+void setupControllers(CLI::App& app, std::function<int()>& action);
 
 }  // namespace rnsim_cli

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "rnsim/control/registry.hpp"
 #include "rnsim/version.hpp"
 
 int main(int argc, char** argv) {
@@ -12,7 +13,8 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     if (argv[i][0] == '-') continue;
     if (std::strcmp(argv[i], "run") && std::strcmp(argv[i], "check") && std::strcmp(argv[i], "model") &&
-        std::strcmp(argv[i], "sweep") && std::strcmp(argv[i], "sweep-merge"))
+        std::strcmp(argv[i], "sweep") && std::strcmp(argv[i], "sweep-merge") &&
+        std::strcmp(argv[i], "controllers"))
       args.insert(args.begin() + 1, run);
     break;
   }
@@ -25,18 +27,23 @@ int main(int argc, char** argv) {
       "  rnsim check PLAN.yaml         validate a plan without simulating\n"
       "  rnsim model ROBOT.urdf        print the parsed robot\n"
       "  rnsim sweep SWEEP.yaml        many PTP cases in parallel (accessible-area sweeps)\n"
-      "  rnsim sweep-merge -o OUT SHARDS...   join sweep shards\n\n"
+      "  rnsim sweep-merge -o OUT SHARDS...   join sweep shards\n"
+      "  rnsim controllers             the controllers a plan can use, with their keys\n\n"
       "Exit codes: 0 ok, 2 usage, 3 invalid input (plan/URDF), 4 simulation failed (CVODE or\n"
       "controller), 5 task constraint violated or goal missed (with --strict), 6 output not writable.",
       "rnsim"};
   app.set_version_flag("-V,--version", "rnsim " RNSIM_VERSION_STRING);
   app.require_subcommand(1);
-  app.footer("Plan keys: docs/plan.md. Units: SI, angles in degrees in plans and CSV.");
+  std::string names;
+  for (const std::string& n : rnsim::controllerNames()) names += (names.empty() ? "" : ", ") + n;
+  app.footer("Controllers: " + names + " (rnsim controllers lists their keys).\nPlan keys: docs/plan.md. Units: SI; "
+             "angles in degrees in plans and CSV (metres for prismatic joints).");
   std::function<int()> action;
   rnsim_cli::setupRun(app, action);
   rnsim_cli::setupCheck(app, action);
   rnsim_cli::setupModel(app, action);
   rnsim_cli::setupSweep(app, action);
+  rnsim_cli::setupControllers(app, action);
   try {
     app.parse(static_cast<int>(args.size()), args.data());
   } catch (const CLI::CallForHelp& e) {

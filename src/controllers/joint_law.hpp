@@ -13,7 +13,8 @@ inline std::vector<ParamSpec> jointParams(bool attitude_joint) {
   std::vector<ParamSpec> p = {
       {"gain", ParamType::Positive, 3.0, "1/s", "K_ptheta of eq. (11)"},
       {"joints", ParamType::JointList, std::numeric_limits<double>::quiet_NaN(), "",
-       "controlled joints (default: all, or all but attitude_joint)"},
+       attitude_joint ? "controlled joints (default: all, or all but attitude_joint); others hold"
+                      : "controlled joints (default: all); others hold"},
   };
   if (attitude_joint)
     p.push_back({"attitude_joint", ParamType::Joint, std::numeric_limits<double>::quiet_NaN(), "",

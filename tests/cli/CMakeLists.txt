@@ -101,3 +101,13 @@ bad_plan(two_tools 3 "two_tools.yaml:3:9: model\\.urdf: .*2 massless tool frames
 cli_case(model_two_tools 3 "2 massless tool frames \\(camera, end_effector\\)" ${RNSIM} model ${CASES}/two_tools.urdf)
 cli_case(model_two_tools_chosen 0 "end-effector 'camera'" ${RNSIM} model ${CASES}/two_tools.urdf --ee-link camera)
 cli_case(two_tools_chosen 0 "hold +hold" ${RNSIM} ${CASES}/two_tools_chosen.yaml -o out.csv)
+# tools/plot --sweep draws the R_ex and reach of the robot in the sweep's own CSV.
+add_test(NAME tools.plot_sweep_other_robot
+         COMMAND sh -c "d=$(mktemp -d) && ${RNSIM} sweep '${CASES}/other_robot_sweep.yaml' -q -j 1 -o \"$d/s.csv\" && \
+'${PROJECT_SOURCE_DIR}/tools/plot' --sweep \"$d/s.csv\" > \"$d/out.txt\" && cat \"$d/out.txt\" && \
+grep -q 'R_ex = 0.509902 m, full reach = 2.5099 m' \"$d/out.txt\" && test -s \"$d/s-map.png\"; s=$?; rm -rf \"$d\"; exit $s")
+set_tests_properties(tools.plot_sweep_other_robot PROPERTIES LABELS cli)
+# docs/plan.md's controller table is the registry's (rnsim controllers)
+add_test(NAME cli.docs_controller_table COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_docs_table.sh ${RNSIM} ${PROJECT_SOURCE_DIR}/docs/plan.md)
+set_tests_properties(cli.docs_controller_table PROPERTIES LABELS cli)
+cli_case(controllers 0 "\\| `rns_joint_ptp` \\|" ${RNSIM} controllers)

@@ -52,12 +52,31 @@ struct CaseResult {
   std::string message;              ///< for Failed: the error
 };
 
+/// Random targets of region "outside" lie in the shell between the full reach F and
+/// kOutsideShell F around joint 1; region "any" in the disc of that radius.
+constexpr double kOutsideShell = 1.2;
+/// kOutsideShell^2 as written in the sweep files' results (the double nearest 1.44, which
+/// 1.2 * 1.2 is not: keeping this literal keeps the shipped sweeps' targets bit-identical).
+constexpr double kOutsideShellSquared = 1.44;
+
+/// A sweep's default settings: kinematic mode, BDF (converged PTP cases are mildly
+/// stiff) at rtol 1e-10, atol 1e-12, samples every 0.1 s.
+inline SimOptions defaultSweepOptions() {
+  SimOptions o;
+  o.mode = SimMode::Kinematic;
+  o.integrator.method = Method::Bdf;
+  o.integrator.rtol = 1e-10;
+  o.integrator.atol = 1e-12;
+  o.output_dt = 0.1;
+  return o;
+}
+
 /// Everything a sweep needs besides its cases.
 struct SweepSpec {
   std::string name;
   Model model;
   std::vector<SweepLaw> laws;
-  SimOptions options;               ///< mode, integrator; output_dt is the sampling of time_to_tol
+  SimOptions options = defaultSweepOptions();  ///< mode, integrator; output_dt samples time_to_tol
   double time_limit = 60;           ///< [s]
   double tolerance = 1e-3;          ///< success: final error below this [m]
   double r_ex = 0, reach = 0;       ///< accessible radius and full reach [m] (filled by the parser)
