@@ -2,7 +2,7 @@
 // right-hand side in each mode, and the capture plan end to end (45 s simulated, CSV
 // written), for the paper's robot.
 //   build/benchmarks/rnsim_bench_control --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
-#include "rnsim/algorithm/terms.hpp"
+#include "rnsim/planar/terms.hpp"
 #include <benchmark/benchmark.h>
 
 #include <unistd.h>

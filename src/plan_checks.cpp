@@ -2,7 +2,7 @@
 #include <sstream>
 
 #include "rnsim/io/format.hpp"
-#include "rnsim/algorithm/terms.hpp"
+#include "rnsim/planar/terms.hpp"
 #include "rnsim/control/diagnostics.hpp"
 #include "rnsim/io/plan.hpp"
 

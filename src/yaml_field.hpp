@@ -14,7 +14,7 @@
 
 #include "rnsim/io/format.hpp"
 #include "rnsim/io/urdf.hpp"
-#include "rnsim/model/model.hpp"
+#include "rnsim/planar/model.hpp"
 #include "rnsim/sim/integrator.hpp"
 
 namespace rnsim {

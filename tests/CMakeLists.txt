@@ -11,11 +11,11 @@ function(rnsim_unit_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endfunction()
 
-rnsim_unit_test(test_model unit/model/test_model.cpp unit/io/test_urdf.cpp unit/io/test_output.cpp
+rnsim_unit_test(test_model unit/planar/test_model.cpp unit/io/test_urdf.cpp unit/io/test_output.cpp
                 unit/io/test_plan.cpp)
-rnsim_unit_test(test_algorithm unit/algorithm/test_dynamics.cpp unit/algorithm/test_reduced.cpp)
-rnsim_unit_test(test_no_alloc unit/algorithm/test_no_alloc.cpp)
-rnsim_unit_test(test_float unit/algorithm/test_float.cpp)
+rnsim_unit_test(test_algorithm unit/planar/test_dynamics.cpp unit/planar/test_reduced.cpp)
+rnsim_unit_test(test_no_alloc unit/planar/test_no_alloc.cpp)
+rnsim_unit_test(test_float unit/planar/test_float.cpp)
 # GCC 12 reports a false -Wstringop-overread inside Eigen's vectorized float assignment
 # (a 16-byte packet over a 12-byte Vector3f, guarded at run time); keep the build quiet.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

@@ -1,7 +1,7 @@
 // The equations of motion of one phase (kinematic and dynamic modes) and its samples.
 #include "equations.hpp"
 
-#include "rnsim/algorithm/terms.hpp"
+#include "rnsim/planar/terms.hpp"
 #include "rnsim/control/servo.hpp"
 
 namespace rnsim::sim {

@@ -8,8 +8,8 @@
 
 #include "equations.hpp"
 #include "metrics.hpp"
-#include "rnsim/algorithm/momentum.hpp"
-#include "rnsim/algorithm/reduced.hpp"
+#include "rnsim/planar/momentum.hpp"
+#include "rnsim/planar/reduced.hpp"
 #include "rnsim/io/format.hpp"
 
 namespace rnsim {

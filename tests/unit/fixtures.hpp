@@ -1,7 +1,7 @@
 // Shared robots and random states for the unit tests.
 #pragma once
 
-#include "rnsim/algorithm/terms.hpp"
+#include "rnsim/planar/terms.hpp"
 #include <random>
 
 #include "rnsim/io/urdf.hpp"

@@ -6,9 +6,9 @@
 #include <Eigen/Core>
 #include <cmath>
 
-#include "rnsim/algorithm/planar.hpp"
+#include "rnsim/planar/geometry.hpp"
 #include "rnsim/errors.hpp"
-#include "rnsim/algorithm/kinematics.hpp"
+#include "rnsim/planar/kinematics.hpp"
 
 namespace rnsim {
 

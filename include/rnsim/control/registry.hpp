@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "rnsim/control/rate_law.hpp"
-#include "rnsim/model/model.hpp"
+#include "rnsim/planar/model.hpp"
 
 namespace rnsim {
 

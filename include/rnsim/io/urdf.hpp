@@ -5,7 +5,7 @@
 #include <Eigen/Core>
 #include <string>
 
-#include "rnsim/model/model.hpp"
+#include "rnsim/planar/model.hpp"
 
 namespace rnsim {
 

@@ -5,7 +5,7 @@
 
 #include <functional>
 
-#include "rnsim/algorithm/reduced.hpp"
+#include "rnsim/planar/reduced.hpp"
 
 namespace rnsim {
 

@@ -5,7 +5,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
-#include "rnsim/model/model.hpp"
+#include "rnsim/planar/model.hpp"
 
 namespace rnsim {
 

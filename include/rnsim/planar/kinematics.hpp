@@ -3,9 +3,9 @@
 /// q = [x_b, y_b, phi_b, theta] (dim model.nq()).
 #pragma once
 
-#include "rnsim/algorithm/planar.hpp"
+#include "rnsim/planar/geometry.hpp"
 #include "rnsim/check.hpp"
-#include "rnsim/model/data.hpp"
+#include "rnsim/planar/data.hpp"
 
 namespace rnsim {
 

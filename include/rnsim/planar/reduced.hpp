@@ -11,7 +11,7 @@
 /// because H_vv is a multiple of the identity.
 #pragma once
 
-#include "rnsim/algorithm/dynamics.hpp"
+#include "rnsim/planar/dynamics.hpp"
 
 namespace rnsim {
 

@@ -3,8 +3,8 @@
 /// state r = [phi_b, theta] with the system CoM fixed, in O(n).
 #pragma once
 
-#include "rnsim/algorithm/planar.hpp"
-#include "rnsim/algorithm/reduced.hpp"
+#include "rnsim/planar/geometry.hpp"
+#include "rnsim/planar/reduced.hpp"
 #include "rnsim/control/terms.hpp"
 
 namespace rnsim {

@@ -3,7 +3,7 @@
 /// forwardKinematics (and forwardVelocities for the velocity-dependent ones).
 #pragma once
 
-#include "rnsim/algorithm/kinematics.hpp"
+#include "rnsim/planar/kinematics.hpp"
 
 namespace rnsim {
 

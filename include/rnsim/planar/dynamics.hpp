@@ -9,7 +9,7 @@
 /// qddot = 0 (planar RNEA, ch. 5). Both are O(n * depth) and allocation-free.
 #pragma once
 
-#include "rnsim/algorithm/kinematics.hpp"
+#include "rnsim/planar/kinematics.hpp"
 
 namespace rnsim {
 

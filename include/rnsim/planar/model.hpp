@@ -240,4 +240,4 @@ Model planarChain(int n, double link_length = 1.0, double link_mass = 20.0,
 
 }  // namespace rnsim
 
-#include "rnsim/model/model_impl.hpp"
+#include "rnsim/planar/model_impl.hpp"
