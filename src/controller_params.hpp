@@ -20,7 +20,7 @@ inline EndEffectorTarget readEndEffectorGoal(const Field& goal, const Controller
     if (t.frame == TaskFrame::A && !spec.goal_frame_A)
       goal["frame"].fail("controller '" + spec.name + "' takes inertial targets only");
   }
-  tolerance = positiveOr(goal, "tolerance", 1e-3);
+  tolerance = positiveOr(goal, "tolerance", kDefaultEndEffectorTolerance);
   return t;
 }
 

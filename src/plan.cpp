@@ -13,7 +13,6 @@
 #include <set>
 #include <sstream>
 
-#include "rnsim/control/servo.hpp"
 #include "rnsim/io/urdf.hpp"
 
 namespace fs = std::filesystem;
@@ -44,7 +43,7 @@ void parsePhaseController(const Field& f, const ControllerSpec& spec, const Mode
     goal.allowOnly({"joints_deg", "tolerance_deg"});
     params.goal_joints = goal["joints_deg"].vector();
     ph.goal.kind = PhaseGoal::Kind::Joints;
-    ph.goal.tolerance = positiveOr(goal, "tolerance_deg", 0.1) * kDeg;
+    ph.goal.tolerance = positiveOr(goal, "tolerance_deg", kDefaultJointToleranceDeg) * kDeg;
   }
   const BuiltController built = buildController(f, spec, params, m);
   ph.law = built.law;
@@ -85,29 +84,13 @@ std::string Plan::defaultCsvPath() const {
   return p.string();
 }
 
-Plan loadPlanString(const std::string& yaml, const std::string& path) {
-  const YAML::Node root = parseYaml(yaml, path);
-  const Field top(path, root, "", root.Mark());
-  if (!root.IsMap()) top.fail("a plan must be a mapping with keys model, initial, phases, ...");
-  top.allowOnly({"name", "model", "initial", "simulation", "integrator", "constraints", "joint_limits", "phases"});
+namespace {
 
-  Plan plan;
-  plan.path = path;
-  plan.name = top.has("name") ? top["name"].text() : fs::path(path).stem().string();
-
-  // model
-  const Field mf = top["model"];
-  plan.model = parseModel(mf, path, plan.urdf_path);
+// initial: {joints_deg, rates_deg_s} (metres and m/s for prismatic joints)
+void parseInitial(const Field& in, Plan& plan) {
   const Model& m = plan.model;
   const int n = m.nj();
-  if (n < 1) mf["urdf"].fail("the robot has no moving joint");
-
-  if (top.has("joint_limits")) parseJointLimits(top["joint_limits"], plan.model);
-
-  // initial state
-  const Field in = top["initial"];
   in.allowOnly({"joints_deg", "rates_deg_s"});
-  // degrees for revolute joints, metres for prismatic ones
   plan.theta0 = in["joints_deg"].vector(n);
   plan.dtheta0 = in.has("rates_deg_s") ? in["rates_deg_s"].vector(n) : Eigen::VectorXd::Zero(n);
   for (int k = 0; k < n; ++k) {
@@ -115,61 +98,80 @@ Plan loadPlanString(const std::string& yaml, const std::string& path) {
     plan.dtheta0(k) *= planUnitToSI(m, k);
   }
   plan.initial_where = in["joints_deg"].where();
+}
 
-  // simulation and integrator
-  if (top.has("simulation")) {
-    const Field s = top["simulation"];
-    s.allowOnly({"mode", "servo_time_constant", "output_dt"});
-    if (s.has("mode")) plan.options.mode = s["mode"].choice({"dynamic", "kinematic"}) == "dynamic" ? SimMode::Dynamic : SimMode::Kinematic;
-    plan.options.servo_time_constant = positiveOr(s, "servo_time_constant", kDefaultServoTimeConstant);
-    plan.options.output_dt = positiveOr(s, "output_dt", 0.01);
+// simulation: {mode, servo_time_constant, output_dt}; defaults are SimOptions'
+void parseSimulation(const Field& s, SimOptions& o) {
+  s.allowOnly({"mode", "servo_time_constant", "output_dt"});
+  if (s.has("mode")) o.mode = s["mode"].choice({"dynamic", "kinematic"}) == "dynamic" ? SimMode::Dynamic : SimMode::Kinematic;
+  o.servo_time_constant = positiveOr(s, "servo_time_constant", o.servo_time_constant);
+  o.output_dt = positiveOr(s, "output_dt", o.output_dt);
+}
+
+// constraints: {max_attitude_error_deg, max_wheel_torque}, on top of @p att, @p tau
+void parseConstraints(const Field& c, double& att, double& tau) {
+  c.allowOnly({"max_attitude_error_deg", "max_wheel_torque"});
+  att = positiveOr(c, "max_attitude_error_deg", att);
+  tau = positiveOr(c, "max_wheel_torque", tau);
+}
+
+// One phase: name, duration, controller (through the registry), payload, wheel, constraints.
+Phase parsePhase(const Field& f, size_t i, Plan& plan, double max_att, double max_tau) {
+  f.requireMap();
+  Phase ph;
+  ph.name = f.has("name") ? f["name"].text() : "phase" + std::to_string(i + 1);
+  ph.duration = f["duration"].positive();
+  const std::string name = f["controller"].choice(controllerNames());
+  const ControllerSpec& spec = controller(name);
+  if (spec.needs_dynamic && plan.options.mode == SimMode::Kinematic)
+    f["controller"].fail("'" + name + "' needs simulation.mode: dynamic");
+  parsePhaseController(f, spec, plan.model, ph);
+  plan.goal_where.push_back(spec.goal == GoalKind::EndEffector ? f["goal"]["ee"].where() : std::string());
+  if (f.has("payload")) {
+    const Field p = f["payload"];
+    p.allowOnly({"mass"});
+    ph.payload_mass = p["mass"].number();
+    if (ph.payload_mass == 0) p["mass"].fail("must be nonzero (omit the payload key for none)");
   }
+  if (f.has("wheel")) {
+    const Field w = f["wheel"];
+    w.allowOnly({"enabled", "kp", "kd", "tau_max"});
+    ph.wheel = w.has("enabled") ? w["enabled"].boolean() : true;
+    ph.wheel_params.kp = nonNegativeOr(w, "kp", ph.wheel_params.kp);
+    ph.wheel_params.kd = nonNegativeOr(w, "kd", ph.wheel_params.kd);
+    ph.wheel_params.tau_max = positiveOr(w, "tau_max", ph.wheel_params.tau_max);
+  }
+  if (f.has("constraints")) parseConstraints(f["constraints"], max_att, max_tau);
+  ph.max_attitude_deg = max_att;
+  ph.max_wheel_torque = max_tau;
+  return ph;
+}
+
+}  // namespace
+
+Plan loadPlanString(const std::string& yaml, const std::string& path) {
+  const YAML::Node root = parseYaml(yaml, path);
+  const Field top(path, root, "", root.Mark());
+  if (!root.IsMap()) top.fail("a plan must be a mapping with keys model, initial, phases, ...");
+  top.allowOnly({"name", "model", "initial", "simulation", "integrator", "constraints", "joint_limits", "phases"});
+  Plan plan;
+  plan.path = path;
+  plan.name = top.has("name") ? top["name"].text() : fs::path(path).stem().string();
+  const Field mf = top["model"];
+  plan.model = parseModel(mf, path, plan.urdf_path);
+  if (plan.model.nj() < 1) mf["urdf"].fail("the robot has no moving joint");
+  if (top.has("joint_limits")) parseJointLimits(top["joint_limits"], plan.model);
+  parseInitial(top["initial"], plan);
+  if (top.has("simulation")) parseSimulation(top["simulation"], plan.options);
   if (top.has("integrator")) parseIntegrator(top["integrator"], plan.options.integrator);
-
-  // global constraints
   double max_att = std::numeric_limits<double>::infinity(), max_tau = std::numeric_limits<double>::infinity();
-  auto parseConstraints = [](const Field& c, double& att, double& tau) {
-    c.allowOnly({"max_attitude_error_deg", "max_wheel_torque"});
-    att = positiveOr(c, "max_attitude_error_deg", att);
-    tau = positiveOr(c, "max_wheel_torque", tau);
-  };
   if (top.has("constraints")) parseConstraints(top["constraints"], max_att, max_tau);
-
-  // phases
   const Field phs = top["phases"];
   if (!phs.node().IsSequence() || phs.size() == 0) phs.fail("expected a non-empty list of phases, got " + phs.shown());
   std::set<std::string> names;
   for (size_t i = 0; i < phs.size(); ++i) {
-    const Field f = phs.at(i);
-    f.requireMap();
-    Phase ph;
-    ph.name = f.has("name") ? f["name"].text() : "phase" + std::to_string(i + 1);
-    if (!names.insert(ph.name).second) f["name"].fail("duplicate phase name '" + ph.name + "'");
-    ph.duration = f["duration"].positive();
-    const std::string controller = f["controller"].choice(controllerNames());
-    const ControllerSpec& spec = rnsim::controller(controller);
-    if (spec.needs_dynamic && plan.options.mode == SimMode::Kinematic)
-      f["controller"].fail("'" + controller + "' needs simulation.mode: dynamic");
-    parsePhaseController(f, spec, m, ph);
-    plan.goal_where.push_back(spec.goal == GoalKind::EndEffector ? f["goal"]["ee"].where() : std::string());
-    if (f.has("payload")) {
-      const Field p = f["payload"];
-      p.allowOnly({"mass"});
-      ph.payload_mass = p["mass"].number();
-      if (ph.payload_mass == 0) p["mass"].fail("must be nonzero (omit the payload key for none)");
-    }
-    if (f.has("wheel")) {
-      const Field w = f["wheel"];
-      w.allowOnly({"enabled", "kp", "kd", "tau_max"});
-      ph.wheel = w.has("enabled") ? w["enabled"].boolean() : true;
-      ph.wheel_params.kp = nonNegativeOr(w, "kp", ph.wheel_params.kp);
-      ph.wheel_params.kd = nonNegativeOr(w, "kd", ph.wheel_params.kd);
-      ph.wheel_params.tau_max = positiveOr(w, "tau_max", ph.wheel_params.tau_max);
-    }
-    double att = max_att, tau = max_tau;
-    if (f.has("constraints")) parseConstraints(f["constraints"], att, tau);
-    ph.max_attitude_deg = att;
-    ph.max_wheel_torque = tau;
+    Phase ph = parsePhase(phs.at(i), i, plan, max_att, max_tau);
+    if (!names.insert(ph.name).second) phs.at(i)["name"].fail("duplicate phase name '" + ph.name + "'");
     plan.phases.push_back(std::move(ph));
   }
   const std::vector<std::string> w = validatePlan(plan);

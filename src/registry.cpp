@@ -102,11 +102,13 @@ std::string controllerTableMarkdown() {
     if (c.needs_dynamic) os << " Dynamic mode only.";
     os << " | "
        << (c.goal == GoalKind::Joints
-               ? "`joints_deg` (one per controlled joint; metres for prismatic ones), `tolerance_deg` (0.1)"
+               ? "`joints_deg` (one per controlled joint; metres for prismatic ones), `tolerance_deg` (" +
+                     num(kDefaultJointToleranceDeg) + ")"
            : c.goal == GoalKind::EndEffector
-               ? (c.goal_frame_A ? "`ee` [x, y] m, `frame` (`inertial` or `A`), `tolerance` m (0.001)"
-                                 : "`ee` [x, y] m (inertial), `tolerance` m (0.001)")
-               : "none")
+               ? (c.goal_frame_A ? "`ee` [x, y] m, `frame` (`inertial` or `A`), `tolerance` m (" +
+                                       num(kDefaultEndEffectorTolerance) + ")"
+                                 : "`ee` [x, y] m (inertial), `tolerance` m (" + num(kDefaultEndEffectorTolerance) + ")")
+               : std::string("none"))
        << " | ";
     for (size_t i = 0; i < c.params.size(); ++i) {
       const ParamSpec& p = c.params[i];

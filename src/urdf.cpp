@@ -49,171 +49,196 @@ struct Frame {
   double yaw = 0;              // frame yaw in that body
 };
 
-Model build(const urdf::ModelInterface& u, const std::string& src, const UrdfOptions& opt) {
-  auto fail = [&](const std::string& what) { throw ModelError(src + ": " + what); };
-  const urdf::LinkConstSharedPtr root = u.getRoot();
+// Turns a parsed URDF into a planar Model: one method per concern, every rejection a
+// ModelError "SOURCE: what is wrong" naming the link or joint.
+class PlanarBuilder {
+ public:
+  PlanarBuilder(const urdf::ModelInterface& u, const std::string& src, const UrdfOptions& opt)
+      : u_(u), src_(src), opt_(opt) {}
+  Model build();
+
+ private:
+  [[noreturn]] void fail(const std::string& what) const { throw ModelError(src_ + ": " + what); }
+  void inertialOf(const urdf::Link& l, double& m, Eigen::Vector2d& com, double& izz) const;
+  void planarOrigin(const urdf::Joint& j, Eigen::Vector2d& xy, double& yaw) const;
+  void jointType(const urdf::Joint& j, BodySpec& s) const;
+  void jointLimits(const urdf::Joint& j, BodySpec& s) const;
+  void addLink(const urdf::Link& link, ModelBuilder& builder);
+  void chooseEndEffector(ModelBuilder& builder) const;
+
+  const urdf::ModelInterface& u_;
+  const std::string& src_;
+  const UrdfOptions& opt_;
+  std::map<std::string, Frame> frames_;  // massless fixed leaf links
+  std::vector<std::string> body_order_;
+};
+
+void PlanarBuilder::inertialOf(const urdf::Link& l, double& m, Eigen::Vector2d& com, double& izz) const {
+  const urdf::Inertial& in = *l.inertial;
+  const urdf::Pose& p = in.origin;
+  double qx, qy, qz, qw;
+  p.rotation.getQuaternion(qx, qy, qz, qw);
+  // izz of the link-frame tensor R I R^T (only the zz entry matters in the plane)
+  const Eigen::Matrix3d R = Eigen::Quaterniond(qw, qx, qy, qz).toRotationMatrix();
+  Eigen::Matrix3d I;
+  I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+  m = in.mass;
+  com = Eigen::Vector2d(p.position.x, p.position.y);
+  izz = (R * I * R.transpose())(2, 2);
+  if (!std::isfinite(m) || m <= 0) fail("link '" + l.name + "': mass must be > 0 kg, got " + num(m));
+  if (!std::isfinite(izz) || izz < 0) fail("link '" + l.name + "': izz must be >= 0 kg m^2, got " + num(izz));
+}
+
+void PlanarBuilder::planarOrigin(const urdf::Joint& j, Eigen::Vector2d& xy, double& yaw) const {
+  const urdf::Pose& p = j.parent_to_joint_origin_transform;
+  if (std::abs(p.position.z) > kTol)
+    fail("joint '" + j.name + "': origin z = " + num(p.position.z) + " m, a planar model needs z = 0");
+  double roll, pitch, y;
+  p.rotation.getRPY(roll, pitch, y);
+  if (std::abs(roll) > kTol || std::abs(pitch) > kTol)
+    fail("joint '" + j.name + "': origin rpy = (" + num(roll) + " " + num(pitch) + " " + num(y) +
+         "), a planar model needs roll = pitch = 0");
+  xy = Eigen::Vector2d(p.position.x, p.position.y);
+  yaw = y;
+}
+
+void PlanarBuilder::jointType(const urdf::Joint& j, BodySpec& s) const {
+  const urdf::Vector3& a = j.axis;
+  switch (j.type) {
+    case urdf::Joint::REVOLUTE:
+    case urdf::Joint::CONTINUOUS:
+      s.joint = JointType::Revolute;
+      if (std::abs(a.x) > kTol || std::abs(a.y) > kTol || std::abs(std::abs(a.z) - 1) > kTol)
+        fail("joint '" + j.name + "': axis (" + num(a.x) + " " + num(a.y) + " " + num(a.z) +
+             ") is not +-z; a planar revolute joint needs axis \"0 0 1\" or \"0 0 -1\"");
+      s.axis_sign = a.z > 0 ? 1.0 : -1.0;
+      return;
+    case urdf::Joint::PRISMATIC:
+      s.joint = JointType::Prismatic;
+      if (std::abs(a.z) > kTol || std::hypot(a.x, a.y) < kTol)
+        fail("joint '" + j.name + "': prismatic axis (" + num(a.x) + " " + num(a.y) + " " + num(a.z) +
+             ") must lie in the plane (z = 0)");
+      s.axis = Eigen::Vector2d(a.x, a.y);
+      return;
+    case urdf::Joint::FIXED:
+      s.joint = JointType::Fixed;
+      return;
+    case urdf::Joint::FLOATING:
+      fail("joint '" + j.name + "': type 'floating' is not supported (only the root floats)");
+    case urdf::Joint::PLANAR:
+      fail("joint '" + j.name + "': type 'planar' is not supported (use revolute, prismatic or fixed)");
+    default:
+      fail("joint '" + j.name + "': unsupported joint type");
+  }
+}
+
+// URDF: lower/upper bound revolute and prismatic joints (not continuous ones; both 0 means
+// not given); velocity and effort of 0 mean "not given" (ROS's convention for passive joints).
+void PlanarBuilder::jointLimits(const urdf::Joint& j, BodySpec& s) const {
+  if (!j.limits || s.joint == JointType::Fixed) return;
+  const urdf::JointLimits& l = *j.limits;
+  if (!std::isfinite(l.lower) || !std::isfinite(l.upper) || l.velocity < 0 || l.effort < 0 || l.lower > l.upper)
+    fail("joint '" + j.name + "': <limit lower=\"" + num(l.lower) + "\" upper=\"" + num(l.upper) + "\" velocity=\"" +
+         num(l.velocity) + "\" effort=\"" + num(l.effort) + "\"> needs lower <= upper and velocity, effort >= 0");
+  if (j.type != urdf::Joint::CONTINUOUS && (l.lower != 0 || l.upper != 0)) {
+    s.limits.lower = l.lower;
+    s.limits.upper = l.upper;
+  }
+  if (l.velocity > 0) s.limits.velocity = l.velocity;
+  if (l.effort > 0) s.limits.effort = l.effort;
+}
+
+// A non-root link: a body on its joint, or (massless on a fixed joint, no children) a frame.
+void PlanarBuilder::addLink(const urdf::Link& link, ModelBuilder& builder) {
+  const urdf::Joint& j = *link.parent_joint;
+  Eigen::Vector2d xy;
+  double yaw;
+  planarOrigin(j, xy, yaw);
+  if (!link.inertial) {
+    if (j.type != urdf::Joint::FIXED)
+      fail("link '" + link.name + "': missing <inertial> (only a link on a fixed joint may be massless)");
+    if (!link.child_links.empty()) fail("link '" + link.name + "': missing <inertial> on a link that has children");
+    if (frames_.count(j.parent_link_name))
+      fail("link '" + link.name + "': parent '" + j.parent_link_name + "' is massless");
+    frames_[link.name] = Frame{j.parent_link_name, xy, yaw};
+    return;
+  }
+  BodySpec s;
+  s.name = link.name;
+  s.parent = j.parent_link_name;
+  s.joint_name = j.name;
+  s.joint_xy = xy;
+  s.joint_angle = yaw;
+  jointType(j, s);
+  jointLimits(j, s);
+  inertialOf(link, s.mass, s.com, s.izz);
+  try {
+    builder.addBody(s);
+  } catch (const ModelError& e) {
+    fail(e.what());
+  }
+  body_order_.push_back(link.name);
+}
+
+// Named frames: every massless link on a fixed joint (a tool point). End-effector: the
+// frame or link the options name; else the only frame; else the origin of the last leaf
+// body. Two or more frames and no choice: an error that lists them.
+void PlanarBuilder::chooseEndEffector(ModelBuilder& builder) const {
+  for (const auto& [fname, f] : frames_) builder.addFrame(fname, f.body, f.xy);
+  std::string ee_link = opt_.end_effector_link;
+  if (ee_link.empty()) {
+    if (frames_.size() > 1) {
+      std::string list;
+      for (const auto& fr : frames_) list += (list.empty() ? "" : ", ") + fr.first;
+      fail(std::to_string(frames_.size()) + " massless tool frames (" + list +
+           ") and no end-effector chosen: set model.end_effector.link in the plan (rnsim model --ee-link) to one of them");
+    }
+    ee_link = frames_.size() == 1 ? frames_.begin()->first : body_order_.back();
+  }
+  const auto f = frames_.find(ee_link);
+  if (f == frames_.end()) {
+    if (!u_.getLink(ee_link)) fail("end-effector link '" + ee_link + "' does not exist");
+    builder.setEndEffector(ee_link, opt_.end_effector_offset, ee_link);
+  } else if (opt_.end_effector_offset.isZero()) {
+    builder.selectEndEffector(ee_link);
+  } else {  // a point offset from the frame, in the frame's axes
+    const double c = std::cos(f->second.yaw), s = std::sin(f->second.yaw);
+    const Eigen::Vector2d& o = opt_.end_effector_offset;
+    builder.setEndEffector(f->second.body, f->second.xy + Eigen::Vector2d(c * o.x() - s * o.y(), s * o.x() + c * o.y()),
+                           ee_link + "+offset");
+  }
+}
+
+Model PlanarBuilder::build() {
+  const urdf::LinkConstSharedPtr root = u_.getRoot();
   if (!root) fail("no root link");
   if (!root->inertial) fail("link '" + root->name + "' (the base): missing <inertial>");
-
-  auto inertialOf = [&](const urdf::Link& l, double& m, Eigen::Vector2d& com, double& izz) {
-    const urdf::Inertial& in = *l.inertial;
-    const urdf::Pose& p = in.origin;
-    double qx, qy, qz, qw;
-    p.rotation.getQuaternion(qx, qy, qz, qw);
-    // izz of the link-frame tensor R I R^T (only the zz entry matters in the plane)
-    const Eigen::Matrix3d R = Eigen::Quaterniond(qw, qx, qy, qz).toRotationMatrix();
-    Eigen::Matrix3d I;
-    I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-    m = in.mass;
-    com = Eigen::Vector2d(p.position.x, p.position.y);
-    izz = (R * I * R.transpose())(2, 2);
-    if (!std::isfinite(m) || m <= 0) fail("link '" + l.name + "': mass must be > 0 kg, got " + num(m));
-    if (!std::isfinite(izz) || izz < 0) fail("link '" + l.name + "': izz must be >= 0 kg m^2, got " + num(izz));
-  };
-
-  auto planarOrigin = [&](const urdf::Joint& j, Eigen::Vector2d& xy, double& yaw) {
-    const urdf::Pose& p = j.parent_to_joint_origin_transform;
-    if (std::abs(p.position.z) > kTol)
-      fail("joint '" + j.name + "': origin z = " + num(p.position.z) + " m, a planar model needs z = 0");
-    double roll, pitch, y;
-    p.rotation.getRPY(roll, pitch, y);
-    if (std::abs(roll) > kTol || std::abs(pitch) > kTol)
-      fail("joint '" + j.name + "': origin rpy = (" + num(roll) + " " + num(pitch) + " " + num(y) +
-           "), a planar model needs roll = pitch = 0");
-    xy = Eigen::Vector2d(p.position.x, p.position.y);
-    yaw = y;
-  };
-
   double bm, bizz;
   Eigen::Vector2d bcom;
   inertialOf(*root, bm, bcom, bizz);
-  ModelBuilder builder(u.getName(), root->name, bm, bcom, bizz);
-  std::map<std::string, Frame> frames;  // massless fixed leaf links
-  std::vector<std::string> body_order{root->name};
-
+  ModelBuilder builder(u_.getName(), root->name, bm, bcom, bizz);
+  body_order_ = {root->name};
   std::vector<urdf::LinkConstSharedPtr> stack{root};
   std::map<std::string, int> seen;
   while (!stack.empty()) {
-    urdf::LinkConstSharedPtr link = stack.back();
+    const urdf::LinkConstSharedPtr link = stack.back();
     stack.pop_back();
     if (seen[link->name]++)
       fail("link '" + link->name + "' is the child of more than one joint (a kinematic loop); the model must be a tree");
     // reverse so that the first child is visited first
     for (auto it = link->child_links.rbegin(); it != link->child_links.rend(); ++it) stack.push_back(*it);
-    if (link == root) continue;
-    const urdf::Joint& j = *link->parent_joint;
-    Eigen::Vector2d xy;
-    double yaw;
-    planarOrigin(j, xy, yaw);
-    if (!link->inertial) {
-      if (j.type != urdf::Joint::FIXED)
-        fail("link '" + link->name + "': missing <inertial> (only a link on a fixed joint may be massless)");
-      if (!link->child_links.empty())
-        fail("link '" + link->name + "': missing <inertial> on a link that has children");
-      Frame f;
-      auto pf = frames.find(j.parent_link_name);
-      if (pf != frames.end()) fail("link '" + link->name + "': parent '" + j.parent_link_name + "' is massless");
-      f.body = j.parent_link_name;
-      f.xy = xy;
-      f.yaw = yaw;
-      frames[link->name] = f;
-      continue;
-    }
-    BodySpec s;
-    s.name = link->name;
-    s.parent = j.parent_link_name;
-    s.joint_name = j.name;
-    s.joint_xy = xy;
-    s.joint_angle = yaw;
-    switch (j.type) {
-      case urdf::Joint::REVOLUTE:
-      case urdf::Joint::CONTINUOUS: {
-        s.joint = JointType::Revolute;
-        const urdf::Vector3& a = j.axis;
-        if (std::abs(a.x) > kTol || std::abs(a.y) > kTol || std::abs(std::abs(a.z) - 1) > kTol)
-          fail("joint '" + j.name + "': axis (" + num(a.x) + " " + num(a.y) + " " + num(a.z) +
-               ") is not +-z; a planar revolute joint needs axis \"0 0 1\" or \"0 0 -1\"");
-        s.axis_sign = a.z > 0 ? 1.0 : -1.0;
-        break;
-      }
-      case urdf::Joint::PRISMATIC: {
-        s.joint = JointType::Prismatic;
-        const urdf::Vector3& a = j.axis;
-        if (std::abs(a.z) > kTol || std::hypot(a.x, a.y) < kTol)
-          fail("joint '" + j.name + "': prismatic axis (" + num(a.x) + " " + num(a.y) + " " + num(a.z) +
-               ") must lie in the plane (z = 0)");
-        s.axis = Eigen::Vector2d(a.x, a.y);
-        break;
-      }
-      case urdf::Joint::FIXED:
-        s.joint = JointType::Fixed;
-        break;
-      case urdf::Joint::FLOATING:
-        fail("joint '" + j.name + "': type 'floating' is not supported (only the root floats)");
-      case urdf::Joint::PLANAR:
-        fail("joint '" + j.name + "': type 'planar' is not supported (use revolute, prismatic or fixed)");
-      default:
-        fail("joint '" + j.name + "': unsupported joint type");
-    }
-    if (j.limits && s.joint != JointType::Fixed) {
-      // URDF: lower/upper bound revolute and prismatic joints (not continuous ones);
-      // velocity and effort of 0 mean "not given" here (ROS's convention for passive joints)
-      if (j.type != urdf::Joint::CONTINUOUS && (j.limits->lower != 0 || j.limits->upper != 0)) {
-        s.limits.lower = j.limits->lower;
-        s.limits.upper = j.limits->upper;
-      }
-      if (j.limits->velocity > 0) s.limits.velocity = j.limits->velocity;
-      if (j.limits->effort > 0) s.limits.effort = j.limits->effort;
-      if (!std::isfinite(j.limits->lower) || !std::isfinite(j.limits->upper) || j.limits->velocity < 0 ||
-          j.limits->effort < 0 || j.limits->lower > j.limits->upper)
-        fail("joint '" + j.name + "': <limit lower=\"" + num(j.limits->lower) + "\" upper=\"" + num(j.limits->upper) +
-             "\" velocity=\"" + num(j.limits->velocity) + "\" effort=\"" + num(j.limits->effort) +
-             "\"> needs lower <= upper and velocity, effort >= 0");
-    }
-    inertialOf(*link, s.mass, s.com, s.izz);
-    try {
-      builder.addBody(s);
-    } catch (const ModelError& e) {
-      fail(e.what());
-    }
-    body_order.push_back(link->name);
+    if (link != root) addLink(*link, builder);
   }
-
-  // Named frames: every massless link on a fixed joint (a tool point).
-  for (const auto& [fname, f] : frames) builder.addFrame(fname, f.body, f.xy);
-  // End-effector: the frame or link the options name; else the only frame; else the
-  // origin of the last leaf body. Two or more frames and no choice: an error.
-  std::string ee_link = opt.end_effector_link;
-  if (ee_link.empty()) {
-    if (frames.size() > 1) {
-      std::string list;
-      for (const auto& fr : frames) list += (list.empty() ? "" : ", ") + fr.first;
-      fail(std::to_string(frames.size()) + " massless tool frames (" + list +
-           ") and no end-effector chosen: set model.end_effector.link in the plan (rnsim model --ee-link) to one of them");
-    }
-    ee_link = frames.size() == 1 ? frames.begin()->first : body_order.back();
-  }
-  auto f = frames.find(ee_link);
-  if (f != frames.end()) {
-    if (opt.end_effector_offset.isZero()) {
-      builder.selectEndEffector(ee_link);
-    } else {  // a point offset from the frame, in the frame's axes
-      const double c = std::cos(f->second.yaw), s = std::sin(f->second.yaw);
-      const Eigen::Vector2d off =
-          f->second.xy + Eigen::Vector2d(c * opt.end_effector_offset.x() - s * opt.end_effector_offset.y(),
-                                         s * opt.end_effector_offset.x() + c * opt.end_effector_offset.y());
-      builder.setEndEffector(f->second.body, off, ee_link + "+offset");
-    }
-  } else {
-    if (!u.getLink(ee_link)) fail("end-effector link '" + ee_link + "' does not exist");
-    builder.setEndEffector(ee_link, opt.end_effector_offset, ee_link);
-  }
+  chooseEndEffector(builder);
   try {
     return builder.build();
   } catch (const ModelError& e) {
     fail(e.what());
   }
-  return Model{};  // unreachable
+}
+
+Model build(const urdf::ModelInterface& u, const std::string& src, const UrdfOptions& opt) {
+  return PlanarBuilder(u, src, opt).build();
 }
 
 }  // namespace

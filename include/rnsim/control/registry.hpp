@@ -39,6 +39,10 @@ struct ParamSpec {
   std::string doc;        ///< one line
 };
 
+/// Default goal tolerances: end-effector goals [m], joint goals [deg] (plan units).
+constexpr double kDefaultEndEffectorTolerance = 1e-3;
+constexpr double kDefaultJointToleranceDeg = 0.1;
+
 /// What kind of `goal` mapping a controller takes.
 enum class GoalKind {
   None,         ///< no goal key

@@ -15,6 +15,7 @@
 
 #include "rnsim/control/diagnostics.hpp"
 #include "rnsim/control/rate_law.hpp"
+#include "rnsim/control/servo.hpp"
 #include "rnsim/control/wheel.hpp"
 #include "rnsim/math/dual.hpp"
 #include "rnsim/sim/integrator.hpp"
@@ -53,7 +54,7 @@ struct Phase {
 /// Simulation settings.
 struct SimOptions {
   SimMode mode = SimMode::Dynamic;
-  double servo_time_constant = 0.02;  ///< T_s [s] (dynamic mode)
+  double servo_time_constant = kDefaultServoTimeConstant;  ///< T_s [s] (dynamic mode)
   IntegratorOptions integrator;
   double output_dt = 0.01;            ///< sample period of the output [s]
   double stall_rel_tol = 1e-3;        ///< isStalled() relative tolerance
