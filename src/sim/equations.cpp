@@ -43,6 +43,7 @@ void PhaseEquations::command(double tp, double phi, const Eigen::Ref<const Eigen
   if (!dual_only) {
     computeFloatingBaseTerms(model_, *data_, phi, theta, com, frame, terms_);
     phase_->law->rates(terms_, law_state_, tp, ws_, cmd_);
+    terms_fresh_ = true;
   }
   if (!derivative) return;
   for (int i = 0; i < n_; ++i) theta_dual_(i) = DualD(theta(i), thd(i));
@@ -50,8 +51,25 @@ void PhaseEquations::command(double tp, double phi, const Eigen::Ref<const Eigen
   computeFloatingBaseTerms(dmodel_, *ddata_, DualD(phi, wb), theta_dual_, dcom, frame, dterms_);
   phase_->law->rates(dterms_, law_state_, DualD(tp, 1.0), dws_, dcmd_);
   for (int i = 0; i < n_; ++i) dd_(i) = dcmd_(i).d;
-  if (dual_only)
+  if (dual_only) {
     for (int i = 0; i < n_; ++i) cmd_(i) = dcmd_(i).v;
+    if (want_terms_) {  // a sample: the double terms are the value part of the Dual ones
+      valueOf(dterms_, terms_);
+      terms_fresh_ = true;
+    }
+  }
+}
+
+void PhaseEquations::valueOf(const PlanarTermsTpl<DualD>& d, PlanarTerms& t) {
+  for (int i = 0; i < n_; ++i) {
+    t.theta(i) = d.theta(i).v;
+    t.Hwm(0, i) = d.Hwm(0, i).v;
+    t.J(0, i) = d.J(0, i).v;
+    t.J(1, i) = d.J(1, i).v;
+  }
+  t.Hw(0, 0) = d.Hw(0, 0).v;
+  t.x = Eigen::Vector2d(d.x(0).v, d.x(1).v);
+  t.frame = d.frame;
 }
 
 void PhaseEquations::wheel(double ff, double phi, double wb, Outputs& o) const {
@@ -132,6 +150,8 @@ void PhaseEquations::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>&
   r_(0) = y(0);
   r_.tail(n_) = y.segment(1, n_);
   Outputs o;
+  terms_fresh_ = false;
+  want_terms_ = s != nullptr;
   if (layout.kinematic)
     kinematicRhs(tp, y, yd, s != nullptr, o);
   else
@@ -165,7 +185,7 @@ void PhaseEquations::fillSample(double t, const Eigen::Ref<const Eigen::VectorXd
   const EndEffectorTarget* tg = target();
   // the task terms in the target's frame (the command's terms are in the law's frame)
   const TaskFrame frame = phase_->law ? phase_->law->taskFrame() : tg ? tg->frame : TaskFrame::Inertial;
-  computeFloatingBaseTerms(model_, *data_, phi, s.theta, com, frame, terms_);
+  if (!terms_fresh_ || terms_.frame != frame) computeFloatingBaseTerms(model_, *data_, phi, s.theta, com, frame, terms_);
   s.base = data_->q.head<2>();
   s.ee = data_->ee;
   s.ee_A = inertialToA(data_->ee, data_->origin.col(a_body_), phi);

@@ -55,6 +55,7 @@ class PhaseEquations {
   void wheel(double ff, double phi, double wb, Outputs& o) const;
   void fillSample(double t, const Eigen::Ref<const Eigen::VectorXd>& y, const Outputs& o, Sample& s);
   const EndEffectorTarget* target() const;
+  void valueOf(const PlanarTermsTpl<DualD>& d, PlanarTerms& t);
 
   const SimOptions& opt_;
   Model model_;
@@ -72,6 +73,8 @@ class PhaseEquations {
   VectorXdual theta_dual_, dcmd_;
   Eigen::VectorXd cmd_, dd_, accel_, tau_, r_, rd_, mwm_;
   double mw_ = 0;
+  bool terms_fresh_ = false;  // terms_ hold this evaluation's state (in the law's frame)
+  bool want_terms_ = false;   // this evaluation fills a sample
 };
 
 }  // namespace rnsim::sim
