@@ -17,3 +17,9 @@ set_tests_properties(package.consumer_build PROPERTIES FIXTURES_REQUIRED rnsim_c
   FIXTURES_SETUP rnsim_consumer_bin LABELS package)
 set_tests_properties(package.consumer_run PROPERTIES FIXTURES_REQUIRED rnsim_consumer_bin
   PASS_REGULAR_EXPRESSION "m~w = 2[0-9.]+ kg m\\^2" LABELS package)
+# The install carries the shipped models and plans, never generated CSV/JSON output.
+add_test(NAME package.no_generated_files
+  COMMAND sh -c "test -f '${stage}/share/rnsim/models/plans/capture.yaml' && \
+! find '${stage}/share/rnsim' -name '*.csv' -o -name '*.json' | grep -q ."
+)
+set_tests_properties(package.no_generated_files PROPERTIES FIXTURES_REQUIRED rnsim_stage LABELS package)
