@@ -18,8 +18,9 @@ namespace rnsim {
 ///  - TaskFrame::A: x = ^A x_e = R(-phi_b) (x_e - o_1), J = d(^A x_e)/dtheta =
 ///    R(-phi_b) J_ee,theta: the arm's own Jacobian. Frame {A} translates and rotates with
 ///    the base, so neither the base translation nor the base attitude enter it.
-/// Also leaves in @p data what reducedKinematics, reducedInertiaAngularRow and
-/// reducedEndEffectorJacobian compute (only the base rows of data.H). Allocation-free.
+/// Also leaves in @p data what reducedKinematics and reducedInertiaAngularRow compute (only
+/// the base rows of data.H), and data.J_red (inertial frame) or data.J_ee (frame {A}).
+/// Allocation-free.
 template <typename Scalar, typename DT, typename DC>
 void computeFloatingBaseTerms(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const Scalar& phi_b,
                               const Eigen::MatrixBase<DT>& theta, const Eigen::MatrixBase<DC>& com, TaskFrame frame,
@@ -33,18 +34,18 @@ void computeFloatingBaseTerms(const ModelTpl<Scalar>& model, DataTpl<Scalar>& da
   r.tail(n) = theta;
   reducedKinematics(model, data, r, com, /*full_mass_matrix=*/false);
   reducedInertiaAngularRow(model, data);
-  reducedEndEffectorJacobian(model, data);
   terms.theta = theta;
   terms.Hw(0, 0) = data.Ht(0, 0);
   terms.Hwm = data.Ht.row(0).tail(n);
   terms.frame = frame;
   if (frame == TaskFrame::Inertial) {
+    reducedEndEffectorJacobian(model, data);
     terms.x = data.ee;
     terms.J = data.J_red.rightCols(n);
   } else {
-    using std::cos;
-    using std::sin;
-    const Scalar c = cos(phi_b), s = sin(phi_b);  // R(-phi_b) = [[c, s], [-s, c]]
+    endEffectorJacobian(model, data);
+    // R(-phi_b) = [[c, s], [-s, c]], with the base's cosine and sine from forwardKinematics
+    const Scalar c = data.cs(0, 0), s = data.cs(1, 0);
     const Eigen::Matrix<Scalar, 2, 1> rel = data.ee - data.origin.col(model.frameABody());
     terms.x = planar::rotate(c, Scalar(-s), rel);
     for (int k = 0; k < n; ++k) terms.J.col(k) = planar::rotate(c, Scalar(-s), data.J_ee.col(3 + k));
