@@ -16,7 +16,7 @@ set_tests_properties(package.consumer_configure PROPERTIES FIXTURES_REQUIRED rns
 set_tests_properties(package.consumer_build PROPERTIES FIXTURES_REQUIRED rnsim_consumer_cfg
   FIXTURES_SETUP rnsim_consumer_bin LABELS package)
 set_tests_properties(package.consumer_run PROPERTIES FIXTURES_REQUIRED rnsim_consumer_bin
-  PASS_REGULAR_EXPRESSION "m~w = 2[0-9.]+ kg m\\^2" LABELS package)
+  PASS_REGULAR_EXPRESSION "m~w = 2[0-9.]+ kg m\\^2.*plan 'rns_joint_ptp' with [0-9]+ registered controllers: goal met" LABELS package)
 # The install carries the shipped models and plans, never generated CSV/JSON output.
 add_test(NAME package.no_generated_files
   COMMAND sh -c "test -f '${stage}/share/rnsim/models/plans/capture.yaml' && \

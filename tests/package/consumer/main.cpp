@@ -1,10 +1,8 @@
-// A user's program against the installed rnsim: load the paper's robot, evaluate eq. (1)
-// and integrate one second with CVODE.
+// A user's program against the installed rnsim, through the umbrella header alone: load
+// the paper's robot, evaluate eq. (1), integrate one second with CVODE, and run a plan
+// with a registry controller through the simulator.
 #include <iostream>
-#include <rnsim/io/urdf.hpp>
 #include <rnsim/rnsim.hpp>
-#include <rnsim/sim/integrator.hpp>
-#include <rnsim/sim/systems.hpp>
 
 int main() {
   const rnsim::Model model = rnsim::loadUrdf(RNSIM_MODELS_DIR "/paper_3r.urdf");
@@ -19,5 +17,10 @@ int main() {
   integ.reset(0, y);
   integ.advance(1.0, y);
   std::cout << "steps: " << integ.stats().steps << "\n";
-  return 0;
+  const rnsim::Plan plan = rnsim::loadPlan(RNSIM_MODELS_DIR "/plans/rns_joint_ptp.yaml");
+  rnsim::Simulator sim(plan.model, plan.options);
+  const rnsim::SimResult res = sim.run(plan.theta0, plan.dtheta0, plan.phases);
+  std::cout << "plan '" << plan.name << "' with " << rnsim::controllers().size() << " registered controllers: goal "
+            << (res.phases.at(0).goal_met ? "met" : "missed") << "\n";
+  return res.phases.at(0).goal_met ? 0 : 1;
 }

@@ -7,6 +7,7 @@
 #include <limits>
 #include <random>
 
+#include "fixtures.hpp"
 #include "rnsim/io/output.hpp"
 
 namespace {
@@ -58,4 +59,29 @@ TEST(Output, AppendNumberIsPrintfTenDigitsOnMillionsOfValues) {
     ++checked;
   }
   EXPECT_EQ(checked, 1000000 + 1500000 + 200000);
+}
+
+// Defect 6 of the foundation issue: the report's columns stay aligned for phase and
+// controller names longer than the default widths.
+TEST(Output, ReportColumnsAlignForLongNames) {
+  using namespace rnsim;
+  Plan plan;
+  plan.name = "long";
+  plan.model = rnsim_test::paperModel();
+  SimResult r;
+  PhaseReport a, b;
+  a.name = "approach_the_target";
+  a.controller = "split_ptp";
+  b.name = "II";
+  b.controller = "a_very_long_controller_name";
+  r.phases = {a, b};
+  const std::string text = formatReport(plan, r);
+  std::vector<std::string> lines;
+  for (size_t p = 0, q; (q = text.find('\n', p)) != std::string::npos; p = q + 1) lines.push_back(text.substr(p, q - p));
+  ASSERT_GE(lines.size(), 5u);
+  const size_t col = lines[1].find("t [s]");  // header line (after the title)
+  ASSERT_NE(col, std::string::npos);
+  EXPECT_EQ(lines[3].find("0-0"), col) << lines[3];
+  EXPECT_EQ(lines[4].find("0-0"), col) << lines[4];
+  EXPECT_EQ(lines[1].find("controller"), lines[4].find("a_very_long_controller_name"));
 }
