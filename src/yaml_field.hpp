@@ -123,13 +123,7 @@ class Field {
     }
   }
   double number() const {
-    if (!node_.IsScalar()) fail("expected a number, got " + shown());
-    double v;
-    try {
-      v = node_.as<double>();
-    } catch (const YAML::Exception&) {
-      fail("expected a number, got " + shown());
-    }
+    const double v = numberOrInfinity();
     if (!std::isfinite(v)) fail("expected a finite number, got " + shown());
     return v;
   }
@@ -142,7 +136,7 @@ class Field {
     } catch (const YAML::Exception&) {
       fail("expected a number, got " + shown());
     }
-    if (std::isnan(v)) fail("expected a number or .inf, got " + shown());
+    if (std::isnan(v)) fail("expected a finite number, got " + shown());
     return v;
   }
   /// A number > 0, or .inf.
