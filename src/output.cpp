@@ -39,45 +39,28 @@ std::string jsonStr(const std::string& s) {
 }
 }  // namespace
 
-AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
-  tmp_ = path_ + ".tmp-" + std::to_string(::getpid());
-  f_ = std::fopen(tmp_.c_str(), "wb");
-  if (!f_) throw Error(path_ + ": cannot write output: " + std::strerror(errno));
-}
-
-AtomicFile::~AtomicFile() {
-  if (f_) {
-    std::fclose(f_);
-    std::remove(tmp_.c_str());
-  }
-}
-
-void AtomicFile::commit() {
-  if (!f_) return;
-  const bool ok = std::fflush(f_) == 0 && !std::ferror(f_);
-  std::fclose(f_);
-  f_ = nullptr;
-  if (!ok || std::rename(tmp_.c_str(), path_.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    std::remove(tmp_.c_str());
-    throw Error(path_ + ": cannot write output: " + why);
-  }
+std::string csvField(const std::string& field) {
+  if (field.find_first_of(",\"\r\n") == std::string::npos) return field;
+  std::string q = "\"";
+  for (char c : field) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
 }
 
 CsvWriter::CsvWriter(AtomicFile& file, const Model& model, const std::vector<Phase>& phases) : file_(file) {
-  for (const Phase& p : phases) phase_names_.push_back(p.name);
+  for (const Phase& p : phases) phase_names_.push_back(csvField(p.name));  // RFC 4180 quoting
   std::string h = "t_s,phase,base_x_m,base_y_m,base_phi_deg,base_w_deg_s";
+  auto col = [](const std::string& name) { return "," + csvField(name); };
   for (int k = 0; k < model.nj(); ++k) {
     prismatic_.push_back(model.bodies[model.dof_body[k]].joint == JointType::Prismatic);
-    h += "," + model.jointName(k) + (prismatic_[k] ? "_m" : "_deg");
+    h += col(model.jointName(k) + (prismatic_[k] ? "_m" : "_deg"));
   }
-  for (int k = 0; k < model.nj(); ++k) h += "," + model.jointName(k) + (prismatic_[k] ? "_rate_m_s" : "_rate_deg_s");
+  for (int k = 0; k < model.nj(); ++k) h += col(model.jointName(k) + (prismatic_[k] ? "_rate_m_s" : "_rate_deg_s"));
   h += ",ee_x_m,ee_y_m,ee_A_x_m,ee_A_y_m,ee_error_m";
-  for (int k = 0; k < model.nj(); ++k) h += ",tau_" + model.jointName(k) + (prismatic_[k] ? "_N" : "_Nm");
+  for (int k = 0; k < model.nj(); ++k) h += col("tau_" + model.jointName(k) + (prismatic_[k] ? "_N" : "_Nm"));
   h += ",tau_rw_Nm,rw_saturated,h_w_Nms,L_total_Nms,L_drift_Nms,sigma_min_m,target_x_m,target_y_m";
-  for (int k = 0; k < model.nj(); ++k) h += "," + model.jointName(k) + "_x_m," + model.jointName(k) + "_y_m";
+  for (int k = 0; k < model.nj(); ++k) h += col(model.jointName(k) + "_x_m") + col(model.jointName(k) + "_y_m");
   h += "\n";
-  std::fputs(h.c_str(), file_.get());
+  file_.write(h);
 }
 
 namespace {
@@ -212,7 +195,7 @@ void CsvWriter::write(const Sample& s) {
     put(s.joint_positions(1, k));
   }
   o += '\n';
-  std::fwrite(o.data(), 1, o.size(), file_.get());
+  file_.write(o);  // throws at the first failed write: the run stops, nothing is renamed
   ++rows_;
 }
 

@@ -225,8 +225,7 @@ SweepPlan loadSweepString(const std::string& yaml, const std::string& path) {
   SweepSpec& spec = sp.spec;
   spec.name = top.has("name") ? top["name"].text() : fs::path(path).stem().string();
   const Field mf = top["model"];
-  std::string urdf_path;
-  spec.model = parseModel(mf, path, urdf_path);
+  spec.model = parseModel(mf, path, sp.urdf_path);
   try {
     chainGeometry(spec.model, spec.r_ex, spec.reach);
   } catch (const ModelError& e) {

@@ -18,7 +18,10 @@ void setupRun(CLI::App& app, std::function<int()>& action) {
   auto opt = std::make_shared<RunOptions>();
   CLI::App* run = app.add_subcommand("run", "Simulate a phase plan: CSV trajectory and per-phase report");
   run->add_option("plan", opt->plan, "Phase plan (YAML, see docs/plan.md)")->required();
-  run->add_option("-o,--output", opt->csv, "Trajectory CSV to write (default: next to the plan, PLAN.csv)");
+  run->add_option("-o,--output", opt->csv,
+                  "Trajectory CSV to write (default: next to the plan, PLAN.csv; - for standard output). An existing "
+                  "regular file is replaced atomically; a device, FIFO, directory, symbolic link or an input of the "
+                  "run never is (exit 6)");
   run->add_option("--report-json", opt->json, "Also write the per-phase report as JSON to this file");
   run->add_option("--mode", opt->mode, "Override simulation.mode of the plan")->check(CLI::IsMember({"kinematic", "dynamic"}));
   run->add_flag("--strict", opt->strict, "Exit 5 if a task constraint is violated or a phase goal is missed");
@@ -33,6 +36,8 @@ void setupRun(CLI::App& app, std::function<int()>& action) {
         if (!p.law && plan.options.mode == rnsim::SimMode::Kinematic)
           throw rnsim::PlanError(opt->plan + ": phase '" + p.name + "': controller 'torque' needs --mode dynamic");
       for (const std::string& w : plan.warnings) std::cerr << "rnsim: warning: " << w << "\n";
+      rnsim::protectInput(opt->plan);  // no output may replace an input of the run
+      rnsim::protectInput(plan.urdf_path);
       const std::string csv_path = opt->csv.empty() ? plan.defaultCsvPath() : opt->csv;
       std::unique_ptr<rnsim::AtomicFile> csv_file;
       std::unique_ptr<rnsim::CsvWriter> csv;
@@ -48,14 +53,14 @@ void setupRun(CLI::App& app, std::function<int()>& action) {
       });
       if (csv_file) csv_file->commit();
       if (json_file) {
-        const std::string j = rnsim::reportJson(plan, res, opt->no_csv ? "" : csv_path);
-        std::fputs(j.c_str(), json_file->get());
+        json_file->write(rnsim::reportJson(plan, res, opt->no_csv ? "" : csv_path));
         json_file->commit();
       }
-      if (!opt->quiet) {
-        std::cout << rnsim::formatReport(plan, res);
-        if (csv) std::cout << "csv: " << csv_path << " (" << csv->rows() << " rows)\n";
-        if (json_file) std::cout << "json: " << opt->json << "\n";
+      if (!opt->quiet) {  // to stderr when an output goes to standard output
+        std::ostream& rep = (csv && csv_path == "-") || opt->json == "-" ? std::cerr : std::cout;
+        rep << rnsim::formatReport(plan, res);
+        if (csv) rep << "csv: " << csv_path << " (" << csv->rows() << " rows)\n";
+        if (json_file) rep << "json: " << opt->json << "\n";
       }
       bool failed = !res.constraints_ok();
       for (const auto& p : res.phases) failed = failed || (p.has_goal && !p.goal_met);

@@ -71,11 +71,6 @@ void parseShard(const std::string& s, int& k, int& n) {
   if (n < 1 || k < 1 || k > n) throw UsageError("--shard '" + s + "': need 1 <= K <= N");
 }
 
-void writeText(const std::string& path, const std::string& text) {
-  rnsim::AtomicFile f(path);
-  std::fputs(text.c_str(), f.get());
-  f.commit();
-}
 
 }  // namespace
 
@@ -102,22 +97,27 @@ void setupSweep(CLI::App& app, std::function<int()>& action) {
         p.replace_extension(n > 1 ? ".shard-" + std::to_string(k) + "-of-" + std::to_string(n) + ".csv" : ".csv");
         csv_path = p.string();
       }
-      rnsim::AtomicFile out(csv_path);
+      rnsim::protectInput(opt->sweep);
+      rnsim::protectInput(plan.urdf_path);
+      rnsim::AtomicFile out(csv_path);  // both outputs checked and opened before any case runs
+      std::unique_ptr<rnsim::AtomicFile> summary;
+      if (!opt->summary.empty()) summary = std::make_unique<rnsim::AtomicFile>(opt->summary);
       const int jobs = opt->jobs > 0 ? opt->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
       Progress progress(opt->quiet);
       const auto t0 = std::chrono::steady_clock::now();
       const std::vector<rnsim::CaseResult> res =
           rnsim::runSweep(plan.spec, cases, jobs, [&](long d, long t) { progress(d, t); });
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      std::fprintf(out.get(), "%s\n", rnsim::sweepCsvHeader(plan).c_str());
+      out.write(rnsim::sweepCsvHeader(plan) + "\n");
       std::vector<rnsim::SweepRecord> records;
       for (size_t i = 0; i < cases.size(); ++i) {
-        std::fprintf(out.get(), "%s\n", rnsim::sweepCsvRow(plan, cases[i], res[i]).c_str());
+        out.write(rnsim::sweepCsvRow(plan, cases[i], res[i]) + "\n");
         records.push_back(rnsim::sweepRecord(plan, cases[i], res[i]));
       }
-      out.commit();
       const std::string table = rnsim::formatSummary(rnsim::summarize(plan.lawNames(), records));
-      if (!opt->summary.empty()) writeText(opt->summary, table);
+      if (summary) summary->write(table);
+      out.commit();
+      if (summary) summary->commit();
       if (!opt->quiet) {
         std::printf("sweep '%s': %zu of %zu cases%s, %d threads, %.2f s (%.0f cases/s)\n", plan.spec.name.c_str(),
                     cases.size(), plan.cases.size(), n > 1 ? (" (shard " + opt->shard + ")").c_str() : "", jobs, wall,
@@ -138,17 +138,24 @@ void setupSweep(CLI::App& app, std::function<int()>& action) {
   m->callback([&action, mo] {
     action = [mo]() -> int {
       long total = 0;
-      if (!mo->sweep.empty()) total = static_cast<long>(rnsim::loadSweep(mo->sweep).cases.size());
-      const rnsim::SweepCsv merged = rnsim::mergeSweepCsvs(mo->shards, total);
+      if (!mo->sweep.empty()) {
+        rnsim::protectInput(mo->sweep);
+        total = static_cast<long>(rnsim::loadSweep(mo->sweep).cases.size());
+      }
+      for (const std::string& s : mo->shards) rnsim::protectInput(s);
       rnsim::AtomicFile out(mo->csv);
-      std::fprintf(out.get(), "%s\n", merged.header.c_str());
-      for (const std::string& l : merged.lines) std::fprintf(out.get(), "%s\n", l.c_str());
-      out.commit();
+      std::unique_ptr<rnsim::AtomicFile> summary;
+      if (!mo->summary.empty()) summary = std::make_unique<rnsim::AtomicFile>(mo->summary);
+      const rnsim::SweepCsv merged = rnsim::mergeSweepCsvs(mo->shards, total);
+      out.write(merged.header + "\n");
+      for (const std::string& l : merged.lines) out.write(l + "\n");
       std::vector<std::string> laws;
       for (const auto& r : merged.records)
         if (std::find(laws.begin(), laws.end(), r.law) == laws.end()) laws.push_back(r.law);
       const std::string table = rnsim::formatSummary(rnsim::summarize(laws, merged.records));
-      if (!mo->summary.empty()) writeText(mo->summary, table);
+      if (summary) summary->write(table);
+      out.commit();
+      if (summary) summary->commit();
       std::printf("merged %zu shards, %zu cases\n", mo->shards.size(), merged.lines.size());
       std::fputs(table.c_str(), stdout);
       std::printf("csv: %s\n", mo->csv.c_str());

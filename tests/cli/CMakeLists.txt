@@ -113,3 +113,6 @@ set_tests_properties(cli.docs_controller_table PROPERTIES LABELS cli)
 cli_case(controllers 0 "\\| `rns_joint_ptp` \\|" ${RNSIM} controllers)
 add_test(NAME cli.umbrella_header COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_umbrella.sh ${PROJECT_SOURCE_DIR}/include)
 set_tests_properties(cli.umbrella_header PROPERTIES LABELS cli)
+# Output files never destroy or corrupt anything (devices, links, inputs, signals, write errors, quoting).
+add_test(NAME cli.output_safety COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_outputs.py ${RNSIM} ${PROJECT_SOURCE_DIR}/models)
+set_tests_properties(cli.output_safety PROPERTIES LABELS cli TIMEOUT 120)

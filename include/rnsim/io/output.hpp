@@ -6,28 +6,10 @@
 #include <cstdio>
 #include <string>
 
+#include "rnsim/io/atomic_file.hpp"
 #include "rnsim/io/plan.hpp"
 
 namespace rnsim {
-
-/// A file written to "PATH.tmp-XXXX" and renamed to PATH by commit(); destroyed without
-/// commit() (an error), the temporary is removed, so no partial output is left.
-class AtomicFile {
- public:
-  /// Opens the temporary; throws Error if the directory is not writable.
-  explicit AtomicFile(std::string path);
-  ~AtomicFile();
-  AtomicFile(const AtomicFile&) = delete;
-  AtomicFile& operator=(const AtomicFile&) = delete;
-  std::FILE* get() { return f_; }
-  /// Flushes, closes and renames onto the final path.
-  void commit();
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_, tmp_;
-  std::FILE* f_ = nullptr;
-};
 
 /// Streams samples as CSV rows. Columns: t_s, phase, base_x_m, base_y_m, base_phi_deg,
 /// base_w_deg_s, <joint>_deg..., <joint>_rate_deg_s..., ee_x_m, ee_y_m, ee_A_x_m,
@@ -49,6 +31,10 @@ class CsvWriter {
   bool first_ = true;
   long rows_ = 0;
 };
+
+/// @p field as one CSV field (RFC 4180): quoted, with quotes doubled, if it holds a comma,
+/// a quote, a carriage return or a newline; unchanged otherwise.
+std::string csvField(const std::string& field);
 
 /// Appends @p v as printf's "%.10g" would write it (the same text as std::to_chars with
 /// general format and precision 10, several times faster; CSV formatting is a large part

@@ -12,7 +12,8 @@ namespace rnsim {
 
 /// A parsed sweep: the spec and its full case list (in id order).
 struct SweepPlan {
-  std::string path;
+  std::string path;       ///< the sweep file
+  std::string urdf_path;  ///< resolved URDF path
   SweepSpec spec;
   std::vector<SweepCase> cases;
   std::vector<std::string> lawNames() const;
