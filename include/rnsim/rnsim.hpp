@@ -18,6 +18,7 @@
 #include "rnsim/control/wheel.hpp"
 #include "rnsim/control/workspace.hpp"
 #include "rnsim/errors.hpp"
+#include "rnsim/io/atomic_file.hpp"
 #include "rnsim/io/format.hpp"
 #include "rnsim/io/output.hpp"
 #include "rnsim/io/plan.hpp"
