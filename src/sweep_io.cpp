@@ -45,6 +45,11 @@ std::string num(double v) {
 
 namespace {
 
+// Bounds of the counts in a sweep file (whole numbers, checked before any cast): starts,
+// targets or grid points per set, and a seed (any 64-bit-safe value).
+constexpr long kMaxSweepItems = 100000000L;
+constexpr long kMaxSeed = 9007199254740992L;  // 2^53: every whole double below it is exact
+
 // mode, integrator, time_limit, tolerance, sample_dt (defaults: SweepSpec's)
 void parseSweepSettings(const Field& top, SweepSpec& spec) {
   if (top.has("mode"))
@@ -126,24 +131,29 @@ std::vector<Eigen::VectorXd> parseStarts(const Field& sf, const Model& m) {
   if (sf.has("random")) {
     const Field rf = sf["random"];
     rf.allowOnly({"count", "seed"});
-    const long count = static_cast<long>(rf["count"].positive());
-    std::mt19937_64 rng(static_cast<uint64_t>(nonNegativeOr(rf, "seed", 1)));
+    const long count = rf["count"].wholeNumber(1, kMaxSweepItems);
+    std::mt19937_64 rng(static_cast<uint64_t>(rf.has("seed") ? rf["seed"].wholeNumber(0, kMaxSeed) : 1));
     std::uniform_real_distribution<double> u(0, 1);
     for (long tries = 0; static_cast<long>(starts.size()) < count;) {
       Eigen::VectorXd th(n);
       for (int k = 0; k < n; ++k) th(k) = ranges(k, 0) + u(rng) * (ranges(k, 1) - ranges(k, 0));
       if (keep(th)) starts.push_back(toSI(th, m));
-      if (++tries > 1000 * count) sf["exclude"].fail("the exclusion rejects (almost) every random start");
+      if (++tries > 1000 * count) sf["exclude"].fail("the exclusion rejects (almost) every random start");  // count <= 1e8
     }
   } else {
     const Field gf = sf["grid"];
     gf.allowOnly({"steps"});
-    const Eigen::VectorXd steps = gf["steps"].vector(n);
+    const Field sf2 = gf["steps"];
+    if (!sf2.node().IsSequence() || static_cast<int>(sf2.size()) != n)
+      sf2.fail("expected " + std::to_string(n) + " whole numbers, got " + sf2.shown());
     std::vector<int> st(n), idx(n, 0);
+    double total = 1;
     for (int k = 0; k < n; ++k) {
-      if (steps(k) < 1 || steps(k) != std::floor(steps(k))) gf["steps"].fail("steps must be whole numbers >= 1");
-      st[k] = static_cast<int>(steps(k));
+      st[k] = static_cast<int>(sf2.at(k).wholeNumber(1, kMaxSweepItems));
+      total *= st[k];
     }
+    if (total > kMaxSweepItems)
+      sf2.fail("the grid has " + fmt(total) + " starts, more than " + std::to_string(kMaxSweepItems));
     for (int k = 0; k >= 0;) {
       Eigen::VectorXd th(n);
       for (int j = 0; j < n; ++j)
@@ -174,9 +184,9 @@ void parseTargetSet(const Field& tf, const SweepSpec& spec, std::vector<Eigen::V
   if (tf.has("random")) {
     const Field rf = tf["random"];
     rf.allowOnly({"count", "seed", "region"});
-    const long count = static_cast<long>(rf["count"].positive());
+    const long count = rf["count"].wholeNumber(1, kMaxSweepItems);
     const std::string region = rf.has("region") ? rf["region"].choice({"inside", "between", "outside", "any"}) : "inside";
-    std::mt19937_64 rng(static_cast<uint64_t>(nonNegativeOr(rf, "seed", 2)));
+    std::mt19937_64 rng(static_cast<uint64_t>(rf.has("seed") ? rf["seed"].wholeNumber(0, kMaxSeed) : 2));
     std::uniform_real_distribution<double> u(0, 1);
     const double R = std::max(spec.r_ex, 0.0);
     if (region == "inside" && !(R > 0)) rf["region"].fail("this robot has no accessible disc (R_ex <= 0)");
@@ -190,10 +200,11 @@ void parseTargetSet(const Field& tf, const SweepSpec& spec, std::vector<Eigen::V
   const Field gf = tf["grid"];
   gf.allowOnly({"x", "y"});
   const Eigen::VectorXd gx = gf["x"].vector(3), gy = gf["y"].vector(3);
-  for (const auto* g : {&gx, &gy})
-    if ((*g)(2) < 1 || (*g)(2) != std::floor((*g)(2)) || (*g)(0) > (*g)(1))
-      gf.fail("x and y are [min, max, count] with min <= max and a whole count >= 1");
-  const int nx = static_cast<int>(gx(2)), ny = static_cast<int>(gy(2));
+  const long nx = gf["x"].at(2).wholeNumber(1, kMaxSweepItems), ny = gf["y"].at(2).wholeNumber(1, kMaxSweepItems);
+  if (gx(0) > gx(1) || gy(0) > gy(1)) gf.fail("x and y are [min, max, count] with min <= max");
+  if (static_cast<double>(nx) * static_cast<double>(ny) > kMaxSweepItems)
+    gf.fail("the grid has " + fmt(static_cast<double>(nx) * static_cast<double>(ny)) + " targets, more than " +
+            std::to_string(kMaxSweepItems));
   for (int i = 0; i < nx; ++i)
     for (int j = 0; j < ny; ++j)
       targets.emplace_back(nx == 1 ? gx(0) : gx(0) + i * (gx(1) - gx(0)) / (nx - 1),
@@ -235,6 +246,10 @@ SweepPlan loadSweepString(const std::string& yaml, const std::string& path) {
   spec.laws = parseSweepLaws(top["laws"], spec.model);
   const std::vector<Eigen::VectorXd> starts = parseStarts(top["starts"], spec.model);
   const std::vector<Eigen::Vector2d> targets = parseTargets(top["targets"], spec);
+  const double total = static_cast<double>(starts.size()) * static_cast<double>(targets.size()) * spec.laws.size();
+  if (total > kMaxSweepItems)  // the case list is built in memory (until sweeps stream their cases)
+    top["targets"].fail(fmt(total) + " cases (starts x targets x laws), more than " + std::to_string(kMaxSweepItems) +
+                        ": split the sweep");
   long id = 0;  // case order: start, then target, then law
   for (const auto& s : starts)
     for (const auto& t : targets)

@@ -1,7 +1,11 @@
 // URDF input through urdfdom. Only this file includes urdfdom headers.
 #include <console_bridge/console.h>
 
+#include <sys/stat.h>
+
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -264,6 +268,11 @@ Model loadUrdfString(const std::string& xml, const std::string& source_name, con
 }
 
 Model loadUrdf(const std::string& path, const UrdfOptions& options) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0)
+    throw ModelError(path + ": cannot open URDF file (" + std::strerror(errno) + ")");
+  if (!S_ISREG(st.st_mode)) throw ModelError(path + ": the URDF file is not a regular file");
+  if (st.st_size > (64 << 20)) throw ModelError(path + ": the URDF file is larger than 64 MiB");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ModelError(path + ": cannot open URDF file (does it exist?)");
   std::stringstream ss;

@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -106,14 +107,25 @@ class Field {
   }
   size_t size() const { return node_.size(); }
 
+  /// A mapping whose keys are plain names, each once (yaml-cpp keeps both of a repeated
+  /// key and reads the first: a repeat is an error naming both lines).
   void requireMap() const {
     if (!node_.IsMap()) fail("expected a mapping of keys, got " + shown());
+    std::vector<std::pair<std::string, YAML::Mark>> seen;
+    for (auto it = node_.begin(); it != node_.end(); ++it) {
+      if (!it->first.IsScalar()) Field(file_, it->first, key_, it->first.Mark()).fail("a key must be a plain name");
+      const std::string k = it->first.Scalar();
+      for (const auto& [name, mark] : seen)
+        if (name == k)
+          child(it->first, k).fail("duplicate key '" + k + "' (first given at " + std::to_string(mark.line + 1) + ":" +
+                                   std::to_string(mark.column + 1) + ")");
+      seen.emplace_back(k, it->first.Mark());
+    }
   }
   /// Every key must be one of @p allowed (catches typos, with the closest valid key).
   void allowOnly(const std::vector<std::string>& allowed) const {
     requireMap();
     for (auto it = node_.begin(); it != node_.end(); ++it) {
-      if (!it->first.IsScalar()) Field(file_, it->first, key_, it->first.Mark()).fail("a key must be a plain name");
       const std::string k = it->first.Scalar();
       if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) {
         const std::string near = closestKey(k, allowed);
@@ -155,6 +167,15 @@ class Field {
     const double v = number();
     if (v < 0) fail("must be >= 0, got " + shown());
     return v;
+  }
+  /// A whole number in [lo, hi], checked before any conversion to an integer type (a float
+  /// cast outside the integer's range is undefined behaviour).
+  long wholeNumber(long lo, long hi) const {
+    const double v = number();
+    if (v != std::floor(v)) fail("must be a whole number, got " + shown());
+    if (!(v >= static_cast<double>(lo) && v <= static_cast<double>(hi)))
+      fail("must be between " + std::to_string(lo) + " and " + std::to_string(hi) + ", got " + shown());
+    return static_cast<long>(v);
   }
   std::string text() const {
     if (!node_.IsScalar()) fail("expected a string, got " + shown());
@@ -227,8 +248,20 @@ inline YAML::Node parseYaml(const std::string& text, const std::string& path) {
   }
 }
 
-/// The whole of a text file; PlanError "PATH: cannot open WHAT file" if it cannot be read.
+/// Largest plan, sweep or URDF file rnsim reads [bytes]: far above any real one, and a
+/// bound against /dev/zero or a mistaken multi-gigabyte file.
+constexpr std::uintmax_t kMaxInputBytes = 64u << 20;
+
+/// The whole of a text file; PlanError "PATH: cannot open WHAT file" if it cannot be read,
+/// is not a regular file or is larger than kMaxInputBytes.
 inline std::string readTextFile(const std::string& path, const std::string& what) {
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(st)) throw PlanError(path + ": cannot open " + what + " file (does it exist?)");
+  if (!std::filesystem::is_regular_file(st)) throw PlanError(path + ": the " + what + " file is not a regular file");
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec || size > kMaxInputBytes)
+    throw PlanError(path + ": the " + what + " file is larger than " + std::to_string(kMaxInputBytes >> 20) + " MiB");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw PlanError(path + ": cannot open " + what + " file (does it exist?)");
   std::stringstream ss;
@@ -250,7 +283,12 @@ inline Model parseModel(const Field& mf, const std::string& source_path, std::st
     uo.end_effector_link = ee["link"].text();
     if (ee.has("offset")) uo.end_effector_offset = ee["offset"].vector(2);
   }
-  if (!std::filesystem::exists(urdf)) mf["urdf"].fail("URDF file '" + urdf_out + "' does not exist");
+  std::error_code ec;
+  const auto st = std::filesystem::status(urdf, ec);  // no exception for an over-long name
+  if (ec && ec != std::errc::no_such_file_or_directory)
+    mf["urdf"].fail("URDF file '" + urdf_out + "': " + ec.message());
+  if (!std::filesystem::exists(st)) mf["urdf"].fail("URDF file '" + urdf_out + "' does not exist");
+  if (!std::filesystem::is_regular_file(st)) mf["urdf"].fail("URDF file '" + urdf_out + "' is not a regular file");
   try {
     return loadUrdf(urdf_out, uo);
   } catch (const ModelError& e) {
@@ -269,11 +307,7 @@ inline void parseIntegrator(const Field& s, IntegratorOptions& o) {
   if (s.has("rtol") && o.rtol >= 1) s["rtol"].fail("must be < 1, got " + s["rtol"].shown());
   o.atol = positiveOr(s, "atol", o.atol);
   o.max_step = nonNegativeOr(s, "max_step", o.max_step);
-  if (s.has("max_num_steps")) {
-    const double v = s["max_num_steps"].positive();
-    if (v != std::floor(v)) s["max_num_steps"].fail("must be a whole number, got " + s["max_num_steps"].shown());
-    o.max_num_steps = static_cast<long>(v);
-  }
+  if (s.has("max_num_steps")) o.max_num_steps = s["max_num_steps"].wholeNumber(1, 1000000000L);
 }
 
 }  // namespace yamlio

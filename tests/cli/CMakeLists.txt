@@ -116,3 +116,20 @@ set_tests_properties(cli.umbrella_header PROPERTIES LABELS cli)
 # Output files never destroy or corrupt anything (devices, links, inputs, signals, write errors, quoting).
 add_test(NAME cli.output_safety COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_outputs.py ${RNSIM} ${PROJECT_SOURCE_DIR}/models)
 set_tests_properties(cli.output_safety PROPERTIES LABELS cli TIMEOUT 120)
+# Reliability: duplicate keys, integers checked before any cast, non-regular and over-long
+# input names: all exit 3 with file:line:col and key.
+bad_plan(dup_key 3 "dup_key.yaml:4:46: phases\\[0\\]\\.duration: duplicate key 'duration' \\(first given at 4:33\\)")
+bad_plan(dup_model 3 "dup_model.yaml:2:1: model: duplicate key 'model' \\(first given at 1:1\\)")
+bad_plan(huge_steps 3 "huge_steps.yaml:3:29: integrator\\.max_num_steps: must be between 1 and 1000000000, got '1e19'")
+bad_plan(long_urdf_name 3 "long_urdf_name.yaml:1:15: model\\.urdf: URDF file '.*x+\\.urdf': File name too long")
+bad_plan(nonscalar_key 3 "nonscalar_key.yaml:2:3: \\(top level\\): a key must be a plain name")
+cli_case(check_dev_zero 3 "/dev/zero: the plan file is not a regular file" ${RNSIM} check /dev/zero)
+cli_case(model_dev_zero 3 "/dev/zero: the URDF file is not a regular file" ${RNSIM} model /dev/zero)
+cli_case(sweep_count_huge 3 "sweep_count_huge.yaml:3:26: starts\\.random\\.count: must be between 1 and 100000000, got '1e300'"
+         ${RNSIM} sweep ${CASES}/sweep_count_huge.yaml -o out.csv)
+cli_case(sweep_count_fraction 3 "sweep_count_fraction.yaml:3:26: starts\\.random\\.count: must be a whole number, got '0\\.5'"
+         ${RNSIM} sweep ${CASES}/sweep_count_fraction.yaml -o out.csv)
+cli_case(sweep_seed_huge 3 "sweep_seed_huge.yaml:3:35: starts\\.random\\.seed: must be between 0 and 9007199254740992"
+         ${RNSIM} sweep ${CASES}/sweep_seed_huge.yaml -o out.csv)
+cli_case(sweep_grid_huge 3 "sweep_grid_huge.yaml:4:28: targets\\.grid\\.x\\[2\\]: must be between 1 and 100000000, got '3e9'"
+         ${RNSIM} sweep ${CASES}/sweep_grid_huge.yaml -o out.csv)
