@@ -261,6 +261,7 @@ std::string reportJson(const Plan& plan, const SimResult& r, const std::string& 
       << ", \"final_drive\": " << jsonNum(p.final_drive)
       << ", \"min_abs_last_joint_deg\": " << jsonNum(p.min_abs_last_joint_deg)
       << ", \"min_sigma_m\": " << jsonNum(p.min_sigma) << ", \"momentum_drift_Nms\": " << jsonNum(p.momentum_drift)
+      << ", \"momentum_scale_Nms\": " << jsonNum(p.momentum_scale)
       << ", \"steps\": " << p.steps << ", \"rhs_evals\": " << p.rhs_evals << ", \"wall_time_s\": " << jsonNum(p.wall_time)
       << ", \"constraint_violated\": " << (p.constraint_violated ? "true" : "false")
       << ", \"constraint_message\": " << jsonStr(p.constraint_message) << ", \"limit_violations\": [";

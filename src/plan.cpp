@@ -102,10 +102,11 @@ void parseInitial(const Field& in, Plan& plan) {
 
 // simulation: {mode, servo_time_constant, output_dt}; defaults are SimOptions'
 void parseSimulation(const Field& s, SimOptions& o) {
-  s.allowOnly({"mode", "servo_time_constant", "output_dt"});
+  s.allowOnly({"mode", "servo_time_constant", "output_dt", "momentum_drift_tolerance"});
   if (s.has("mode")) o.mode = s["mode"].choice({"dynamic", "kinematic"}) == "dynamic" ? SimMode::Dynamic : SimMode::Kinematic;
   o.servo_time_constant = positiveOr(s, "servo_time_constant", o.servo_time_constant);
   o.output_dt = positiveOr(s, "output_dt", o.output_dt);
+  o.momentum_drift_tolerance = positiveOr(s, "momentum_drift_tolerance", o.momentum_drift_tolerance);
 }
 
 // constraints: {max_attitude_error_deg, max_wheel_torque}, on top of @p att, @p tau

@@ -186,6 +186,13 @@ void PhaseEquations::fillSample(double t, const Eigen::Ref<const Eigen::VectorXd
   // the task terms in the target's frame (the command's terms are in the law's frame)
   const TaskFrame frame = phase_->law ? phase_->law->taskFrame() : tg ? tg->frame : TaskFrame::Inertial;
   if (!terms_fresh_ || terms_.frame != frame) computeFloatingBaseTerms(model_, *data_, phi, s.theta, com, frame, terms_);
+  if (!y.allFinite() || !terms_.Hwm.allFinite() || !std::isfinite(terms_.Hw(0, 0)) || !tau_.allFinite())
+    throw IntegrationError("the state diverged (non-finite " +
+                           std::string(!y.allFinite() ? "state" : !tau_.allFinite() ? "joint torques" : "m~w or m~wm") +
+                           "): check atol, rtol and the masses, inertias and gains");
+  s.L_coupling = terms_.Hwm.dot(s.dtheta);
+  s.L_scale = std::abs(terms_.Hw(0, 0) * o.wb) + terms_.Hwm.cwiseProduct(s.dtheta.transpose()).cwiseAbs().sum() +
+              std::abs(o.h);
   s.base = data_->q.head<2>();
   s.ee = data_->ee;
   s.ee_A = inertialToA(data_->ee, data_->origin.col(a_body_), phi);

@@ -2,6 +2,7 @@
 // joint limits at the end.
 #include "metrics.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "rnsim/io/format.hpp"
@@ -30,6 +31,7 @@ void PhaseMetrics::record(const Sample& s) {
   rep_.min_abs_last_joint_deg = first_ ? last : std::min(rep_.min_abs_last_joint_deg, last);
   rep_.min_sigma = first_ ? s.sigma_min : std::min(rep_.min_sigma, s.sigma_min);
   rep_.momentum_drift = std::max(rep_.momentum_drift, std::abs(s.L_total - L0_));
+  rep_.momentum_scale = std::max(rep_.momentum_scale, s.L_scale);
   for (int k = 0; k < n; ++k) {
     const JointLimits& l = model_.jointLimits(k);
     if (s.theta(k) < l.lower) limit(k, "position", s.theta(k), l.lower, s.t);
@@ -79,7 +81,7 @@ void PhaseMetrics::finishGoal(const Sample& last, const PlanarTerms& terms, LawW
   }
 }
 
-void PhaseMetrics::finishConstraints() {
+void PhaseMetrics::finishConstraints(double drift_tolerance) {
   auto add = [&](const std::string& m) {
     rep_.constraint_violated = true;
     rep_.constraint_message += (rep_.constraint_message.empty() ? "" : "; ") + m;
@@ -90,6 +92,10 @@ void PhaseMetrics::finishConstraints() {
   if (rep_.peak_wheel_torque > phase_.max_wheel_torque + 1e-12)
     add("peak |tau_RW| " + formatNumber(rep_.peak_wheel_torque, 6) + " N m > " + formatNumber(phase_.max_wheel_torque, 6) +
         " N m");
+  if (rep_.momentum_drift > drift_tolerance * rep_.momentum_scale + 1e-9)
+    add("angular momentum drift " + formatNumber(rep_.momentum_drift, 3) + " N m s > " +
+        formatNumber(drift_tolerance, 3) + " of the momentum scale " + formatNumber(rep_.momentum_scale, 3) +
+        " N m s: the integration is inaccurate (tighten integrator.rtol)");
   for (const LimitViolation& v : rep_.limit_violations) {
     const bool prismatic = model_.bodies[model_.dof_body[v.joint]].joint == JointType::Prismatic;
     const double sc = prismatic ? 1.0 : kRadToDeg;
@@ -103,10 +109,11 @@ void PhaseMetrics::finishConstraints() {
   }
 }
 
-PhaseReport PhaseMetrics::finish(const Sample& last, const PlanarTerms& terms, LawWorkspace& ws, double stall_rel_tol) {
+PhaseReport PhaseMetrics::finish(const Sample& last, const PlanarTerms& terms, LawWorkspace& ws, double stall_rel_tol,
+                                 double drift_tolerance) {
   rep_.t_end = last.t;
   finishGoal(last, terms, ws, stall_rel_tol);
-  finishConstraints();
+  finishConstraints(drift_tolerance);
   return rep_;
 }
 

@@ -15,12 +15,13 @@ class PhaseMetrics {
   void record(const Sample& s);
   /// End of the phase at the last recorded sample @p last: goal, stall (from the law's
   /// @p terms and @p ws at the final state), task constraints and joint limits.
-  PhaseReport finish(const Sample& last, const PlanarTerms& terms, LawWorkspace& ws, double stall_rel_tol);
+  PhaseReport finish(const Sample& last, const PlanarTerms& terms, LawWorkspace& ws, double stall_rel_tol,
+                     double drift_tolerance);
 
  private:
   void limit(int joint, const char* what, double value, double bound, double t);
   void finishGoal(const Sample& last, const PlanarTerms& terms, LawWorkspace& ws, double stall_rel_tol);
-  void finishConstraints();
+  void finishConstraints(double drift_tolerance);
 
   const Phase& phase_;
   const Model& model_;

@@ -140,7 +140,7 @@ PhaseReport Simulator::Impl::runPhase(const Phase& ph, int index, Integrator& in
     if (std::abs(k * dt - t1) <= 1e-9 * dt) ++k;  // t1 is on the grid: recorded here
     record(t1);
   }
-  PhaseReport rep = metrics.finish(smp, eq.terms(), eq.workspace(), opt.stall_rel_tol);
+  PhaseReport rep = metrics.finish(smp, eq.terms(), eq.workspace(), opt.stall_rel_tol, opt.momentum_drift_tolerance);
   const IntegratorStats st1 = integ.stats();
   rep.steps = st1.steps - st0.steps;
   rep.rhs_evals = st1.rhs_evals - st0.rhs_evals;

@@ -133,3 +133,10 @@ cli_case(sweep_seed_huge 3 "sweep_seed_huge.yaml:3:35: starts\\.random\\.seed: m
          ${RNSIM} sweep ${CASES}/sweep_seed_huge.yaml -o out.csv)
 cli_case(sweep_grid_huge 3 "sweep_grid_huge.yaml:4:28: targets\\.grid\\.x\\[2\\]: must be between 1 and 100000000, got '3e9'"
          ${RNSIM} sweep ${CASES}/sweep_grid_huge.yaml -o out.csv)
+# Momentum drift is a constraint (rtol 0.5: the integration cannot be trusted), and an
+# overflowing model says what is not finite.
+add_test(NAME cli.momentum_drift COMMAND ${CMAKE_COMMAND} -E env KEEP_OUTPUT=1 ${EXPECT} 5 "task failed" --
+         ${RNSIM} ${CASES}/rtol_loose.yaml --no-csv --strict)
+set_tests_properties(cli.momentum_drift PROPERTIES LABELS cli)
+cli_case(momentum_drift_reported 0 "angular momentum drift [0-9.e+-]+ N m s > 1e-06 of the momentum scale" ${RNSIM} ${CASES}/rtol_loose.yaml --no-csv)
+bad_plan(huge_payload 4 "phase 'b' at t = 2 s: split-joint law: m~wm is not finite")

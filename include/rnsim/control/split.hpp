@@ -10,6 +10,7 @@
 
 #include "rnsim/check.hpp"
 #include "rnsim/errors.hpp"
+#include "rnsim/io/format.hpp"
 #include "rnsim/math/dual.hpp"
 
 namespace rnsim {
@@ -39,9 +40,13 @@ void splitJointMap(const Scalar& mw, const Eigen::MatrixBase<DM>& mwm, int a,
   RNSIM_CHECK_ARGUMENT_SIZE("splitJointMap", "g_w", gw.size(), n);
   const Scalar ma = mwm(a);
   const Scalar norm = sqrt(mwm.squaredNorm());
+  using std::isfinite;
+  if (!isfinite(static_cast<double>(value(norm))))
+    throw ControlError("split-joint law: m~wm is not finite (|m~wm| = " + formatNumber(static_cast<double>(value(norm)), 6) +
+                       "): the state or the model's masses and inertias overflowed");
   if (!(abs(ma) > Scalar(threshold) * norm))
-    throw ControlError("split-joint law: m~wm of the attitude joint is " + std::to_string(static_cast<double>(
-                           value(ma))) + " kg m^2 (|m~wm| = " + std::to_string(static_cast<double>(value(norm))) +
+    throw ControlError("split-joint law: m~wm of the attitude joint is " + formatNumber(static_cast<double>(value(ma)), 6) +
+                       " kg m^2 (|m~wm| = " + formatNumber(static_cast<double>(value(norm)), 6) +
                        "): the attitude joint cannot absorb the reaction at this posture");
   G.setZero();  // caller sizes G (n x n-1) and g_w (n)
   gw.setZero();

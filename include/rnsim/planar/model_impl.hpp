@@ -173,6 +173,9 @@ inline Model addPointMass(const Model& model, int body, const Eigen::Vector2d& p
   const Eigen::Vector2d c = (b.mass * b.com + mass * point) / mt;
   double izz = b.izz + b.mass * (b.com - c).squaredNorm() + mass * (point - c).squaredNorm();
   if (izz < 0) izz = 0;  // only reachable by removing more than was added (round-off)
+  if (!std::isfinite(mt) || !std::isfinite(izz) || !c.allFinite() || !std::isfinite(m.totalMass() + mass))
+    throw ModelError("addPointMass: a point mass of " + detail::num(mass) + " kg on link '" + b.name +
+                     "' makes the model's mass or inertia non-finite");
   b.mass = mt;
   b.com = c;
   b.izz = izz;

@@ -58,6 +58,10 @@ struct SimOptions {
   IntegratorOptions integrator;
   double output_dt = 0.01;            ///< sample period of the output [s]
   double stall_rel_tol = 1e-3;        ///< isStalled() relative tolerance
+  /// A phase whose angular momentum drifts by more than this fraction of the system's
+  /// momentum scale (plus 1e-9 N m s) violates a constraint: the integration is not to be
+  /// trusted (tighten rtol). The scale is the largest Sample::L_scale of the phase.
+  double momentum_drift_tolerance = 1e-6;
   /// If > 0: a phase with an end-effector target ends early at the first sample whose
   /// error is below this [m] (sweeps stop a converged case there).
   double stop_error = 0;
@@ -78,6 +82,10 @@ struct Sample {
   bool saturated = false;
   double h_w = 0;        ///< wheel stored momentum [N m s]
   double L_total = 0;    ///< bodies + wheel angular momentum [N m s]
+  double L_coupling = 0; ///< coupling angular momentum m~wm dtheta [N m s]
+  /// Momentum scale |m~w w_b| + sum_j |m~wm_j dtheta_j| + |h_w| [N m s]: the size of the
+  /// terms whose sum L_total is (the drift check is relative to it).
+  double L_scale = 0;
   double sigma_min = 0;  ///< smallest singular value of the phase's task Jacobian [m]
 };
 
@@ -106,6 +114,7 @@ struct PhaseReport {
   double min_abs_last_joint_deg = 0;  ///< min |theta_n| wrapped to [-180, 180] (theta_3 for the paper) [deg]
   double min_sigma = 0;               ///< min smallest singular value [m]
   double momentum_drift = 0;          ///< max |L_total - L_total(0)| [N m s]
+  double momentum_scale = 0;          ///< max Sample::L_scale over the phase [N m s]
   long steps = 0, rhs_evals = 0;
   double wall_time = 0;               ///< [s]
   bool constraint_violated = false;   ///< a task constraint or a joint limit was exceeded
