@@ -1,4 +1,6 @@
 // Sweep files (yaml-cpp) and sweep CSVs.
+#include <charconv>
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <filesystem>
@@ -44,6 +46,14 @@ std::string num(double v) {
 }  // namespace
 
 namespace {
+
+// FNV-1a, 64 bits, as 16 hex digits: the sweep's fingerprint.
+std::string fnv1a(const std::string& text, uint64_t h = 1469598103934665603ull) {
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
 
 // Bounds of the counts in a sweep file (whole numbers, checked before any cast): starts,
 // targets or grid points per set, and a seed (any 64-bit-safe value).
@@ -233,6 +243,7 @@ SweepPlan loadSweepString(const std::string& yaml, const std::string& path) {
                  "targets"});
   SweepPlan sp;
   sp.path = path;
+  sp.fingerprint = fnv1a(yaml);  // loadSweep adds the URDF's text
   SweepSpec& spec = sp.spec;
   spec.name = top.has("name") ? top["name"].text() : fs::path(path).stem().string();
   const Field mf = top["model"];
@@ -265,7 +276,17 @@ SweepPlan loadSweepString(const std::string& yaml, const std::string& path) {
   return sp;
 }
 
-SweepPlan loadSweep(const std::string& path) { return loadSweepString(readTextFile(path, "sweep"), path); }
+SweepPlan loadSweep(const std::string& path) {
+  const std::string text = readTextFile(path, "sweep");
+  SweepPlan sp = loadSweepString(text, path);
+  std::string urdf;
+  try {
+    urdf = readTextFile(sp.urdf_path, "URDF");
+  } catch (const PlanError&) {
+  }
+  sp.fingerprint = fnv1a(text + '\0' + urdf);
+  return sp;
+}
 
 std::vector<size_t> shardIndices(size_t total, int k, int n) {
   std::vector<size_t> v;
@@ -280,7 +301,7 @@ std::string sweepCsvHeader(const SweepPlan& plan) {
   for (int k = 0; k < m.nj(); ++k) h += ",start_" + m.jointName(k) + unit(k);
   h += ",target_A_x_m,target_A_y_m,region,outcome,final_error_m,time_to_tol_s,max_attitude_deg,min_sigma_m,steps,rhs_evals";
   for (int k = 0; k < m.nj(); ++k) h += ",final_" + m.jointName(k) + unit(k);
-  h += ",r_ex_m,reach_m";
+  h += ",r_ex_m,reach_m,sweep";
   return h;
 }
 
@@ -294,6 +315,7 @@ std::string sweepCsvRow(const SweepPlan& plan, const SweepCase& c, const CaseRes
   for (int k = 0; k < c.theta0.size(); ++k)
     s += "," + (r.theta_final.size() == c.theta0.size() ? num(r.theta_final(k) / planUnitToSI(m, k)) : std::string(""));
   s += "," + num(plan.spec.r_ex) + "," + num(plan.spec.reach);  // for tools/plot: the robot actually swept
+  s += "," + plan.fingerprint;
   return s;
 }
 
@@ -328,50 +350,78 @@ std::vector<std::string> splitCsv(const std::string& line) {
 
 }  // namespace
 
+namespace {
+// A whole field as a double (std::from_chars: "3abc", "1e", " 2" are errors).
+bool parseDouble(const std::string& f, double& v) {
+  const char* end = f.data() + f.size();
+  const auto r = std::from_chars(f.data(), end, v);
+  return r.ec == std::errc() && r.ptr == end;
+}
+bool parseId(const std::string& f, long& v) {
+  const char* end = f.data() + f.size();
+  const auto r = std::from_chars(f.data(), end, v);
+  return r.ec == std::errc() && r.ptr == end && v >= 0;
+}
+}  // namespace
+
 SweepCsv readSweepCsv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw PlanError(path + ": cannot open sweep CSV (does it exist?)");
+  const std::string text = readTextFile(path, "sweep CSV");
+  if (!text.empty() && text.back() != '\n')
+    throw PlanError(path + ":" + std::to_string(std::count(text.begin(), text.end(), '\n') + 1) +
+                    ": the file ends in the middle of a row (cut short?)");
+  std::istringstream in(text);
   SweepCsv out;
-  if (!std::getline(in, out.header) || out.header.rfind("case,law,", 0) != 0)
+  auto getLine = [&](std::string& l) {
+    if (!std::getline(in, l)) return false;
+    if (!l.empty() && l.back() == '\r') l.pop_back();  // CRLF files
+    return true;
+  };
+  if (!getLine(out.header) || out.header.rfind("case,law,", 0) != 0)
     throw PlanError(path + ":1: not an rnsim sweep CSV (header must start with 'case,law,')");
   const std::vector<std::string> h = splitCsv(out.header);
   auto col = [&](const std::string& name) {
     for (size_t i = 0; i < h.size(); ++i)
       if (h[i] == name) return i;
-    throw PlanError(path + ":1: sweep CSV has no column '" + name + "'");
+    throw PlanError(path + ":1: sweep CSV has no column '" + name + "' (from an older rnsim? run the sweep again)");
   };
   const size_t c_region = col("region"), c_outcome = col("outcome"), c_time = col("time_to_tol_s"),
-               c_att = col("max_attitude_deg");
+               c_att = col("max_attitude_deg"), c_sweep = col("sweep");
+  const std::vector<std::string> laws = controllerNames();
   std::string line;
-  int lineno = 1;
-  while (std::getline(in, line)) {
-    ++lineno;
+  for (int lineno = 2; getLine(line); ++lineno) {
     if (line.empty()) continue;
     const std::vector<std::string> f = splitCsv(line);
     auto bad = [&](const std::string& what) { throw PlanError(path + ":" + std::to_string(lineno) + ": " + what); };
     if (f.size() != h.size()) bad("expected " + std::to_string(h.size()) + " fields, got " + std::to_string(f.size()));
     SweepRecord r;
-    try {
-      r.id = std::stol(f[0]);
-      r.time_to_tol = f[c_time].empty() ? -1 : std::stod(f[c_time]);
-      r.max_attitude_deg = std::stod(f[c_att]);
-    } catch (const std::exception&) {
-      bad("malformed number");
+    if (!parseId(f[0], r.id)) bad("case id '" + f[0] + "' is not a whole number >= 0");
+    if (!f[c_time].empty() && !parseDouble(f[c_time], r.time_to_tol)) bad("malformed number '" + f[c_time] + "'");
+    if (f[c_time].empty()) r.time_to_tol = -1;
+    if (!parseDouble(f[c_att], r.max_attitude_deg)) bad("malformed number '" + f[c_att] + "'");
+    for (size_t i = 2; i < f.size(); ++i) {  // every numeric column parses whole
+      double v;
+      if (i == c_region || i == c_outcome || i == c_sweep || f[i].empty()) continue;
+      if (!parseDouble(f[i], v)) bad("column '" + h[i] + "': malformed number '" + f[i] + "'");
     }
     r.law = f[1];
+    if (std::find(laws.begin(), laws.end(), r.law) == laws.end()) bad("unknown law '" + r.law + "'");
     const std::string& reg = f[c_region];
     r.region = reg == "inside" ? Region::Inside : reg == "between" ? Region::Between : Region::OutsideReach;
     if (reg != "inside" && reg != "between" && reg != "outside") bad("unknown region '" + reg + "'");
     const std::string& oc = f[c_outcome];
     r.outcome = oc == "reached" ? Outcome::Reached : oc == "stalled" ? Outcome::Stalled : oc == "timeout" ? Outcome::TimedOut : Outcome::Failed;
     if (oc != "reached" && oc != "stalled" && oc != "timeout" && oc != "failed") bad("unknown outcome '" + oc + "'");
+    if (f[c_sweep].size() != 16 || f[c_sweep].find_first_not_of("0123456789abcdef") != std::string::npos)
+      bad("column 'sweep': malformed fingerprint '" + f[c_sweep] + "'");
+    if (out.fingerprint.empty()) out.fingerprint = f[c_sweep];
+    if (f[c_sweep] != out.fingerprint) bad("row of another sweep (sweep " + f[c_sweep] + ", not " + out.fingerprint + ")");
     out.lines.push_back(line);
     out.records.push_back(r);
   }
   return out;
 }
 
-SweepCsv mergeSweepCsvs(const std::vector<std::string>& paths, long expect_total) {
+SweepCsv mergeSweepCsvs(const std::vector<std::string>& paths, long expect_total, const std::string& expect_fingerprint) {
   if (paths.empty()) throw PlanError("sweep-merge: no shard files given");
   SweepCsv all;
   std::map<long, size_t> where;
@@ -380,6 +430,13 @@ SweepCsv mergeSweepCsvs(const std::vector<std::string>& paths, long expect_total
     SweepCsv s = readSweepCsv(p);
     if (all.header.empty()) all.header = s.header;
     if (s.header != all.header) throw PlanError(p + ":1: header differs from " + paths.front() + " (another sweep?)");
+    if (!expect_fingerprint.empty() && !s.fingerprint.empty() && s.fingerprint != expect_fingerprint)
+      throw PlanError(p + ":2: a shard of another sweep (sweep " + s.fingerprint + ", the sweep file gives " +
+                      expect_fingerprint + ")");
+    if (!all.fingerprint.empty() && !s.fingerprint.empty() && s.fingerprint != all.fingerprint)
+      throw PlanError(p + ":2: a shard of another sweep than " + paths.front() + " (sweep " + s.fingerprint +
+                      ", not " + all.fingerprint + ")");
+    if (all.fingerprint.empty()) all.fingerprint = s.fingerprint;
     for (size_t i = 0; i < s.lines.size(); ++i) {
       const long id = s.records[i].id;
       if (where.count(id)) throw PlanError(p + ": case " + std::to_string(id) + " appears in more than one shard");
@@ -393,6 +450,7 @@ SweepCsv mergeSweepCsvs(const std::vector<std::string>& paths, long expect_total
   std::sort(idx.begin(), idx.end(), [&](size_t a, size_t b) { return all.records[a].id < all.records[b].id; });
   SweepCsv sorted;
   sorted.header = all.header;
+  sorted.fingerprint = all.fingerprint;
   for (size_t i : idx) {
     sorted.lines.push_back(all.lines[i]);
     sorted.records.push_back(all.records[i]);

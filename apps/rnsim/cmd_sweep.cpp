@@ -138,15 +138,18 @@ void setupSweep(CLI::App& app, std::function<int()>& action) {
   m->callback([&action, mo] {
     action = [mo]() -> int {
       long total = 0;
+      std::string fingerprint;
       if (!mo->sweep.empty()) {
         rnsim::protectInput(mo->sweep);
-        total = static_cast<long>(rnsim::loadSweep(mo->sweep).cases.size());
+        const rnsim::SweepPlan sp = rnsim::loadSweep(mo->sweep);
+        total = static_cast<long>(sp.cases.size());
+        fingerprint = sp.fingerprint;
       }
       for (const std::string& s : mo->shards) rnsim::protectInput(s);
       rnsim::AtomicFile out(mo->csv);
       std::unique_ptr<rnsim::AtomicFile> summary;
       if (!mo->summary.empty()) summary = std::make_unique<rnsim::AtomicFile>(mo->summary);
-      const rnsim::SweepCsv merged = rnsim::mergeSweepCsvs(mo->shards, total);
+      const rnsim::SweepCsv merged = rnsim::mergeSweepCsvs(mo->shards, total, fingerprint);
       out.write(merged.header + "\n");
       for (const std::string& l : merged.lines) out.write(l + "\n");
       std::vector<std::string> laws;

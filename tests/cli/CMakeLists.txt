@@ -140,3 +140,5 @@ add_test(NAME cli.momentum_drift COMMAND ${CMAKE_COMMAND} -E env KEEP_OUTPUT=1 $
 set_tests_properties(cli.momentum_drift PROPERTIES LABELS cli)
 cli_case(momentum_drift_reported 0 "angular momentum drift [0-9.e+-]+ N m s > 1e-06 of the momentum scale" ${RNSIM} ${CASES}/rtol_loose.yaml --no-csv)
 bad_plan(huge_payload 4 "phase 'b' at t = 2 s: split-joint law: m~wm is not finite")
+add_test(NAME cli.sweep_merge_strict COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_merge.sh ${RNSIM} ${CASES}/small_sweep.yaml)
+set_tests_properties(cli.sweep_merge_strict PROPERTIES LABELS cli)

@@ -14,6 +14,9 @@ namespace rnsim {
 struct SweepPlan {
   std::string path;       ///< the sweep file
   std::string urdf_path;  ///< resolved URDF path
+  /// 16 hex digits identifying the sweep (FNV-1a of the sweep file's text and the URDF's):
+  /// every CSV row carries it, so shards of different sweeps are never merged.
+  std::string fingerprint;
   SweepSpec spec;
   std::vector<SweepCase> cases;
   std::vector<std::string> lawNames() const;
@@ -36,14 +39,18 @@ SweepRecord sweepRecord(const SweepPlan& plan, const SweepCase& c, const CaseRes
 
 /// A sweep CSV read back: header, rows (text) and their records, sorted by case id.
 struct SweepCsv {
+  std::string fingerprint;  ///< the sweep's (every row's `sweep` column)
   std::string header;
   std::vector<std::string> lines;
   std::vector<SweepRecord> records;
 };
-/// Reads a sweep CSV (throws PlanError naming the file and line on malformed input).
+/// Reads a sweep CSV strictly (throws PlanError naming the file and line: a field count
+/// other than the header's, a case id that is not a whole number >= 0, a law that is not
+/// registered, a malformed number, rows of another sweep). CRLF line ends are accepted.
 SweepCsv readSweepCsv(const std::string& path);
 /// Merges shard CSVs: same header, disjoint ids; throws PlanError otherwise. Rows sorted
 /// by id. With @p expect_total > 0, also checks that ids 0..expect_total-1 are all there.
-SweepCsv mergeSweepCsvs(const std::vector<std::string>& paths, long expect_total = 0);
+SweepCsv mergeSweepCsvs(const std::vector<std::string>& paths, long expect_total = 0,
+                        const std::string& expect_fingerprint = "");
 
 }  // namespace rnsim
