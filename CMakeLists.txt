@@ -26,8 +26,10 @@ find_package(urdfdom REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
 if(RNSIM_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # float-cast-overflow is not in GCC's "undefined" group: casts of out-of-range doubles
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/rnsim/version.hpp @ONLY)

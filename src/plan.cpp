@@ -102,11 +102,12 @@ void parseInitial(const Field& in, Plan& plan) {
 
 // simulation: {mode, servo_time_constant, output_dt}; defaults are SimOptions'
 void parseSimulation(const Field& s, SimOptions& o) {
-  s.allowOnly({"mode", "servo_time_constant", "output_dt", "momentum_drift_tolerance"});
+  s.allowOnly({"mode", "servo_time_constant", "output_dt", "momentum_drift_tolerance", "max_output_gb"});
   if (s.has("mode")) o.mode = s["mode"].choice({"dynamic", "kinematic"}) == "dynamic" ? SimMode::Dynamic : SimMode::Kinematic;
   o.servo_time_constant = positiveOr(s, "servo_time_constant", o.servo_time_constant);
   o.output_dt = positiveOr(s, "output_dt", o.output_dt);
   o.momentum_drift_tolerance = positiveOr(s, "momentum_drift_tolerance", o.momentum_drift_tolerance);
+  o.max_output_gb = positiveOr(s, "max_output_gb", o.max_output_gb);
 }
 
 // constraints: {max_attitude_error_deg, max_wheel_torque}, on top of @p att, @p tau
@@ -163,7 +164,10 @@ Plan loadPlanString(const std::string& yaml, const std::string& path) {
   if (plan.model.nj() < 1) mf["urdf"].fail("the robot has no moving joint");
   if (top.has("joint_limits")) parseJointLimits(top["joint_limits"], plan.model);
   parseInitial(top["initial"], plan);
-  if (top.has("simulation")) parseSimulation(top["simulation"], plan.options);
+  if (top.has("simulation")) {
+    parseSimulation(top["simulation"], plan.options);
+    plan.output_where = top["simulation"].has("output_dt") ? top["simulation"]["output_dt"].where() : "";
+  }
   if (top.has("integrator")) parseIntegrator(top["integrator"], plan.options.integrator);
   double max_att = std::numeric_limits<double>::infinity(), max_tau = std::numeric_limits<double>::infinity();
   if (top.has("constraints")) parseConstraints(top["constraints"], max_att, max_tau);

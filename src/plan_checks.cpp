@@ -4,6 +4,7 @@
 #include "rnsim/io/format.hpp"
 #include "rnsim/planar/terms.hpp"
 #include "rnsim/control/diagnostics.hpp"
+#include "rnsim/io/output.hpp"
 #include "rnsim/io/plan.hpp"
 
 namespace rnsim {
@@ -59,9 +60,24 @@ void checkStartPosture(const Plan& plan, const Phase& ph, std::vector<std::strin
 
 }  // namespace
 
+// The CSV's size from the sample count and the columns (csvColumnCount), ~12 bytes a
+// number: refused above options.max_output_gb before anything is simulated or written.
+void checkOutputSize(const Plan& plan) {
+  double samples = 0;
+  for (const Phase& ph : plan.phases) samples += ph.duration / plan.options.output_dt + 2;
+  const double gb = samples * csvColumnCount(plan.model) * 12.0 / 1e9;
+  if (!(gb <= plan.options.max_output_gb))
+    throw PlanError(prefixed(plan.output_where.empty() ? plan.path + ": phases[].duration / simulation.output_dt"
+                                                       : plan.output_where,
+                             "the trajectory CSV would be about " + num(gb) + " GB (" + num(samples) +
+                             " samples of " + std::to_string(csvColumnCount(plan.model)) +
+                             " columns): raise output_dt, shorten the phases or set simulation.max_output_gb"));
+}
+
 std::vector<std::string> validatePlan(const Plan& plan) {
   const Model& m = plan.model;
   std::vector<std::string> warnings;
+  checkOutputSize(plan);
   Eigen::Vector2d joint1_0;
   const double reach = reachFromJoint1(m, plan.theta0, joint1_0);
   AccessibleArea area;

@@ -142,3 +142,6 @@ cli_case(momentum_drift_reported 0 "angular momentum drift [0-9.e+-]+ N m s > 1e
 bad_plan(huge_payload 4 "phase 'b' at t = 2 s: split-joint law: m~wm is not finite")
 add_test(NAME cli.sweep_merge_strict COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_merge.sh ${RNSIM} ${CASES}/small_sweep.yaml)
 set_tests_properties(cli.sweep_merge_strict PROPERTIES LABELS cli)
+# An absurd output (output_dt 1e-300, duration 1e12) is refused before simulating.
+bad_plan(huge_output 3 "huge_output.yaml:3:25: simulation\\.output_dt: the trajectory CSV would be about 8\\.16e\\+293 GB")
+bad_plan(huge_duration 3 "huge_duration.yaml: phases\\[\\]\\.duration / simulation\\.output_dt: the trajectory CSV would be about 40800000 GB")

@@ -26,7 +26,7 @@ def plan(dirname, duration=5, output_dt=0.05, phase="posture"):
         f.write(urdf_src)
     text = f"""model: {{urdf: robot.urdf}}
 initial: {{joints_deg: [0, 30, 30]}}
-simulation: {{mode: kinematic, output_dt: {output_dt}}}
+simulation: {{mode: kinematic, output_dt: {output_dt}, max_output_gb: 1000}}
 integrator: {{method: bdf, rtol: 1.0e-8, atol: 1.0e-10}}
 phases:
   - {{name: "{phase}", duration: {duration}, controller: joint_pd_quintic, joints: [2, 3], goal: {{joints_deg: [140, 20]}}}}

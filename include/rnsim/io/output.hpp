@@ -32,6 +32,9 @@ class CsvWriter {
   long rows_ = 0;
 };
 
+/// Number of columns of the trajectory CSV for @p model (19 + 5 n).
+inline int csvColumnCount(const Model& model) { return 19 + 5 * model.nj(); }
+
 /// @p field as one CSV field (RFC 4180): quoted, with quotes doubled, if it holds a comma,
 /// a quote, a carriage return or a newline; unchanged otherwise.
 std::string csvField(const std::string& field);

@@ -25,6 +25,7 @@ struct Plan {
   /// Source locations for validatePlan's messages ("FILE:LINE:COL: KEY"; empty when the
   /// plan was built in code): the initial joints, and each phase's end-effector goal.
   std::string initial_where;
+  std::string output_where;  ///< simulation.output_dt, if given
   std::vector<std::string> goal_where;
   /// Default CSV path: the plan's directory and stem with ".csv".
   std::string defaultCsvPath() const;
@@ -44,7 +45,9 @@ Plan loadPlanString(const std::string& yaml, const std::string& path);
 ///  - every end-effector target within the arm's reach from joint 1 (PlanError);
 ///  - the start posture not singular for the first phase's PTP law (PlanError), and a
 ///    warning when it is near-singular (sigma_min < 0.05 m);
-///  - a warning for a transposed-Jacobian PTP target outside the accessible area (eq. 10).
+///  - a warning for a transposed-Jacobian PTP target outside the accessible area (eq. 10);
+///  - the trajectory CSV's estimated size (samples x columns) within
+///    options.max_output_gb (PlanError otherwise: a tiny output_dt or a huge duration).
 /// Returns the warnings.
 std::vector<std::string> validatePlan(const Plan& plan);
 

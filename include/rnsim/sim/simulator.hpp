@@ -62,6 +62,9 @@ struct SimOptions {
   /// momentum scale (plus 1e-9 N m s) violates a constraint: the integration is not to be
   /// trusted (tighten rtol). The scale is the largest Sample::L_scale of the phase.
   double momentum_drift_tolerance = 1e-6;
+  /// Largest trajectory CSV a plan may ask for [GB] (estimated before simulating from the
+  /// durations, output_dt and the column count; validatePlan refuses more).
+  double max_output_gb = 4;
   /// If > 0: a phase with an end-effector target ends early at the first sample whose
   /// error is below this [m] (sweeps stop a converged case there).
   double stop_error = 0;
