@@ -4,6 +4,9 @@
 #include <sys/stat.h>
 
 #include <cerrno>
+#include <algorithm>
+#include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -247,7 +250,86 @@ Model build(const urdf::ModelInterface& u, const std::string& src, const UrdfOpt
 
 }  // namespace
 
+namespace {
+
+// urdfdom turns an unreadable number into 0 without a word (ixx="abc", mass value="20kg",
+// izz="nan"). Before parsing, every numeric attribute rnsim uses is read here from the
+// text: each whitespace-separated token must be a finite number. The message names the
+// file, line, element, attribute and the text found.
+void checkNumericAttributes(const std::string& xml, const std::string& src) {
+  static const std::map<std::string, std::vector<std::string>> numeric = {
+      {"mass", {"value"}},
+      {"inertia", {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"}},
+      {"origin", {"xyz", "rpy"}},
+      {"axis", {"xyz"}},
+      {"limit", {"lower", "upper", "effort", "velocity"}},
+  };
+  for (size_t lt = xml.find('<'); lt != std::string::npos; lt = xml.find('<', lt + 1)) {
+    if (xml.compare(lt, 4, "<!--") == 0) {  // comments are not elements
+      lt = xml.find("-->", lt + 4);
+      if (lt == std::string::npos) break;
+      continue;
+    }
+    size_t p = lt + 1, e = p;
+    while (e < xml.size() && (std::isalnum(static_cast<unsigned char>(xml[e])) || xml[e] == '_')) ++e;
+    const auto it = numeric.find(xml.substr(p, e - p));
+    if (it == numeric.end()) continue;
+    const size_t gt = xml.find('>', e);
+    const std::string tag = xml.substr(e, gt == std::string::npos ? std::string::npos : gt - e);
+    for (const std::string& attr : it->second) {
+      for (size_t a = tag.find(attr); a != std::string::npos; a = tag.find(attr, a + 1)) {
+        if (a == 0 || !std::isspace(static_cast<unsigned char>(tag[a - 1]))) continue;
+        size_t q = a + attr.size();
+        while (q < tag.size() && std::isspace(static_cast<unsigned char>(tag[q]))) ++q;
+        if (q >= tag.size() || tag[q] != '=') continue;
+        ++q;
+        while (q < tag.size() && std::isspace(static_cast<unsigned char>(tag[q]))) ++q;
+        if (q >= tag.size() || (tag[q] != '"' && tag[q] != '\'')) continue;
+        const size_t close = tag.find(tag[q], q + 1);
+        if (close == std::string::npos) continue;  // urdfdom reports the malformed XML
+        const std::string value = tag.substr(q + 1, close - q - 1);
+        std::istringstream tokens(value);
+        std::string tok;
+        bool ok = true;
+        while (tokens >> tok) {
+          double v = 0;
+          const auto r = std::from_chars(tok.data(), tok.data() + tok.size(), v);
+          ok = ok && r.ec == std::errc() && r.ptr == tok.data() + tok.size() && std::isfinite(v);
+        }
+        if (!ok) {
+          const long line = 1 + std::count(xml.begin(), xml.begin() + static_cast<long>(lt), '\n');
+          throw ModelError(src + ":" + std::to_string(line) + ": <" + it->first + " " + attr + "=\"" + value +
+                           "\">: expected finite numbers");
+        }
+      }
+    }
+  }
+}
+
+// TinyXML (inside urdfdom) reads past its buffer on truncated UTF-8 and stops at a NUL:
+// only well-formed UTF-8 without NUL bytes reaches it.
+void checkText(const std::string& xml, const std::string& src) {
+  auto fail = [&](size_t at, const char* what) {
+    const long line = 1 + std::count(xml.begin(), xml.begin() + static_cast<long>(at), '\n');
+    throw ModelError(src + ":" + std::to_string(line) + ": " + what + " at byte " + std::to_string(at) +
+                     " (a URDF must be UTF-8 text)");
+  };
+  for (size_t i = 0; i < xml.size();) {
+    const unsigned char c = static_cast<unsigned char>(xml[i]);
+    if (c == 0) fail(i, "NUL byte");
+    const int len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+    if (len == 0 || i + static_cast<size_t>(len) > xml.size()) fail(i, "malformed or truncated UTF-8");
+    for (int k = 1; k < len; ++k)
+      if ((static_cast<unsigned char>(xml[i + static_cast<size_t>(k)]) >> 6) != 0x2) fail(i, "malformed UTF-8");
+    i += static_cast<size_t>(len);
+  }
+}
+
+}  // namespace
+
 Model loadUrdfString(const std::string& xml, const std::string& source_name, const UrdfOptions& options) {
+  checkText(xml, source_name);
+  checkNumericAttributes(xml, source_name);
   urdf::ModelInterfaceSharedPtr u;
   std::string err;
   {

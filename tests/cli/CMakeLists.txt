@@ -145,3 +145,10 @@ set_tests_properties(cli.sweep_merge_strict PROPERTIES LABELS cli)
 # An absurd output (output_dt 1e-300, duration 1e12) is refused before simulating.
 bad_plan(huge_output 3 "huge_output.yaml:3:25: simulation\\.output_dt: the trajectory CSV would be about 8\\.16e\\+293 GB")
 bad_plan(huge_duration 3 "huge_duration.yaml: phases\\[\\]\\.duration / simulation\\.output_dt: the trajectory CSV would be about 40800000 GB")
+# URDF numbers urdfdom would silently read as 0, and text TinyXML would read past: exit 3
+# naming the file, line, element and attribute. Comments are not checked.
+cli_case(urdf_bad_ixx 3 "bad_ixx\\.urdf:13: <inertia ixx=\"abc\">: expected finite numbers" ${RNSIM} model ${CASES}/bad_ixx.urdf)
+cli_case(urdf_bad_izz_nan 3 "bad_izz_nan\\.urdf:13: <inertia izz=\"nan\">: expected finite numbers" ${RNSIM} model ${CASES}/bad_izz_nan.urdf)
+cli_case(urdf_bad_mass_unit 3 "bad_mass_unit\\.urdf:12: <mass value=\"20kg\">: expected finite numbers" ${RNSIM} model ${CASES}/bad_mass_unit.urdf)
+cli_case(urdf_truncated_utf8 3 "truncated_utf8\\.urdf:1: malformed or truncated UTF-8 at byte 4" ${RNSIM} model ${CASES}/truncated_utf8.urdf)
+cli_case(urdf_comment_ok 0 "end-effector 'camera'" ${RNSIM} model ${CASES}/comment_ok.urdf --ee-link camera)
