@@ -309,10 +309,9 @@ void checkNumericAttributes(const std::string& xml, const std::string& src) {
 // TinyXML (inside urdfdom) reads past its buffer on truncated UTF-8 and stops at a NUL:
 // only well-formed UTF-8 without NUL bytes reaches it.
 void checkText(const std::string& xml, const std::string& src) {
-  auto fail = [&](size_t at, const char* what) {
+  auto fail = [&](size_t at, const char* what, const char* hint = " (a URDF must be UTF-8 text)") {
     const long line = 1 + std::count(xml.begin(), xml.begin() + static_cast<long>(at), '\n');
-    throw ModelError(src + ":" + std::to_string(line) + ": " + what + " at byte " + std::to_string(at) +
-                     " (a URDF must be UTF-8 text)");
+    throw ModelError(src + ":" + std::to_string(line) + ": " + what + " at byte " + std::to_string(at) + hint);
   };
   for (size_t i = 0; i < xml.size();) {
     const unsigned char c = static_cast<unsigned char>(xml[i]);
@@ -322,6 +321,24 @@ void checkText(const std::string& xml, const std::string& src) {
     for (int k = 1; k < len; ++k)
       if ((static_cast<unsigned char>(xml[i + static_cast<size_t>(k)]) >> 6) != 0x2) fail(i, "malformed UTF-8");
     i += static_cast<size_t>(len);
+  }
+  // TinyXML parses nested elements recursively: bound the nesting depth (a URDF needs 3)
+  constexpr int kMaxDepth = 256;
+  int depth = 0;
+  for (size_t lt = xml.find('<'); lt != std::string::npos; lt = xml.find('<', lt + 1)) {
+    if (xml.compare(lt, 4, "<!--") == 0) {
+      lt = xml.find("-->", lt + 4);
+      if (lt == std::string::npos) break;
+      continue;
+    }
+    const size_t gt = xml.find('>', lt);
+    if (gt == std::string::npos) break;  // urdfdom reports the malformed XML
+    if (xml[lt + 1] == '?' || xml[lt + 1] == '!') continue;
+    if (xml[lt + 1] == '/') {
+      --depth;
+    } else if (xml[gt - 1] != '/' && ++depth > kMaxDepth) {
+      fail(lt, "elements nested deeper than 256 levels", "");
+    }
   }
 }
 

@@ -152,3 +152,5 @@ cli_case(urdf_bad_izz_nan 3 "bad_izz_nan\\.urdf:13: <inertia izz=\"nan\">: expec
 cli_case(urdf_bad_mass_unit 3 "bad_mass_unit\\.urdf:12: <mass value=\"20kg\">: expected finite numbers" ${RNSIM} model ${CASES}/bad_mass_unit.urdf)
 cli_case(urdf_truncated_utf8 3 "truncated_utf8\\.urdf:1: malformed or truncated UTF-8 at byte 4" ${RNSIM} model ${CASES}/truncated_utf8.urdf)
 cli_case(urdf_comment_ok 0 "end-effector 'camera'" ${RNSIM} model ${CASES}/comment_ok.urdf --ee-link camera)
+add_test(NAME cli.urdf_sizes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_urdf_sizes.sh ${RNSIM})
+set_tests_properties(cli.urdf_sizes PROPERTIES LABELS cli TIMEOUT 120)

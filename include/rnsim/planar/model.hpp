@@ -14,6 +14,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -180,6 +181,10 @@ struct ModelTpl {
 using Model = ModelTpl<double>;
 using Body = BodyTpl<double>;
 
+/// Most bodies a model may have: Data keeps dense mass matrices and their factorizations
+/// ((3+n)^2 doubles each), so a model far beyond any real robot is refused up front.
+constexpr int kMaxBodies = 5000;
+
 /// Description of one body for ModelBuilder::addBody.
 struct BodySpec {
   std::string name;        ///< new body's name (unique)
@@ -218,6 +223,7 @@ class ModelBuilder {
  private:
   std::string name_;
   std::vector<BodySpec> specs_;  // specs_[0] is the base (parent empty)
+  std::set<std::string> link_names_, joint_names_;  // for O(log n) duplicate checks
   struct FrameSpec {
     std::string name, body;
     Eigen::Vector2d offset;

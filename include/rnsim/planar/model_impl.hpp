@@ -37,6 +37,7 @@ inline ModelBuilder::ModelBuilder(std::string model_name, std::string base_name,
   b.izz = izz;
   detail::checkInertial(name_, b);
   specs_.push_back(b);
+  link_names_.insert(specs_.back().name);
 }
 
 inline ModelBuilder& ModelBuilder::addBody(const BodySpec& s) {
@@ -48,14 +49,10 @@ inline ModelBuilder& ModelBuilder::addBody(const BodySpec& s) {
     throw ModelError("model '" + name_ + "': joint '" + s.joint_name + "': velocity and effort limits must be > 0 (got " +
                      detail::num(l.velocity) + ", " + detail::num(l.effort) + ")");
   detail::checkInertial(name_, s);
-  bool parent_found = false;
-  for (const auto& e : specs_) {
-    if (e.name == s.name) throw ModelError("model '" + name_ + "': duplicate link name '" + s.name + "'");
-    if (!s.joint_name.empty() && e.joint_name == s.joint_name)
-      throw ModelError("model '" + name_ + "': duplicate joint name '" + s.joint_name + "'");
-    parent_found = parent_found || e.name == s.parent;
-  }
-  if (!parent_found)
+  if (link_names_.count(s.name)) throw ModelError("model '" + name_ + "': duplicate link name '" + s.name + "'");
+  if (!s.joint_name.empty() && joint_names_.count(s.joint_name))
+    throw ModelError("model '" + name_ + "': duplicate joint name '" + s.joint_name + "'");
+  if (!link_names_.count(s.parent))
     throw ModelError("model '" + name_ + "': joint '" + s.joint_name + "': parent link '" + s.parent +
                      "' does not exist (add parents before children)");
   if (!s.joint_xy.allFinite() || !std::isfinite(s.joint_angle))
@@ -71,6 +68,8 @@ inline ModelBuilder& ModelBuilder::addBody(const BodySpec& s) {
     c.axis /= n;
   }
   specs_.push_back(c);
+  link_names_.insert(c.name);
+  if (!c.joint_name.empty()) joint_names_.insert(c.joint_name);
   return *this;
 }
 
@@ -94,6 +93,10 @@ inline ModelBuilder& ModelBuilder::selectEndEffector(const std::string& name) {
 }
 
 inline Model ModelBuilder::build() const {
+  if (specs_.size() > static_cast<size_t>(kMaxBodies))
+    throw ModelError("model '" + name_ + "': " + std::to_string(specs_.size()) + " bodies, more than " +
+                     std::to_string(kMaxBodies) + " (Data holds dense (3+n)^2 matrices: a 20,000-link model would need "
+                     "tens of GB)");
   // children lists, then a depth-first preorder from the base
   std::map<std::string, int> index;
   for (int i = 0; i < static_cast<int>(specs_.size()); ++i) index[specs_[i].name] = i;
@@ -102,12 +105,14 @@ inline Model ModelBuilder::build() const {
 
   Model m;
   m.name = name_;
-  std::vector<int> order;
-  std::function<void(int)> visit = [&](int s) {
+  std::vector<int> order;  // depth-first preorder, iterative (a 50,000-deep chain needs no stack)
+  std::vector<int> stack{0};
+  while (!stack.empty()) {
+    const int s = stack.back();
+    stack.pop_back();
     order.push_back(s);
-    for (int c : children[s]) visit(c);
-  };
-  visit(0);
+    for (auto it = children[s].rbegin(); it != children[s].rend(); ++it) stack.push_back(*it);
+  }
   std::map<int, int> new_index;
   for (int i = 0; i < static_cast<int>(order.size()); ++i) new_index[order[i]] = i;
   for (int i = 0; i < static_cast<int>(order.size()); ++i) {
@@ -131,22 +136,18 @@ inline Model ModelBuilder::build() const {
     }
     m.bodies.push_back(b);
   }
-  for (int i = m.nb() - 1; i >= 0; --i) {
-    int last = i;
-    for (int j = i + 1; j < m.nb(); ++j) {
-      int a = m.bodies[j].parent;
-      while (a > i) a = m.bodies[a].parent;
-      if (a == i) last = j; else break;
-    }
-    m.bodies[i].last_descendant = last;
+  // in preorder a subtree is contiguous: its last body is the largest last of its children (O(n))
+  for (int i = 0; i < m.nb(); ++i) m.bodies[i].last_descendant = i;
+  for (int i = m.nb() - 1; i > 0; --i) {
+    Body& p = m.bodies[m.bodies[i].parent];
+    p.last_descendant = std::max(p.last_descendant, m.bodies[i].last_descendant);
   }
+  // support of a body: its parent's, then its own dof (parents come first in preorder)
   m.support.resize(m.nb());
-  for (int i = 0; i < m.nb(); ++i) {
-    std::vector<int> path;
-    for (int a = i; a > 0; a = m.bodies[a].parent)
-      if (m.bodies[a].dof >= 0) path.push_back(3 + m.bodies[a].dof);
-    m.support[i] = {0, 1, 2};
-    m.support[i].insert(m.support[i].end(), path.rbegin(), path.rend());
+  m.support[0] = {0, 1, 2};
+  for (int i = 1; i < m.nb(); ++i) {
+    m.support[i] = m.support[m.bodies[i].parent];
+    if (m.bodies[i].dof >= 0) m.support[i].push_back(3 + m.bodies[i].dof);
   }
   for (const FrameSpec& f : frames_) m.frames.push_back({f.name, m.bodyIndex(f.body), f.offset});
   if (ee_frame_.empty()) {  // no end-effector given: the base origin
