@@ -56,7 +56,7 @@ void parsePhaseController(const Field& f, const ControllerSpec& spec, const Mode
 // of the URDF's <limit> per joint (name or number); *_deg keys are metres for prismatic
 // joints, effort is N m or N. `.inf` removes a limit.
 void parseJointLimits(const Field& f, Model& m) {
-  f.requireMap();
+  f.requireUniqueKeys();
   for (auto it = f.node().begin(); it != f.node().end(); ++it) {
     const Field key(f.file(), it->first, f.key() + "." + it->first.Scalar(), it->first.Mark());
     const int k = jointRef(key, m);

@@ -107,10 +107,13 @@ class Field {
   }
   size_t size() const { return node_.size(); }
 
-  /// A mapping whose keys are plain names, each once (yaml-cpp keeps both of a repeated
-  /// key and reads the first: a repeat is an error naming both lines).
   void requireMap() const {
     if (!node_.IsMap()) fail("expected a mapping of keys, got " + shown());
+  }
+  /// A mapping whose keys are plain names, each once (yaml-cpp keeps both of a repeated
+  /// key and reads the first: a repeat is an error naming both places). allowOnly calls it.
+  void requireUniqueKeys() const {
+    requireMap();
     std::vector<std::pair<std::string, YAML::Mark>> seen;
     for (auto it = node_.begin(); it != node_.end(); ++it) {
       if (!it->first.IsScalar()) Field(file_, it->first, key_, it->first.Mark()).fail("a key must be a plain name");
@@ -124,7 +127,7 @@ class Field {
   }
   /// Every key must be one of @p allowed (catches typos, with the closest valid key).
   void allowOnly(const std::vector<std::string>& allowed) const {
-    requireMap();
+    requireUniqueKeys();
     for (auto it = node_.begin(); it != node_.end(); ++it) {
       const std::string k = it->first.Scalar();
       if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) {

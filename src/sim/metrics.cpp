@@ -18,6 +18,7 @@ PhaseMetrics::PhaseMetrics(const Phase& phase, const Model& model, double t_star
   rep_.name = phase.name;
   rep_.controller = phase.law ? phase.law->kind() : "torque";
   rep_.t_start = t_start;
+  for (int k = 0; k < model.nj(); ++k) has_limits_ = has_limits_ || model.jointLimits(k).any();
 }
 
 void PhaseMetrics::record(const Sample& s) {
@@ -32,7 +33,7 @@ void PhaseMetrics::record(const Sample& s) {
   rep_.min_sigma = first_ ? s.sigma_min : std::min(rep_.min_sigma, s.sigma_min);
   rep_.momentum_drift = std::max(rep_.momentum_drift, std::abs(s.L_total - L0_));
   rep_.momentum_scale = std::max(rep_.momentum_scale, s.L_scale);
-  for (int k = 0; k < n; ++k) {
+  for (int k = 0; has_limits_ && k < n; ++k) {
     const JointLimits& l = model_.jointLimits(k);
     if (s.theta(k) < l.lower) limit(k, "position", s.theta(k), l.lower, s.t);
     if (s.theta(k) > l.upper) limit(k, "position", s.theta(k), l.upper, s.t);

@@ -28,6 +28,7 @@ class PhaseMetrics {
   PhaseReport rep_;
   double phi_start_, L0_, t_prev_ = 0;
   bool first_ = true, sat_prev_ = false;
+  bool has_limits_ = false;  // any joint limit to check (none: the per-sample loop is skipped)
 };
 
 }  // namespace rnsim::sim
