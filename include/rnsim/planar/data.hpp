@@ -77,13 +77,7 @@ struct DataTpl {
   Eigen::Matrix<Scalar, 2, Eigen::Dynamic> J_red;  ///< EE Jacobian, translation eliminated (2 x nr)
   Eigen::Matrix<Scalar, 2, Eigen::Dynamic> J_gen;  ///< generalized Jacobian (2 x n)
 
-  // controller scratch (control/laws.hpp), so that evaluating a law does not allocate
-  MatrixX P;          ///< RNS projector of eq. (3) (n x n)
-  MatrixX G;          ///< split map of eq. (7) (n x (n-1))
-  VectorX gw;         ///< g_w of eq. (7) (dim n)
-  Matrix2X J_far;     ///< FAR Jacobian of eq. (5) (2 x n)
-  Matrix2X J_split;   ///< split Jacobian J^ of eq. (8) (2 x (n-1))
-  VectorX work_p, work_v, work_a, work_free;  ///< scratch (dim n each)
+  // (the controllers' scratch is control/workspace.hpp's LawWorkspaceTpl, not here)
 
   /// Allocates every buffer for @p model.
   // The LLTs are built in place: Eigen's LLT(Index) leaves its status unset, so copying
@@ -107,12 +101,6 @@ struct DataTpl {
     J_body = Eigen::Matrix<Scalar, 3, Eigen::Dynamic>::Zero(3, nq);
     J_red = Eigen::Matrix<Scalar, 2, Eigen::Dynamic>::Zero(2, nr);
     J_gen = Eigen::Matrix<Scalar, 2, Eigen::Dynamic>::Zero(2, n);
-    const int nf = n > 0 ? n - 1 : 0;
-    P = MatrixX::Zero(n, n);
-    G = MatrixX::Zero(n, nf);
-    gw = work_p = work_v = work_a = work_free = VectorX::Zero(n);
-    J_far = Matrix2X::Zero(2, n);
-    J_split = Matrix2X::Zero(2, nf);
   }
 };
 
