@@ -10,7 +10,8 @@ namespace {
 
 void BM_SweepCases(benchmark::State& st) {
   static const rnsim::SweepPlan plan = rnsim::loadSweep(RNSIM_MODELS_DIR "/sweeps/paper-area.yaml");
-  const std::vector<rnsim::SweepCase> cases(plan.cases.begin(), plan.cases.begin() + 400);
+  static const std::vector<rnsim::SweepCase> all = rnsim::allCases(plan);
+  const std::vector<rnsim::SweepCase> cases(all.begin(), all.begin() + 400);
   const int threads = static_cast<int>(st.range(0));
   for (auto _ : st) benchmark::DoNotOptimize(rnsim::runSweep(plan.spec, cases, threads).data());
   st.SetItemsProcessed(st.iterations() * static_cast<int64_t>(cases.size()));

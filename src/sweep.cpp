@@ -6,6 +6,8 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <exception>
+#include <map>
 #include <mutex>
 #include <thread>
 
@@ -80,65 +82,157 @@ CaseResult runCase(const SweepSpec& spec, const SweepCase& c) {
   return out;
 }
 
-std::vector<CaseResult> runSweep(const SweepSpec& spec, const std::vector<SweepCase>& cases, int threads,
-                                 const SweepProgress& progress) {
-  std::vector<CaseResult> results(cases.size());
-  const long total = static_cast<long>(cases.size());
-  std::atomic<long> next{0}, done{0};
+namespace {
+
+// The state runSweep's workers and its calling thread share (all under `m`).
+struct SweepQueue {
   std::mutex m;
   std::condition_variable cv;
-  auto worker = [&] {
-    for (long i; (i = next.fetch_add(1)) < total;) {
-      results[static_cast<size_t>(i)] = runCase(spec, cases[static_cast<size_t>(i)]);
-      if (done.fetch_add(1) + 1 == total) {
-        std::lock_guard<std::mutex> lock(m);
-        cv.notify_all();
+  long taken = 0, written = 0, window = 0;  // cases handed out, results passed to the sink
+  bool source_done = false, stop = false;
+  std::exception_ptr error;
+  std::map<long, std::pair<SweepCase, CaseResult>> ready;  // finished, waiting for earlier ones
+};
+
+void sweepWorker(const SweepSpec& spec, const SweepSource& next, SweepQueue& q) {
+  for (;;) {
+    SweepCase c;
+    long seq;
+    {
+      std::unique_lock<std::mutex> lock(q.m);
+      q.cv.wait(lock, [&] { return q.stop || q.source_done || q.taken - q.written < q.window; });
+      if (q.stop || q.source_done) return;
+      try {
+        if (!next(c)) {
+          q.source_done = true;
+          q.cv.notify_all();
+          return;
+        }
+      } catch (...) {
+        q.error = std::current_exception();
+        q.stop = true;
+        q.cv.notify_all();
+        return;
       }
+      seq = q.taken++;
     }
-  };
-  const int nt = std::max(1, std::min<int>(threads, static_cast<int>(std::max<long>(1, total))));
-  std::vector<std::thread> pool;
-  for (int t = 0; t < nt; ++t) pool.emplace_back(worker);
-  {
-    std::unique_lock<std::mutex> lock(m);
-    while (done.load() < total) {
-      cv.wait_for(lock, std::chrono::milliseconds(200));
-      if (progress) progress(done.load(), total);
-    }
+    CaseResult r = runCase(spec, c);
+    std::lock_guard<std::mutex> lock(q.m);
+    q.ready.emplace(seq, std::make_pair(std::move(c), std::move(r)));
+    q.cv.notify_all();
   }
+}
+
+}  // namespace
+
+long runSweep(const SweepSpec& spec, const SweepSource& next, const SweepSink& sink, int threads, long total,
+              const SweepProgress& progress) {
+  SweepQueue q;
+  const int nt = std::max(1, threads);
+  q.window = kSweepWindowPerThread * nt;
+  std::vector<std::thread> pool;
+  for (int t = 0; t < nt; ++t) pool.emplace_back(sweepWorker, std::cref(spec), std::cref(next), std::ref(q));
+  std::unique_lock<std::mutex> lock(q.m);
+  auto finished = [&] { return q.stop || (q.source_done && q.written == q.taken); };
+  auto last = std::chrono::steady_clock::now();
+  while (!finished()) {
+    if (progress && std::chrono::steady_clock::now() - last >= std::chrono::milliseconds(200)) {
+      last = std::chrono::steady_clock::now();
+      const long done = q.written;
+      lock.unlock();
+      progress(done, total);
+      lock.lock();
+    }
+    auto it = q.ready.find(q.written);
+    if (it == q.ready.end()) {
+      q.cv.wait_for(lock, std::chrono::milliseconds(200));
+      continue;
+    }
+    auto item = std::move(it->second);
+    q.ready.erase(it);
+    lock.unlock();
+    try {
+      sink(item.first, item.second);
+    } catch (...) {
+      lock.lock();
+      q.error = std::current_exception();
+      q.stop = true;
+      break;
+    }
+    lock.lock();
+    ++q.written;
+    q.cv.notify_all();
+  }
+  q.stop = true;
+  q.cv.notify_all();
+  lock.unlock();
   for (auto& t : pool) t.join();
-  if (progress) progress(total, total);
+  if (q.error) std::rethrow_exception(q.error);
+  if (progress) progress(q.written, total);
+  return q.written;
+}
+
+std::vector<CaseResult> runSweep(const SweepSpec& spec, const std::vector<SweepCase>& cases, int threads,
+                                 const SweepProgress& progress) {
+  std::vector<CaseResult> results;
+  results.reserve(cases.size());
+  size_t i = 0;
+  runSweep(
+      spec, [&](SweepCase& c) { return i < cases.size() ? (c = cases[i++], true) : false; },
+      [&](const SweepCase&, const CaseResult& r) { results.push_back(r); }, threads, static_cast<long>(cases.size()),
+      progress);
   return results;
+}
+
+void SweepSummary::add(const SweepRecord& c) {
+  size_t law = std::find(laws_.begin(), laws_.end(), c.law) - laws_.begin();
+  if (law == laws_.size()) laws_.push_back(c.law);
+  Group& g = groups_[{law, static_cast<int>(c.region)}];
+  SweepSummaryRow& row = g.row;
+  ++row.cases;
+  switch (c.outcome) {
+    case Outcome::Reached: ++row.reached; ++g.times[c.time_to_tol]; break;
+    case Outcome::Stalled: ++row.stalled; break;
+    case Outcome::TimedOut: ++row.timed_out; break;
+    default: ++row.failed;
+  }
+  row.worst_attitude_deg = std::max(row.worst_attitude_deg, c.max_attitude_deg);
+}
+
+namespace {
+// The k-th smallest (0-based) of the values a histogram counts.
+double histogramValue(const std::map<double, long>& h, long k) {
+  for (const auto& [v, n] : h) {
+    if (k < n) return v;
+    k -= n;
+  }
+  return h.rbegin()->first;
+}
+}  // namespace
+
+std::vector<SweepSummaryRow> SweepSummary::rows() const {
+  std::vector<SweepSummaryRow> rows;
+  for (size_t law = 0; law < laws_.size(); ++law)
+    for (Region r : {Region::Inside, Region::Between, Region::OutsideReach}) {
+      auto it = groups_.find({law, static_cast<int>(r)});
+      if (it == groups_.end()) continue;
+      SweepSummaryRow row = it->second.row;
+      row.law = laws_[law];
+      row.region = r;
+      const long n = row.reached, h = n / 2;
+      if (n > 0)
+        row.median_time = n % 2 ? histogramValue(it->second.times, h)
+                                : 0.5 * (histogramValue(it->second.times, h - 1) + histogramValue(it->second.times, h));
+      rows.push_back(row);
+    }
+  return rows;
 }
 
 std::vector<SweepSummaryRow> summarize(const std::vector<std::string>& law_names,
                                        const std::vector<SweepRecord>& records) {
-  std::vector<SweepSummaryRow> rows;
-  for (const std::string& law : law_names)
-    for (Region r : {Region::Inside, Region::Between, Region::OutsideReach}) {
-      SweepSummaryRow row;
-      row.law = law;
-      row.region = r;
-      std::vector<double> times;
-      for (const SweepRecord& c : records) {
-        if (c.law != law || c.region != r) continue;
-        ++row.cases;
-        switch (c.outcome) {
-          case Outcome::Reached: ++row.reached; times.push_back(c.time_to_tol); break;
-          case Outcome::Stalled: ++row.stalled; break;
-          case Outcome::TimedOut: ++row.timed_out; break;
-          default: ++row.failed;
-        }
-        row.worst_attitude_deg = std::max(row.worst_attitude_deg, c.max_attitude_deg);
-      }
-      if (!times.empty()) {
-        std::sort(times.begin(), times.end());
-        const size_t h = times.size() / 2;
-        row.median_time = times.size() % 2 ? times[h] : 0.5 * (times[h - 1] + times[h]);
-      }
-      if (row.cases) rows.push_back(row);
-    }
-  return rows;
+  SweepSummary s(law_names);
+  for (const SweepRecord& r : records) s.add(r);
+  return s.rows();
 }
 
 std::string formatSummary(const std::vector<SweepSummaryRow>& rows) {

@@ -59,6 +59,9 @@ std::string fnv1a(const std::string& text, uint64_t h = 1469598103934665603ull) 
 // targets or grid points per set, and a seed (any 64-bit-safe value).
 constexpr long kMaxSweepItems = 100000000L;
 constexpr long kMaxSeed = 9007199254740992L;  // 2^53: every whole double below it is exact
+// Most cases in one sweep file (generated on the fly, so only time bounds it): 10^10 cases
+// write about 2 TB of CSV.
+constexpr double kMaxSweepCases = 1e10;
 
 // mode, integrator, time_limit, tolerance, sample_dt (defaults: SweepSpec's)
 void parseSweepSettings(const Field& top, SweepSpec& spec) {
@@ -94,13 +97,6 @@ std::vector<SweepLaw> parseSweepLaws(const Field& lf, const Model& m) {
   return laws;
 }
 
-// Plan units (deg, or m for prismatic joints) to SI.
-Eigen::VectorXd toSI(const Eigen::VectorXd& plan_units, const Model& m) {
-  Eigen::VectorXd v = plan_units;
-  for (int k = 0; k < m.nj(); ++k) v(k) *= planUnitToSI(m, k);
-  return v;
-}
-
 // starts.ranges_deg: [min, max] per joint (default [-180, 180]; metres for prismatic joints)
 Eigen::MatrixXd startRanges(const Field& sf, int n) {
   Eigen::MatrixXd ranges(n, 2);
@@ -117,64 +113,123 @@ Eigen::MatrixXd startRanges(const Field& sf, int n) {
 }
 
 // starts.exclude: keep only starts whose |joint| (wrapped to [-180, 180]) is in [min, max] deg
-std::function<bool(const Eigen::VectorXd&)> startFilter(const Field& sf, const Model& m) {
-  if (!sf.has("exclude")) return [](const Eigen::VectorXd&) { return true; };
+struct StartFilter {
+  int joint = -1;  // -1: keep every start
+  double lo = 0, hi = 180;
+  bool keepValue(double deg) const {
+    const double a = std::abs(std::remainder(deg, 360.0));
+    return a >= lo && a <= hi;
+  }
+  bool keep(const Eigen::VectorXd& th_deg) const { return joint < 0 || keepValue(th_deg(joint)); }
+};
+
+StartFilter startFilter(const Field& sf, const Model& m) {
+  StartFilter f;
+  if (!sf.has("exclude")) return f;
   const Field ef = sf["exclude"];
   ef.allowOnly({"joint", "min_abs_deg", "max_abs_deg"});
-  const int joint = jointRef(ef["joint"], m);
-  const double lo = nonNegativeOr(ef, "min_abs_deg", 0), hi = positiveOr(ef, "max_abs_deg", 180);
-  if (!(lo < hi)) ef.fail("min_abs_deg must be < max_abs_deg");
-  return [joint, lo, hi](const Eigen::VectorXd& th_deg) {
-    const double a = std::abs(std::remainder(th_deg(joint), 360.0));
-    return a >= lo && a <= hi;
+  f.joint = jointRef(ef["joint"], m);
+  f.lo = nonNegativeOr(ef, "min_abs_deg", 0);
+  f.hi = positiveOr(ef, "max_abs_deg", 180);
+  if (!(f.lo < f.hi)) ef.fail("min_abs_deg must be < max_abs_deg");
+  return f;
+}
+
+// Plan units to SI per joint (deg -> rad, m -> m).
+Eigen::VectorXd unitScale(const Model& m) {
+  Eigen::VectorXd s(m.nj());
+  for (int k = 0; k < m.nj(); ++k) s(k) = planUnitToSI(m, k);
+  return s;
+}
+
+// starts.random {count, seed}: uniform in the ranges, filtered; a stream gives up (with
+// the sweep file's location in the message) after 1000 draws per requested start.
+PointSet randomStarts(const Field& rf, const Eigen::MatrixXd& ranges, const StartFilter& keep, const Model& m,
+                      const std::string& fail_msg) {
+  rf.allowOnly({"count", "seed"});
+  PointSet set;
+  set.count = rf["count"].wholeNumber(1, kMaxSweepItems);
+  const uint64_t seed = static_cast<uint64_t>(rf.has("seed") ? rf["seed"].wholeNumber(0, kMaxSeed) : 1);
+  const Eigen::VectorXd scale = unitScale(m);
+  const long max_tries = 1000 * set.count;
+  set.open = [=]() -> PointStream {
+    auto rng = std::make_shared<std::mt19937_64>(seed);
+    auto state = std::make_shared<std::pair<long, long>>(0, 0);  // starts given, draws made
+    return [=](Eigen::VectorXd& th) {
+      if (state->first == set.count) return false;
+      std::uniform_real_distribution<double> u(0, 1);
+      th.resize(ranges.rows());
+      for (;;) {
+        for (int k = 0; k < th.size(); ++k) th(k) = ranges(k, 0) + u(*rng) * (ranges(k, 1) - ranges(k, 0));
+        if (++state->second > max_tries) throw PlanError(fail_msg);
+        if (keep.keep(th)) break;
+      }
+      ++state->first;
+      th = th.cwiseProduct(scale);
+      return true;
+    };
   };
+  Eigen::VectorXd probe;  // an exclusion that rejects every draw fails here, not mid-sweep
+  set.open()(probe);
+  return set;
+}
+
+// starts.grid {steps per joint}: every grid point in odometer order (last joint fastest), filtered.
+PointSet gridStarts(const Field& gf, const Eigen::MatrixXd& ranges, const StartFilter& keep, const Model& m) {
+  gf.allowOnly({"steps"});
+  const Field sf2 = gf["steps"];
+  const int n = m.nj();
+  if (!sf2.node().IsSequence() || static_cast<int>(sf2.size()) != n)
+    sf2.fail("expected " + std::to_string(n) + " whole numbers, got " + sf2.shown());
+  std::vector<long> st(n);
+  double total = 1;
+  for (int k = 0; k < n; ++k) total *= static_cast<double>(st[k] = sf2.at(k).wholeNumber(1, kMaxSweepItems));
+  if (total > kMaxSweepItems) sf2.fail("the grid has " + fmt(total) + " starts, more than " + std::to_string(kMaxSweepItems));
+  auto value = [ranges, st](int j, long i) {
+    return st[j] == 1 ? 0.5 * (ranges(j, 0) + ranges(j, 1)) : ranges(j, 0) + i * (ranges(j, 1) - ranges(j, 0)) / (st[j] - 1);
+  };
+  PointSet set;
+  set.count = static_cast<long>(total);
+  if (keep.joint >= 0) {  // the filter sees one joint: count its kept values
+    long kept = 0;
+    for (long i = 0; i < st[keep.joint]; ++i) kept += keep.keepValue(value(keep.joint, i));
+    set.count = set.count / st[keep.joint] * kept;
+  }
+  const Eigen::VectorXd scale = unitScale(m);
+  set.open = [=]() -> PointStream {
+    auto idx = std::make_shared<std::vector<long>>(n, 0);
+    auto done = std::make_shared<bool>(false);
+    return [=](Eigen::VectorXd& th) {
+      th.resize(n);
+      while (!*done) {
+        for (int j = 0; j < n; ++j) th(j) = value(j, (*idx)[j]);
+        int k = n - 1;
+        for (; k >= 0 && ++(*idx)[k] == st[k]; --k) (*idx)[k] = 0;
+        *done = k < 0;
+        if (keep.keep(th)) {
+          th = th.cwiseProduct(scale);
+          return true;
+        }
+      }
+      return false;
+    };
+  };
+  return set;
 }
 
 // starts.random {count, seed} within the ranges, or starts.grid {steps per joint}
-std::vector<Eigen::VectorXd> parseStarts(const Field& sf, const Model& m) {
+PointSet parseStarts(const Field& sf, const Model& m) {
   sf.allowOnly({"random", "grid", "ranges_deg", "exclude"});
-  const int n = m.nj();
-  const Eigen::MatrixXd ranges = startRanges(sf, n);
-  const auto keep = startFilter(sf, m);
+  const Eigen::MatrixXd ranges = startRanges(sf, m.nj());
+  const StartFilter keep = startFilter(sf, m);
   if (sf.has("random") == sf.has("grid")) sf.fail("give exactly one of 'random' or 'grid'");
-  std::vector<Eigen::VectorXd> starts;
-  if (sf.has("random")) {
-    const Field rf = sf["random"];
-    rf.allowOnly({"count", "seed"});
-    const long count = rf["count"].wholeNumber(1, kMaxSweepItems);
-    std::mt19937_64 rng(static_cast<uint64_t>(rf.has("seed") ? rf["seed"].wholeNumber(0, kMaxSeed) : 1));
-    std::uniform_real_distribution<double> u(0, 1);
-    for (long tries = 0; static_cast<long>(starts.size()) < count;) {
-      Eigen::VectorXd th(n);
-      for (int k = 0; k < n; ++k) th(k) = ranges(k, 0) + u(rng) * (ranges(k, 1) - ranges(k, 0));
-      if (keep(th)) starts.push_back(toSI(th, m));
-      if (++tries > 1000 * count) sf["exclude"].fail("the exclusion rejects (almost) every random start");  // count <= 1e8
-    }
-  } else {
-    const Field gf = sf["grid"];
-    gf.allowOnly({"steps"});
-    const Field sf2 = gf["steps"];
-    if (!sf2.node().IsSequence() || static_cast<int>(sf2.size()) != n)
-      sf2.fail("expected " + std::to_string(n) + " whole numbers, got " + sf2.shown());
-    std::vector<int> st(n), idx(n, 0);
-    double total = 1;
-    for (int k = 0; k < n; ++k) {
-      st[k] = static_cast<int>(sf2.at(k).wholeNumber(1, kMaxSweepItems));
-      total *= st[k];
-    }
-    if (total > kMaxSweepItems)
-      sf2.fail("the grid has " + fmt(total) + " starts, more than " + std::to_string(kMaxSweepItems));
-    for (int k = 0; k >= 0;) {
-      Eigen::VectorXd th(n);
-      for (int j = 0; j < n; ++j)
-        th(j) = st[j] == 1 ? 0.5 * (ranges(j, 0) + ranges(j, 1))
-                           : ranges(j, 0) + idx[j] * (ranges(j, 1) - ranges(j, 0)) / (st[j] - 1);
-      if (keep(th)) starts.push_back(toSI(th, m));
-      for (k = n - 1; k >= 0 && ++idx[k] == st[k]; --k) idx[k] = 0;
-    }
-  }
-  if (starts.empty()) sf.fail("no start posture is left after the exclusion");
-  return starts;
+  const PointSet set = sf.has("random")
+      ? randomStarts(sf["random"], ranges, keep, m,
+                     sf.has("exclude") ? sf["exclude"].where() + ": the exclusion rejects (almost) every random start"
+                                       : sf.where() + ": no random start found")
+      : gridStarts(sf["grid"], ranges, keep, m);
+  if (set.count == 0) sf.fail("no start posture is left after the exclusion");
+  return set;
 }
 
 // Radius of a uniform random target in the region's disc or annulus (area-uniform) for
@@ -187,27 +242,32 @@ double regionRadius(const std::string& region, double R, double F, double v) {
   return kOutsideShell * F * std::sqrt(v);
 }
 
-// One target set in frame {A}: random {count, seed, region} or grid {x, y: [min, max, count]}
-void parseTargetSet(const Field& tf, const SweepSpec& spec, std::vector<Eigen::Vector2d>& targets) {
-  tf.allowOnly({"random", "grid"});
-  if (tf.has("random") == tf.has("grid")) tf.fail("give exactly one of 'random' or 'grid'");
-  if (tf.has("random")) {
-    const Field rf = tf["random"];
-    rf.allowOnly({"count", "seed", "region"});
-    const long count = rf["count"].wholeNumber(1, kMaxSweepItems);
-    const std::string region = rf.has("region") ? rf["region"].choice({"inside", "between", "outside", "any"}) : "inside";
-    std::mt19937_64 rng(static_cast<uint64_t>(rf.has("seed") ? rf["seed"].wholeNumber(0, kMaxSeed) : 2));
-    std::uniform_real_distribution<double> u(0, 1);
-    const double R = std::max(spec.r_ex, 0.0);
-    if (region == "inside" && !(R > 0)) rf["region"].fail("this robot has no accessible disc (R_ex <= 0)");
-    for (long i = 0; i < count; ++i) {
-      const double a = 2 * M_PI * u(rng), v = u(rng);
-      const double r = regionRadius(region, R, spec.reach, v);
-      targets.emplace_back(r * std::cos(a), r * std::sin(a));
-    }
-    return;
-  }
-  const Field gf = tf["grid"];
+// targets.random {count, seed, region}: area-uniform in the region around joint 1
+PointSet randomTargets(const Field& rf, const SweepSpec& spec) {
+  rf.allowOnly({"count", "seed", "region"});
+  PointSet set;
+  set.count = rf["count"].wholeNumber(1, kMaxSweepItems);
+  const std::string region = rf.has("region") ? rf["region"].choice({"inside", "between", "outside", "any"}) : "inside";
+  const uint64_t seed = static_cast<uint64_t>(rf.has("seed") ? rf["seed"].wholeNumber(0, kMaxSeed) : 2);
+  const double R = std::max(spec.r_ex, 0.0), F = spec.reach;
+  if (region == "inside" && !(R > 0)) rf["region"].fail("this robot has no accessible disc (R_ex <= 0)");
+  set.open = [=]() -> PointStream {
+    auto rng = std::make_shared<std::mt19937_64>(seed);
+    auto i = std::make_shared<long>(0);
+    return [=](Eigen::VectorXd& t) {
+      if ((*i)++ == set.count) return false;
+      std::uniform_real_distribution<double> u(0, 1);
+      const double a = 2 * M_PI * u(*rng), v = u(*rng);
+      const double r = regionRadius(region, R, F, v);
+      t = Eigen::Vector2d(r * std::cos(a), r * std::sin(a));
+      return true;
+    };
+  };
+  return set;
+}
+
+// targets.grid {x, y: [min, max, count]}: x outer, y inner
+PointSet gridTargets(const Field& gf) {
   gf.allowOnly({"x", "y"});
   const Eigen::VectorXd gx = gf["x"].vector(3), gy = gf["y"].vector(3);
   const long nx = gf["x"].at(2).wholeNumber(1, kMaxSweepItems), ny = gf["y"].at(2).wholeNumber(1, kMaxSweepItems);
@@ -215,22 +275,51 @@ void parseTargetSet(const Field& tf, const SweepSpec& spec, std::vector<Eigen::V
   if (static_cast<double>(nx) * static_cast<double>(ny) > kMaxSweepItems)
     gf.fail("the grid has " + fmt(static_cast<double>(nx) * static_cast<double>(ny)) + " targets, more than " +
             std::to_string(kMaxSweepItems));
-  for (int i = 0; i < nx; ++i)
-    for (int j = 0; j < ny; ++j)
-      targets.emplace_back(nx == 1 ? gx(0) : gx(0) + i * (gx(1) - gx(0)) / (nx - 1),
-                           ny == 1 ? gy(0) : gy(0) + j * (gy(1) - gy(0)) / (ny - 1));
+  PointSet set;
+  set.count = nx * ny;
+  set.open = [=]() -> PointStream {
+    auto i = std::make_shared<long>(0);
+    return [=](Eigen::VectorXd& t) {
+      if (*i == set.count) return false;
+      const long ix = *i / ny, iy = (*i)++ % ny;
+      t = Eigen::Vector2d(nx == 1 ? gx(0) : gx(0) + ix * (gx(1) - gx(0)) / (nx - 1),
+                          ny == 1 ? gy(0) : gy(0) + iy * (gy(1) - gy(0)) / (ny - 1));
+      return true;
+    };
+  };
+  return set;
+}
+
+// The sets one after the other.
+PointSet concatenate(const std::vector<PointSet>& sets) {
+  PointSet all;
+  for (const PointSet& s : sets) all.count += s.count;
+  all.open = [sets]() -> PointStream {
+    auto k = std::make_shared<size_t>(0);
+    auto cur = std::make_shared<PointStream>(sets[0].open());
+    return [=](Eigen::VectorXd& p) {
+      while (!(*cur)(p)) {
+        if (++*k == sets.size()) return false;
+        *cur = sets[*k].open();
+      }
+      return true;
+    };
+  };
+  return all;
 }
 
 // targets: one target set or a list of them
-std::vector<Eigen::Vector2d> parseTargets(const Field& tf, const SweepSpec& spec) {
-  std::vector<Eigen::Vector2d> targets;
-  if (!tf.node().IsSequence()) {
-    parseTargetSet(tf, spec, targets);
-    return targets;
-  }
+PointSet parseTargets(const Field& tf, const SweepSpec& spec) {
+  auto one = [&](const Field& f) {
+    f.allowOnly({"random", "grid"});
+    if (f.has("random") == f.has("grid")) f.fail("give exactly one of 'random' or 'grid'");
+    return f.has("random") ? randomTargets(f["random"], spec) : gridTargets(f["grid"]);
+  };
+  if (!tf.node().IsSequence()) return one(tf);
   if (tf.size() == 0) tf.fail("expected at least one target set");
-  for (size_t i = 0; i < tf.size(); ++i) parseTargetSet(tf.at(i), spec, targets);
-  return targets;
+  std::vector<PointSet> sets;
+  for (size_t i = 0; i < tf.size(); ++i) sets.push_back(one(tf.at(i)));
+  return concatenate(sets);
 }
 
 }  // namespace
@@ -255,25 +344,45 @@ SweepPlan loadSweepString(const std::string& yaml, const std::string& path) {
   }
   parseSweepSettings(top, spec);
   spec.laws = parseSweepLaws(top["laws"], spec.model);
-  const std::vector<Eigen::VectorXd> starts = parseStarts(top["starts"], spec.model);
-  const std::vector<Eigen::Vector2d> targets = parseTargets(top["targets"], spec);
-  const double total = static_cast<double>(starts.size()) * static_cast<double>(targets.size()) * spec.laws.size();
-  if (total > kMaxSweepItems)  // the case list is built in memory (until sweeps stream their cases)
-    top["targets"].fail(fmt(total) + " cases (starts x targets x laws), more than " + std::to_string(kMaxSweepItems) +
-                        ": split the sweep");
-  long id = 0;  // case order: start, then target, then law
-  for (const auto& s : starts)
-    for (const auto& t : targets)
-      for (int l = 0; l < static_cast<int>(spec.laws.size()); ++l) {
-        SweepCase c;
-        c.id = id++;
-        c.theta0 = s;
-        c.target_A = t;
-        c.law = l;
-        c.region = classifyTarget(spec, t);
-        sp.cases.push_back(std::move(c));
-      }
+  sp.starts = parseStarts(top["starts"], spec.model);
+  sp.targets = parseTargets(top["targets"], spec);
+  const double total = static_cast<double>(sp.starts.count) * static_cast<double>(sp.targets.count) * spec.laws.size();
+  if (total > kMaxSweepCases)
+    top["targets"].fail(fmt(total) + " cases (starts x targets x laws), more than " + fmt(kMaxSweepCases) +
+                        ": split the sweep into several files");
   return sp;
+}
+
+SweepCaseStream::SweepCaseStream(const SweepPlan& plan, Shard shard)
+    : plan_(plan), shard_(shard), starts_(plan.starts.open()) {}
+
+bool SweepCaseStream::next(SweepCase& c) {
+  const int laws = static_cast<int>(plan_.spec.laws.size());
+  for (;;) {
+    if (law_ == 0 && !(have_start_ && targets_(target_))) {  // targets done: the next start
+      if (!starts_(start_)) return false;
+      have_start_ = true;
+      targets_ = plan_.targets.open();
+      if (!targets_(target_)) return false;
+    }
+    const long id = id_++;
+    const int law = law_;
+    law_ = (law_ + 1) % laws;
+    if (!shard_.holds(id)) continue;
+    c.id = id;
+    c.theta0 = start_;
+    c.target_A = target_;
+    c.law = law;
+    c.region = classifyTarget(plan_.spec, c.target_A);
+    return true;
+  }
+}
+
+std::vector<SweepCase> allCases(const SweepPlan& plan) {
+  std::vector<SweepCase> v;
+  SweepCaseStream s(plan);
+  for (SweepCase c; s.next(c);) v.push_back(c);
+  return v;
 }
 
 SweepPlan loadSweep(const std::string& path) {
@@ -288,24 +397,18 @@ SweepPlan loadSweep(const std::string& path) {
   return sp;
 }
 
-std::vector<size_t> shardIndices(size_t total, int k, int n) {
-  std::vector<size_t> v;
-  for (size_t i = static_cast<size_t>(k - 1); i < total; i += static_cast<size_t>(n)) v.push_back(i);
-  return v;
-}
-
 std::string sweepCsvHeader(const SweepPlan& plan) {
   std::string h = "case,law";
   const Model& m = plan.spec.model;
   auto unit = [&](int k) { return m.bodies[m.dof_body[k]].joint == JointType::Prismatic ? "_m" : "_deg"; };
-  for (int k = 0; k < m.nj(); ++k) h += ",start_" + m.jointName(k) + unit(k);
+  for (int k = 0; k < m.nj(); ++k) h += "," + csvField("start_" + m.jointName(k) + unit(k));
   h += ",target_A_x_m,target_A_y_m,region,outcome,final_error_m,time_to_tol_s,max_attitude_deg,min_sigma_m,steps,rhs_evals";
-  for (int k = 0; k < m.nj(); ++k) h += ",final_" + m.jointName(k) + unit(k);
-  h += ",r_ex_m,reach_m,sweep";
+  for (int k = 0; k < m.nj(); ++k) h += "," + csvField("final_" + m.jointName(k) + unit(k));
+  h += ",r_ex_m,reach_m,sweep,shard";
   return h;
 }
 
-std::string sweepCsvRow(const SweepPlan& plan, const SweepCase& c, const CaseResult& r) {
+std::string sweepCsvRow(const SweepPlan& plan, const SweepCase& c, const CaseResult& r, Shard shard) {
   const Model& m = plan.spec.model;
   std::string s = std::to_string(c.id) + "," + plan.spec.laws[static_cast<size_t>(c.law)].kind;
   for (int k = 0; k < c.theta0.size(); ++k) s += "," + num(c.theta0(k) / planUnitToSI(m, k));
@@ -315,7 +418,7 @@ std::string sweepCsvRow(const SweepPlan& plan, const SweepCase& c, const CaseRes
   for (int k = 0; k < c.theta0.size(); ++k)
     s += "," + (r.theta_final.size() == c.theta0.size() ? num(r.theta_final(k) / planUnitToSI(m, k)) : std::string(""));
   s += "," + num(plan.spec.r_ex) + "," + num(plan.spec.reach);  // for tools/plot: the robot actually swept
-  s += "," + plan.fingerprint;
+  s += "," + plan.fingerprint + "," + shard.text();
   return s;
 }
 
@@ -333,11 +436,19 @@ SweepRecord sweepRecord(const SweepPlan& plan, const SweepCase& c, const CaseRes
 
 namespace {
 
+// Fields of one CSV line, RFC 4180 quotes undone ("a,""b" -> a,"b).
 std::vector<std::string> splitCsv(const std::string& line) {
   std::vector<std::string> v;
   std::string cur;
-  for (char ch : line) {
-    if (ch == ',') {
+  bool quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char ch = line[i];
+    if (quoted && ch == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+      cur += '"';
+      ++i;
+    } else if (ch == '"') {
+      quoted = !quoted;
+    } else if (ch == ',' && !quoted) {
       v.push_back(cur);
       cur.clear();
     } else {
@@ -357,113 +468,205 @@ bool parseDouble(const std::string& f, double& v) {
   const auto r = std::from_chars(f.data(), end, v);
   return r.ec == std::errc() && r.ptr == end;
 }
-bool parseId(const std::string& f, long& v) {
+bool parseLong(const std::string& f, long& v) {
   const char* end = f.data() + f.size();
   const auto r = std::from_chars(f.data(), end, v);
-  return r.ec == std::errc() && r.ptr == end && v >= 0;
+  return r.ec == std::errc() && r.ptr == end;
+}
+// "K/N" with 1 <= K <= N
+bool parseShard(const std::string& f, Shard& s) {
+  const size_t slash = f.find('/');
+  long k = 0, n = 0;
+  if (slash == std::string::npos || !parseLong(f.substr(0, slash), k) || !parseLong(f.substr(slash + 1), n)) return false;
+  if (n < 1 || k < 1 || k > n || n > 1000000000L) return false;
+  s.k = static_cast<int>(k);
+  s.n = static_cast<int>(n);
+  return true;
+}
+// Longest row a sweep CSV may have (real rows are a few hundred bytes).
+constexpr std::streamsize kMaxCsvLine = 1 << 20;
+
+std::unique_ptr<std::istream> openCsv(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw PlanError(path + ": is a directory, not a sweep CSV file");
+  auto in = std::make_unique<std::ifstream>(path, std::ios::binary);
+  if (!*in) throw PlanError(path + ": cannot open sweep CSV file (does it exist?)");
+  return in;
 }
 }  // namespace
 
-SweepCsv readSweepCsv(const std::string& path) {
-  const std::string text = readTextFile(path, "sweep CSV");
-  if (!text.empty() && text.back() != '\n')
-    throw PlanError(path + ":" + std::to_string(std::count(text.begin(), text.end(), '\n') + 1) +
-                    ": the file ends in the middle of a row (cut short?)");
-  std::istringstream in(text);
-  SweepCsv out;
-  auto getLine = [&](std::string& l) {
-    if (!std::getline(in, l)) return false;
-    if (!l.empty() && l.back() == '\r') l.pop_back();  // CRLF files
-    return true;
-  };
-  if (!getLine(out.header) || out.header.rfind("case,law,", 0) != 0)
-    throw PlanError(path + ":1: not an rnsim sweep CSV (header must start with 'case,law,')");
-  const std::vector<std::string> h = splitCsv(out.header);
-  auto col = [&](const std::string& name) {
-    for (size_t i = 0; i < h.size(); ++i)
-      if (h[i] == name) return i;
-    throw PlanError(path + ":1: sweep CSV has no column '" + name + "' (from an older rnsim? run the sweep again)");
-  };
-  const size_t c_region = col("region"), c_outcome = col("outcome"), c_time = col("time_to_tol_s"),
-               c_att = col("max_attitude_deg"), c_sweep = col("sweep");
-  const std::vector<std::string> laws = controllerNames();
-  std::string line;
-  for (int lineno = 2; getLine(line); ++lineno) {
-    if (line.empty()) continue;
-    const std::vector<std::string> f = splitCsv(line);
-    auto bad = [&](const std::string& what) { throw PlanError(path + ":" + std::to_string(lineno) + ": " + what); };
-    if (f.size() != h.size()) bad("expected " + std::to_string(h.size()) + " fields, got " + std::to_string(f.size()));
-    SweepRecord r;
-    if (!parseId(f[0], r.id)) bad("case id '" + f[0] + "' is not a whole number >= 0");
-    if (!f[c_time].empty() && !parseDouble(f[c_time], r.time_to_tol)) bad("malformed number '" + f[c_time] + "'");
-    if (f[c_time].empty()) r.time_to_tol = -1;
-    if (!parseDouble(f[c_att], r.max_attitude_deg)) bad("malformed number '" + f[c_att] + "'");
-    for (size_t i = 2; i < f.size(); ++i) {  // every numeric column parses whole
-      double v;
-      if (i == c_region || i == c_outcome || i == c_sweep || f[i].empty()) continue;
-      if (!parseDouble(f[i], v)) bad("column '" + h[i] + "': malformed number '" + f[i] + "'");
-    }
-    r.law = f[1];
-    if (std::find(laws.begin(), laws.end(), r.law) == laws.end()) bad("unknown law '" + r.law + "'");
-    const std::string& reg = f[c_region];
-    r.region = reg == "inside" ? Region::Inside : reg == "between" ? Region::Between : Region::OutsideReach;
-    if (reg != "inside" && reg != "between" && reg != "outside") bad("unknown region '" + reg + "'");
-    const std::string& oc = f[c_outcome];
-    r.outcome = oc == "reached" ? Outcome::Reached : oc == "stalled" ? Outcome::Stalled : oc == "timeout" ? Outcome::TimedOut : Outcome::Failed;
-    if (oc != "reached" && oc != "stalled" && oc != "timeout" && oc != "failed") bad("unknown outcome '" + oc + "'");
-    if (f[c_sweep].size() != 16 || f[c_sweep].find_first_not_of("0123456789abcdef") != std::string::npos)
-      bad("column 'sweep': malformed fingerprint '" + f[c_sweep] + "'");
-    if (out.fingerprint.empty()) out.fingerprint = f[c_sweep];
-    if (f[c_sweep] != out.fingerprint) bad("row of another sweep (sweep " + f[c_sweep] + ", not " + out.fingerprint + ")");
-    out.lines.push_back(line);
-    out.records.push_back(r);
-  }
-  return out;
+SweepCsvReader::SweepCsvReader(const std::string& path) : owned_(openCsv(path)), in_(owned_.get()), name_(path) {
+  readHeader();
 }
 
-SweepCsv mergeSweepCsvs(const std::vector<std::string>& paths, long expect_total, const std::string& expect_fingerprint) {
+SweepCsvReader::SweepCsvReader(std::istream& in, const std::string& name) : in_(&in), name_(name) { readHeader(); }
+
+void SweepCsvReader::readHeader() {
+  laws_ = controllerNames();
+  lineno_ = 0;
+  if (!getLine(header_) || header_.rfind("case,law,", 0) != 0) {
+    lineno_ = 1;
+    fail("not an rnsim sweep CSV (header must start with 'case,law,')");
+  }
+  columns_ = splitCsv(header_);
+  auto col = [&](const std::string& c) {
+    for (size_t i = 0; i < columns_.size(); ++i)
+      if (columns_[i] == c) return i;
+    fail("sweep CSV has no column '" + c + "' (from an older rnsim? run the sweep again)");
+  };
+  c_region_ = col("region");
+  c_outcome_ = col("outcome");
+  c_time_ = col("time_to_tol_s");
+  c_att_ = col("max_attitude_deg");
+  c_sweep_ = col("sweep");
+  c_shard_ = col("shard");
+}
+
+SweepCsvReader::~SweepCsvReader() = default;
+
+void SweepCsvReader::fail(const std::string& what) const {
+  throw PlanError(name_ + ":" + std::to_string(lineno_) + ": " + what);
+}
+
+// One line without its end (LF or CRLF); false at the end of the input.
+bool SweepCsvReader::getLine(std::string& l) {
+  l.resize(static_cast<size_t>(kMaxCsvLine) + 1);
+  in_->getline(&l[0], kMaxCsvLine + 1);
+  const std::streamsize got = in_->gcount();
+  ++lineno_;
+  if (in_->bad()) fail("read error");
+  if (got == 0 && in_->eof()) {
+    l.clear();
+    return false;
+  }
+  if (in_->fail() && !in_->eof()) fail("line longer than " + std::to_string(kMaxCsvLine) + " bytes");
+  if (in_->eof()) fail("the file ends in the middle of a row (cut short?)");
+  l.resize(static_cast<size_t>(got - 1));  // gcount counts the '\n'
+  if (!l.empty() && l.back() == '\r') l.pop_back();
+  return true;
+}
+
+bool SweepCsvReader::next(std::string& line, SweepRecord& r) {
+  do {
+    if (!getLine(line)) return false;
+  } while (line.empty());
+  const std::vector<std::string> f = splitCsv(line);
+  if (f.size() != columns_.size())
+    fail("expected " + std::to_string(columns_.size()) + " fields, got " + std::to_string(f.size()));
+  r = SweepRecord{};
+  if (!parseLong(f[0], r.id) || r.id < 0) fail("case id '" + f[0] + "' is not a whole number >= 0");
+  if (!f[c_time_].empty() && !parseDouble(f[c_time_], r.time_to_tol)) fail("malformed number '" + f[c_time_] + "'");
+  if (f[c_time_].empty()) r.time_to_tol = -1;
+  if (!parseDouble(f[c_att_], r.max_attitude_deg)) fail("malformed number '" + f[c_att_] + "'");
+  for (size_t i = 2; i < f.size(); ++i) {  // every numeric column parses whole
+    double v;
+    if (i == c_region_ || i == c_outcome_ || i == c_sweep_ || i == c_shard_ || f[i].empty()) continue;
+    if (!parseDouble(f[i], v)) fail("column '" + columns_[i] + "': malformed number '" + f[i] + "'");
+  }
+  r.law = f[1];
+  if (std::find(laws_.begin(), laws_.end(), r.law) == laws_.end()) fail("unknown law '" + r.law + "'");
+  const std::string& reg = f[c_region_];
+  if (reg != "inside" && reg != "between" && reg != "outside") fail("unknown region '" + reg + "'");
+  r.region = reg == "inside" ? Region::Inside : reg == "between" ? Region::Between : Region::OutsideReach;
+  const std::string& oc = f[c_outcome_];
+  if (oc != "reached" && oc != "stalled" && oc != "timeout" && oc != "failed") fail("unknown outcome '" + oc + "'");
+  r.outcome = oc == "reached" ? Outcome::Reached : oc == "stalled" ? Outcome::Stalled : oc == "timeout" ? Outcome::TimedOut : Outcome::Failed;
+  const std::string& fp = f[c_sweep_];
+  if (fp.size() != 16 || fp.find_first_not_of("0123456789abcdef") != std::string::npos)
+    fail("column 'sweep': malformed fingerprint '" + fp + "'");
+  Shard sh;
+  if (!parseShard(f[c_shard_], sh)) fail("column 'shard': expected K/N with 1 <= K <= N, got '" + f[c_shard_] + "'");
+  if (fingerprint_.empty()) {
+    fingerprint_ = fp;
+    shard_ = sh;
+  }
+  if (fp != fingerprint_) fail("row of another sweep (sweep " + fp + ", not " + fingerprint_ + ")");
+  if (sh.k != shard_.k || sh.n != shard_.n) fail("row of another shard (" + sh.text() + ", not " + shard_.text() + ")");
+  if (!shard_.holds(r.id)) fail("case " + f[0] + " does not belong to shard " + shard_.text());
+  if (r.id <= last_id_) fail("case " + f[0] + " after case " + std::to_string(last_id_) + " (ids must increase)");
+  last_id_ = r.id;
+  return true;
+}
+
+// One shard file being merged: its reader and the row it has read ahead.
+struct SweepCsvMerge::Input {
+  std::unique_ptr<SweepCsvReader> reader;
+  std::string line;
+  SweepRecord rec;
+  bool has = false;
+  void advance() { has = reader->next(line, rec); }
+};
+
+SweepCsvMerge::~SweepCsvMerge() = default;
+
+// Opens every shard, reads its first row, and checks they are one complete set of shards
+// of one sweep; keeps them indexed by shard K - 1.
+SweepCsvMerge::SweepCsvMerge(const std::vector<std::string>& paths, long expect_total,
+                             const std::string& expect_fingerprint)
+    : expect_total_(expect_total) {
   if (paths.empty()) throw PlanError("sweep-merge: no shard files given");
-  SweepCsv all;
-  std::map<long, size_t> where;
-  std::vector<std::pair<long, size_t>> order;
-  for (const std::string& p : paths) {
-    SweepCsv s = readSweepCsv(p);
-    if (all.header.empty()) all.header = s.header;
-    if (s.header != all.header) throw PlanError(p + ":1: header differs from " + paths.front() + " (another sweep?)");
-    if (!expect_fingerprint.empty() && !s.fingerprint.empty() && s.fingerprint != expect_fingerprint)
-      throw PlanError(p + ":2: a shard of another sweep (sweep " + s.fingerprint + ", the sweep file gives " +
+  std::vector<Input> in(paths.size());
+  int n = 0;
+  const Input* first = nullptr;
+  for (size_t i = 0; i < paths.size(); ++i) {
+    in[i].reader = std::make_unique<SweepCsvReader>(paths[i]);
+    const SweepCsvReader& r = *in[i].reader;
+    if (i == 0) header_ = r.header();
+    if (r.header() != header_) throw PlanError(paths[i] + ":1: header differs from " + paths[0] + " (another sweep?)");
+    in[i].advance();
+    if (!in[i].has) continue;  // an empty shard (more shards than cases) says nothing
+    if (!expect_fingerprint.empty() && r.fingerprint() != expect_fingerprint)
+      throw PlanError(paths[i] + ":2: a shard of another sweep (sweep " + r.fingerprint() + ", the sweep file gives " +
                       expect_fingerprint + ")");
-    if (!all.fingerprint.empty() && !s.fingerprint.empty() && s.fingerprint != all.fingerprint)
-      throw PlanError(p + ":2: a shard of another sweep than " + paths.front() + " (sweep " + s.fingerprint +
-                      ", not " + all.fingerprint + ")");
-    if (all.fingerprint.empty()) all.fingerprint = s.fingerprint;
-    for (size_t i = 0; i < s.lines.size(); ++i) {
-      const long id = s.records[i].id;
-      if (where.count(id)) throw PlanError(p + ": case " + std::to_string(id) + " appears in more than one shard");
-      where[id] = all.lines.size();
-      all.lines.push_back(s.lines[i]);
-      all.records.push_back(s.records[i]);
-    }
+    if (first && r.fingerprint() != first->reader->fingerprint())
+      throw PlanError(paths[i] + ":2: a shard of another sweep than " + first->reader->name() + " (sweep " +
+                      r.fingerprint() + ", not " + first->reader->fingerprint() + ")");
+    if (first && r.shard().n != n)
+      throw PlanError(paths[i] + ":2: shard " + r.shard().text() + " of a split into " + std::to_string(r.shard().n) +
+                      ", " + first->reader->name() + " is of a split into " + std::to_string(n));
+    if (!first) first = &in[i], n = r.shard().n;
   }
-  std::vector<size_t> idx(all.lines.size());
-  for (size_t i = 0; i < idx.size(); ++i) idx[i] = i;
-  std::sort(idx.begin(), idx.end(), [&](size_t a, size_t b) { return all.records[a].id < all.records[b].id; });
-  SweepCsv sorted;
-  sorted.header = all.header;
-  sorted.fingerprint = all.fingerprint;
-  for (size_t i : idx) {
-    sorted.lines.push_back(all.lines[i]);
-    sorted.records.push_back(all.records[i]);
+  if (first && static_cast<int>(paths.size()) != n)
+    throw PlanError("sweep-merge: " + std::to_string(paths.size()) + " files for " + std::to_string(n) +
+                    " shards (a shard is missing, or given twice?)");
+  in_.resize(in.size());
+  for (Input& m : in) {
+    if (!m.has) continue;
+    Input& slot = in_[static_cast<size_t>(m.reader->shard().k - 1)];
+    if (slot.reader)
+      throw PlanError(m.reader->name() + ":2: shard " + m.reader->shard().text() + " again (also " + slot.reader->name() + ")");
+    slot = std::move(m);
   }
-  if (expect_total > 0) {
-    if (static_cast<long>(sorted.records.size()) != expect_total)
-      throw PlanError("sweep-merge: " + std::to_string(sorted.records.size()) + " cases in the shards, the sweep has " +
-                      std::to_string(expect_total) + " (a shard is missing?)");
+  for (Input& m : in)  // empty shards take the free places
+    if (m.reader)
+      for (Input& slot : in_)
+        if (!slot.reader) {
+          slot = std::move(m);
+          break;
+        }
+}
+
+bool SweepCsvMerge::next(std::string& line, SweepRecord& rec) {
+  if (done_) return false;
+  Input& m = in_[static_cast<size_t>(id_ % static_cast<long>(in_.size()))];  // case e is in shard e % N + 1
+  if (m.has) {
+    if (m.rec.id != id_)
+      throw PlanError(m.reader->name() + ":" + std::to_string(m.reader->line()) + ": case " + std::to_string(id_) +
+                      " is missing (this shard goes on with case " + std::to_string(m.rec.id) + ")");
+    line = m.line.substr(0, m.line.rfind(',') + 1) + Shard{}.text();  // the shard column is the last
+    rec = m.rec;
+    m.advance();
+    ++id_;
+    return true;
   }
-  for (size_t i = 0; i < sorted.records.size(); ++i)
-    if (expect_total > 0 && sorted.records[i].id != static_cast<long>(i))
-      throw PlanError("sweep-merge: case " + std::to_string(i) + " is missing");
-  return sorted;
+  done_ = true;
+  for (const Input& o : in_)
+    if (o.has)
+      throw PlanError(o.reader->name() + ": case " + std::to_string(id_) + " is missing (a shard is missing or cut short?)");
+  if (expect_total_ > 0 && id_ != expect_total_)
+    throw PlanError("sweep-merge: " + std::to_string(id_) + " cases in the shards, the sweep has " +
+                    std::to_string(expect_total_) + " (a shard is missing or cut short?)");
+  return false;
 }
 
 }  // namespace rnsim

@@ -27,7 +27,7 @@ struct MergeOptions {
   std::string csv, summary, sweep;
 };
 
-// Progress on stderr: a redrawn bar on a terminal, else one line per 10 %.
+// Progress on stderr (from the first 200 ms): a redrawn bar on a terminal, else a line per 10 %.
 class Progress {
  public:
   explicit Progress(bool quiet) : tty_(!quiet && ::isatty(2)), quiet_(quiet), t0_(std::chrono::steady_clock::now()) {}
@@ -41,12 +41,13 @@ class Progress {
       std::fprintf(stderr, "\r[%s%s] %ld/%ld cases, %.0f cases/s, ETA %.0f s ", std::string(fill, '#').c_str(),
                    std::string(w - fill, ' ').c_str(), done, total, rate, eta);
       if (done == total) std::fputc('\n', stderr);
-    } else {
+    } else {  // a line at the start, at each 10 % and at least every 30 s
       const int decile = static_cast<int>(10 * done / total);
-      if (decile > last_) {
+      if (last_line_ < 0 || decile > last_ || el - last_line_ >= 30) {
         last_ = decile;
-        std::fprintf(stderr, "rnsim sweep: %d%% (%ld/%ld cases, %.0f cases/s, ETA %.0f s)\n", 10 * decile, done, total,
-                     rate, eta);
+        last_line_ = el;
+        std::fprintf(stderr, "rnsim sweep: %.0f%% (%ld/%ld cases, %.0f cases/s, ETA %.0f s)\n", 100.0 * done / total,
+                     done, total, rate, eta);
       }
     }
   }
@@ -54,6 +55,7 @@ class Progress {
  private:
   bool tty_, quiet_;
   int last_ = 0;
+  double last_line_ = -1;  // [s] since the start
   std::chrono::steady_clock::time_point t0_;
 };
 
@@ -86,15 +88,13 @@ void setupSweep(CLI::App& app, std::function<int()>& action) {
   c->callback([&action, opt] {
     action = [opt]() -> int {
       const rnsim::SweepPlan plan = rnsim::loadSweep(opt->sweep);
-      int k = 1, n = 1;
-      if (!opt->shard.empty()) parseShard(opt->shard, k, n);
-      const std::vector<size_t> idx = rnsim::shardIndices(plan.cases.size(), k, n);
-      std::vector<rnsim::SweepCase> cases;
-      for (size_t i : idx) cases.push_back(plan.cases[i]);
+      rnsim::Shard shard;
+      if (!opt->shard.empty()) parseShard(opt->shard, shard.k, shard.n);
       std::string csv_path = opt->csv;
       if (csv_path.empty()) {
         std::filesystem::path p(opt->sweep);
-        p.replace_extension(n > 1 ? ".shard-" + std::to_string(k) + "-of-" + std::to_string(n) + ".csv" : ".csv");
+        p.replace_extension(shard.n > 1 ? ".shard-" + std::to_string(shard.k) + "-of-" + std::to_string(shard.n) + ".csv"
+                                        : ".csv");
         csv_path = p.string();
       }
       rnsim::protectInput(opt->sweep);
@@ -103,25 +103,28 @@ void setupSweep(CLI::App& app, std::function<int()>& action) {
       std::unique_ptr<rnsim::AtomicFile> summary;
       if (!opt->summary.empty()) summary = std::make_unique<rnsim::AtomicFile>(opt->summary);
       const int jobs = opt->jobs > 0 ? opt->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+      const long total = shard.caseCount(plan.caseCount());
       Progress progress(opt->quiet);
       const auto t0 = std::chrono::steady_clock::now();
-      const std::vector<rnsim::CaseResult> res =
-          rnsim::runSweep(plan.spec, cases, jobs, [&](long d, long t) { progress(d, t); });
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      rnsim::SweepCaseStream cases(plan, shard);
+      rnsim::SweepSummary sums(plan.lawNames());
       out.write(rnsim::sweepCsvHeader(plan) + "\n");
-      std::vector<rnsim::SweepRecord> records;
-      for (size_t i = 0; i < cases.size(); ++i) {
-        out.write(rnsim::sweepCsvRow(plan, cases[i], res[i]) + "\n");
-        records.push_back(rnsim::sweepRecord(plan, cases[i], res[i]));
-      }
-      const std::string table = rnsim::formatSummary(rnsim::summarize(plan.lawNames(), records));
+      const long ran = rnsim::runSweep(
+          plan.spec, [&](rnsim::SweepCase& c) { return cases.next(c); },
+          [&](const rnsim::SweepCase& c, const rnsim::CaseResult& r) {  // in case order, on this thread
+            out.write(rnsim::sweepCsvRow(plan, c, r, shard) + "\n");
+            sums.add(rnsim::sweepRecord(plan, c, r));
+          },
+          jobs, total, [&](long d, long t) { progress(d, t); });
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const std::string table = rnsim::formatSummary(sums.rows());
       if (summary) summary->write(table);
       out.commit();
       if (summary) summary->commit();
       if (!opt->quiet) {
-        std::printf("sweep '%s': %zu of %zu cases%s, %d threads, %.2f s (%.0f cases/s)\n", plan.spec.name.c_str(),
-                    cases.size(), plan.cases.size(), n > 1 ? (" (shard " + opt->shard + ")").c_str() : "", jobs, wall,
-                    cases.size() / std::max(wall, 1e-9));
+        std::printf("sweep '%s': %ld of %ld cases%s, %d threads, %.2f s (%.0f cases/s)\n", plan.spec.name.c_str(), ran,
+                    plan.caseCount(), shard.n > 1 ? (" (shard " + opt->shard + ")").c_str() : "", jobs, wall,
+                    ran / std::max(wall, 1e-9));
         std::fputs(table.c_str(), stdout);
         std::printf("csv: %s\n", csv_path.c_str());
       }
@@ -142,24 +145,27 @@ void setupSweep(CLI::App& app, std::function<int()>& action) {
       if (!mo->sweep.empty()) {
         rnsim::protectInput(mo->sweep);
         const rnsim::SweepPlan sp = rnsim::loadSweep(mo->sweep);
-        total = static_cast<long>(sp.cases.size());
+        total = sp.caseCount();
         fingerprint = sp.fingerprint;
       }
       for (const std::string& s : mo->shards) rnsim::protectInput(s);
       rnsim::AtomicFile out(mo->csv);
       std::unique_ptr<rnsim::AtomicFile> summary;
       if (!mo->summary.empty()) summary = std::make_unique<rnsim::AtomicFile>(mo->summary);
-      const rnsim::SweepCsv merged = rnsim::mergeSweepCsvs(mo->shards, total, fingerprint);
-      out.write(merged.header + "\n");
-      for (const std::string& l : merged.lines) out.write(l + "\n");
-      std::vector<std::string> laws;
-      for (const auto& r : merged.records)
-        if (std::find(laws.begin(), laws.end(), r.law) == laws.end()) laws.push_back(r.law);
-      const std::string table = rnsim::formatSummary(rnsim::summarize(laws, merged.records));
+      rnsim::SweepCsvMerge merge(mo->shards, total, fingerprint);
+      rnsim::SweepSummary sums;
+      out.write(merge.header() + "\n");
+      long rows = 0;
+      std::string line;
+      for (rnsim::SweepRecord rec; merge.next(line, rec); ++rows) {
+        out.write(line + "\n");
+        sums.add(rec);
+      }
+      const std::string table = rnsim::formatSummary(sums.rows());
       if (summary) summary->write(table);
       out.commit();
       if (summary) summary->commit();
-      std::printf("merged %zu shards, %zu cases\n", mo->shards.size(), merged.lines.size());
+      std::printf("merged %zu shards, %ld cases\n", mo->shards.size(), rows);
       std::fputs(table.c_str(), stdout);
       std::printf("csv: %s\n", mo->csv.c_str());
       return kOk;

@@ -83,6 +83,13 @@ cli_case(sweep_unknown_key 3 "bad_sweep.yaml:5:29: laws\\[0\\]\\.kpp: unknown ke
 cli_case(sweep_bad_region 3 "bad_sweep_region.yaml:5:47: targets\\.random\\.region: unknown value 'middle'" ${RNSIM} sweep ${CASES}/bad_sweep_region.yaml -o out.csv)
 cli_case(sweep_missing_file 3 "nope.yaml: cannot open sweep file" ${RNSIM} sweep nope.yaml -o out.csv)
 cli_case(sweep_bad_shard 2 "usage error: --shard '4/3': need 1 <= K <= N" ${RNSIM} sweep ${CASES}/small_sweep.yaml --shard 4/3 -o out.csv)
+# Streaming: progress at once and a clean SIGTERM on a 10^7-case sweep; RSS flat in the cases.
+if(RNSIM_SANITIZE)
+  set(_rss --no-rss)
+endif()
+add_test(NAME cli.sweep_streaming COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep_stream.py ${RNSIM}
+         ${PROJECT_SOURCE_DIR}/models ${_rss})
+set_tests_properties(cli.sweep_streaming PROPERTIES LABELS cli)
 cli_case(sweep_merge_not_csv 3 "small_sweep.yaml:1: not an rnsim sweep CSV" ${RNSIM} sweep-merge -o out.csv ${CASES}/small_sweep.yaml)
 
 # Foundation-issue regressions: a misspelt key is reported as the unknown key with the

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # sweep-merge is strict (reliability issue): a shard cut mid-number, case ids '3abc' and
-# -5, an unknown law, a shard of another sweep (other seed) are errors naming the file and
+# -5, an unknown law, a shard of another sweep (other seed), a shard given twice or of
+# another split, a missing row, a row in the wrong shard are errors naming the file and
 # line, with no output written; a CRLF shard merges like the original.
 set -uo pipefail
 rnsim=$1 sweep=$2
@@ -28,6 +29,16 @@ sed 's/seed: 7/seed: 8/' "$sweep" > "$d/other.yaml"
 sed -i "s#urdf: ../../../models/#urdf: $(cd "$(dirname "$sweep")/../../../models" && pwd)/#" "$d/other.yaml"
 "$rnsim" sweep "$d/other.yaml" -q -j 2 --shard 2/2 -o "$d/o2.csv" || fail "other sweep"
 expect_error other "o2.csv:2: a shard of another sweep" "$d/s1.csv" "$d/o2.csv"
+# shard index: each shard once, all of one split, no case left out
+expect_error twice "s1.csv:2: shard 1/2 again \(also .*s1.csv\)" "$d/s1.csv" "$d/s1.csv"
+"$rnsim" sweep "$sweep" -q -j 2 --shard 2/3 -o "$d/t2.csv" || fail "shard 2/3"
+expect_error split "t2.csv:2: shard 2/3 of a split into 3, .*s1.csv is of a split into 2" "$d/s1.csv" "$d/t2.csv"
+sed '3d' "$d/s2.csv" > "$d/gap.csv"
+expect_error gap "gap.csv:3: case 3 is missing \(this shard goes on with case 5\)" "$d/s1.csv" "$d/gap.csv"
+sed '$d' "$d/s2.csv" > "$d/tail.csv"
+expect_error tail "39 cases in the shards, the sweep has 40" "$d/s1.csv" "$d/tail.csv"
+sed '2s/,1\/2$/,2\/2/' "$d/s1.csv" > "$d/moved.csv"
+expect_error moved "moved.csv:2: case 0 does not belong to shard 2/2" "$d/moved.csv" "$d/s2.csv"
 sed 's/$/\r/' "$d/s2.csv" > "$d/crlf.csv"
 "$rnsim" sweep-merge --sweep "$sweep" -o "$d/a.csv" "$d/s1.csv" "$d/s2.csv" >/dev/null || fail "merge"
 "$rnsim" sweep-merge --sweep "$sweep" -o "$d/b.csv" "$d/s1.csv" "$d/crlf.csv" >/dev/null || fail "CRLF merge"

@@ -3,6 +3,9 @@
 #pragma once
 
 #include <cstdio>
+#include <functional>
+#include <istream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -10,7 +13,17 @@
 
 namespace rnsim {
 
-/// A parsed sweep: the spec and its full case list (in id order).
+/// Points generated in order, one per call, from the start on every open(): random sets
+/// replay their seed, grids count through their points. A sweep's starts and targets are
+/// never held in memory, so a sweep of 10^7 cases parses in the time of its YAML.
+using PointStream = std::function<bool(Eigen::VectorXd& point)>;  ///< false after the last point
+struct PointSet {
+  long count = 0;                      ///< points each stream yields
+  std::function<PointStream()> open;   ///< a fresh stream from the first point
+};
+
+/// A parsed sweep: the spec and the generators of its cases (in id order: start, then
+/// target, then law; case id = (start * targets + target) * laws + law).
 struct SweepPlan {
   std::string path;       ///< the sweep file
   std::string urdf_path;  ///< resolved URDF path
@@ -18,7 +31,9 @@ struct SweepPlan {
   /// every CSV row carries it, so shards of different sweeps are never merged.
   std::string fingerprint;
   SweepSpec spec;
-  std::vector<SweepCase> cases;
+  PointSet starts;        ///< joint positions [rad, m]
+  PointSet targets;       ///< targets in frame {A} [m] (2-vectors)
+  long caseCount() const { return starts.count * targets.count * static_cast<long>(spec.laws.size()); }
   std::vector<std::string> lawNames() const;
 };
 
@@ -27,30 +42,100 @@ SweepPlan loadSweep(const std::string& path);
 /// As loadSweep, from text.
 SweepPlan loadSweepString(const std::string& yaml, const std::string& path);
 
-/// Case indices of shard @p k of @p n (1-based k): ids with id % n == k - 1.
-std::vector<size_t> shardIndices(size_t total, int k, int n);
+/// A shard of a sweep: K of N (1-based K) holds the cases with id % N == K - 1.
+struct Shard {
+  int k = 1, n = 1;
+  bool holds(long id) const { return id % n == k - 1; }
+  long caseCount(long total) const { return total / n + (total % n > k - 1 ? 1 : 0); }
+  std::string text() const { return std::to_string(k) + "/" + std::to_string(n); }
+};
+
+/// The cases of one shard of @p plan, generated one at a time in id order (memory O(1)
+/// in the number of cases). The plan must outlive the stream.
+class SweepCaseStream {
+ public:
+  explicit SweepCaseStream(const SweepPlan& plan, Shard shard = {});
+  /// The next case; false after the last. Throws PlanError if a generator fails (a start
+  /// exclusion that rejects every random draw).
+  bool next(SweepCase& c);
+
+ private:
+  const SweepPlan& plan_;
+  Shard shard_;
+  PointStream starts_, targets_;
+  Eigen::VectorXd start_, target_;
+  long id_ = 0;
+  int law_ = 0;
+  bool have_start_ = false;
+};
+
+/// Every case of @p plan (for small sweeps and tests: memory O(cases)).
+std::vector<SweepCase> allCases(const SweepPlan& plan);
 
 /// Header line of a sweep CSV for @p plan (joint columns by name).
 std::string sweepCsvHeader(const SweepPlan& plan);
-/// One CSV row (no newline) for case @p c with result @p r.
-std::string sweepCsvRow(const SweepPlan& plan, const SweepCase& c, const CaseResult& r);
-/// The summary record of a computed case.
+/// One CSV row (no newline) for case @p c of shard @p shard with result @p r.
+std::string sweepCsvRow(const SweepPlan& plan, const SweepCase& c, const CaseResult& r, Shard shard = {});
+/// The summary record of a computed case (through the CSV text, so that a run and merged
+/// shards summarize identically).
 SweepRecord sweepRecord(const SweepPlan& plan, const SweepCase& c, const CaseResult& r);
 
-/// A sweep CSV read back: header, rows (text) and their records, sorted by case id.
-struct SweepCsv {
-  std::string fingerprint;  ///< the sweep's (every row's `sweep` column)
-  std::string header;
-  std::vector<std::string> lines;
-  std::vector<SweepRecord> records;
+/// Reads a sweep CSV row by row, strictly: PlanError naming the file and line for a field
+/// count other than the header's, a case id that is not a whole number >= 0 or not above
+/// the previous row's, a law that is not registered, a malformed number, a row of another
+/// sweep or shard, a line longer than 1 MiB, a file cut mid-row. CRLF line ends are accepted.
+class SweepCsvReader {
+ public:
+  /// Opens @p path (PlanError if it cannot be read) and reads its header.
+  explicit SweepCsvReader(const std::string& path);
+  /// Reads from @p in, naming it @p name in errors.
+  SweepCsvReader(std::istream& in, const std::string& name);
+  ~SweepCsvReader();
+  SweepCsvReader(const SweepCsvReader&) = delete;
+  SweepCsvReader& operator=(const SweepCsvReader&) = delete;
+  const std::string& header() const { return header_; }
+  /// The next row and its record; false at the end of the file.
+  bool next(std::string& line, SweepRecord& record);
+  const std::string& fingerprint() const { return fingerprint_; }  ///< empty until a row is read
+  Shard shard() const { return shard_; }                           ///< valid once a row is read
+  const std::string& name() const { return name_; }
+  long line() const { return lineno_; }                            ///< of the last row read
+
+ private:
+  std::unique_ptr<std::istream> owned_;
+  std::istream* in_;
+  std::string name_, header_, fingerprint_;
+  std::vector<std::string> columns_;
+  size_t c_region_ = 0, c_outcome_ = 0, c_time_ = 0, c_att_ = 0, c_sweep_ = 0, c_shard_ = 0;
+  Shard shard_;
+  long lineno_ = 0, last_id_ = -1;
+  std::vector<std::string> laws_;
+  void readHeader();
+  bool getLine(std::string& l);
+  [[noreturn]] void fail(const std::string& what) const;
 };
-/// Reads a sweep CSV strictly (throws PlanError naming the file and line: a field count
-/// other than the header's, a case id that is not a whole number >= 0, a law that is not
-/// registered, a malformed number, rows of another sweep). CRLF line ends are accepted.
-SweepCsv readSweepCsv(const std::string& path);
-/// Merges shard CSVs: same header, disjoint ids; throws PlanError otherwise. Rows sorted
-/// by id. With @p expect_total > 0, also checks that ids 0..expect_total-1 are all there.
-SweepCsv mergeSweepCsvs(const std::vector<std::string>& paths, long expect_total = 0,
-                        const std::string& expect_fingerprint = "");
+
+/// Merges shard CSVs by streaming (memory O(shards)): one header, one sweep, shards
+/// 1..N of the same N each once, every case once, ids in order. Rows come with their
+/// shard column set to 1/1, so the merge is byte-identical to the unsharded run. With
+/// @p expect_total > 0 (from the sweep file), also checks that no case is missing at the
+/// end of a shard, and with @p expect_fingerprint that the shards are of that sweep.
+/// Throws PlanError naming the file and line.
+class SweepCsvMerge {
+ public:
+  explicit SweepCsvMerge(const std::vector<std::string>& paths, long expect_total = 0,
+                         const std::string& expect_fingerprint = "");
+  ~SweepCsvMerge();
+  const std::string& header() const { return header_; }
+  /// The next row in case order; false after the last (when the completeness checks pass).
+  bool next(std::string& line, SweepRecord& record);
+
+ private:
+  struct Input;
+  std::vector<Input> in_;
+  std::string header_;
+  long id_ = 0, expect_total_ = 0;
+  bool done_ = false;
+};
 
 }  // namespace rnsim

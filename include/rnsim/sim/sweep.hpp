@@ -5,6 +5,7 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -90,9 +91,25 @@ CaseResult runCase(const SweepSpec& spec, const SweepCase& c);
 
 /// Progress callback: cases done, total.
 using SweepProgress = std::function<void(long done, long total)>;
+/// Source of cases for runSweep: fills the next case, false after the last.
+using SweepSource = std::function<bool(SweepCase& c)>;
+/// Sink of results for runSweep: called in case order, from the calling thread.
+using SweepSink = std::function<void(const SweepCase& c, const CaseResult& r)>;
 
-/// Runs @p cases on @p threads threads (>= 1). results[i] belongs to cases[i], whatever
-/// the scheduling. @p progress is called from the calling thread.
+/// Results a sweep holds at most per thread while an earlier case is still running (the
+/// reorder window): memory stays O(threads) however many cases the sweep has.
+constexpr long kSweepWindowPerThread = 64;
+
+/// Runs the cases @p next yields on @p threads threads (>= 1) and hands each result to
+/// @p sink in the order the cases came, whatever the scheduling (so the output does not
+/// depend on the thread count). @p progress is called from the calling thread at least
+/// every 200 ms with @p total as the expected number of cases. Cases are taken from
+/// @p next one at a time as threads free up; an exception from @p next or @p sink stops
+/// the sweep and is rethrown here. Returns the number of cases run.
+long runSweep(const SweepSpec& spec, const SweepSource& next, const SweepSink& sink, int threads, long total,
+              const SweepProgress& progress = {});
+
+/// As above for a list of cases held in memory: results[i] belongs to cases[i].
 std::vector<CaseResult> runSweep(const SweepSpec& spec, const std::vector<SweepCase>& cases, int threads,
                                  const SweepProgress& progress = {});
 
@@ -114,6 +131,27 @@ struct SweepRecord {
   Outcome outcome = Outcome::Failed;
   double time_to_tol = -1;
   double max_attitude_deg = 0;
+};
+
+/// The summary of a sweep, accumulated record by record in memory independent of the
+/// number of cases: counts per (law, region) and a histogram of the reached cases'
+/// time_to_tol (whose values are sample times, so the exact median needs at most
+/// time_limit / sample_dt bins).
+class SweepSummary {
+ public:
+  /// @p law_order: laws listed first in the rows (others follow in order of appearance).
+  explicit SweepSummary(std::vector<std::string> law_order = {}) : laws_(std::move(law_order)) {}
+  void add(const SweepRecord& r);
+  /// Rows per law (in order of first appearance) and region (inside, between, outside).
+  std::vector<SweepSummaryRow> rows() const;
+
+ private:
+  struct Group {
+    SweepSummaryRow row;
+    std::map<double, long> times;  // time_to_tol -> reached cases
+  };
+  std::vector<std::string> laws_;
+  std::map<std::pair<size_t, int>, Group> groups_;
 };
 
 /// Groups records per law (in order of first appearance of @p law_names) and region.

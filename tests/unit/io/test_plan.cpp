@@ -98,32 +98,34 @@ TEST(SweepParser, CasesInOrderWithRegionsAndDeterministicRandomness) {
       "model: {urdf: ../paper_3r.urdf}\nlaws: [{controller: split_ptp, kp: 4}, {controller: far_transpose}]\n"
       "starts: {grid: {steps: [2, 1, 1]}, ranges_deg: [[-90, 90], [0, 0], [45, 45]]}\n"
       "targets: [{grid: {x: [0, 0.5, 2], y: [0, 0, 1]}}, {random: {count: 50, seed: 9, region: outside}}]\n";
-  const SweepPlan a = loadSweepString(text, RNSIM_MODELS_DIR "/sweeps/inline.yaml");
-  const SweepSpec& s = a.spec;
+  const SweepPlan pa = loadSweepString(text, RNSIM_MODELS_DIR "/sweeps/inline.yaml");
+  const SweepSpec& s = pa.spec;
+  const std::vector<SweepCase> cases = allCases(pa);
+  EXPECT_EQ(pa.caseCount(), static_cast<long>(cases.size()));
   EXPECT_NEAR(s.r_ex, 1.0, 1e-12);
   EXPECT_NEAR(s.reach, 3.0, 1e-12);
   EXPECT_EQ(s.options.integrator.method, defaultSweepOptions().integrator.method);
   ASSERT_EQ(s.laws.size(), 2u);
   EXPECT_EQ(s.laws[0].params.number("kp"), 4);
   EXPECT_EQ(s.laws[1].params.number("kv"), controller("far_transpose").param("kv")->default_value);
-  ASSERT_EQ(a.cases.size(), 2u * 52u * 2u);
-  for (size_t i = 0; i < a.cases.size(); ++i) {
-    const SweepCase& c = a.cases[i];
+  ASSERT_EQ(cases.size(), 2u * 52u * 2u);
+  for (size_t i = 0; i < cases.size(); ++i) {
+    const SweepCase& c = cases[i];
     EXPECT_EQ(c.id, static_cast<long>(i));
     EXPECT_EQ(c.law, static_cast<int>(i % 2));
     EXPECT_EQ(c.region, classifyTarget(s, c.target_A));
   }
-  EXPECT_LT((a.cases[0].theta0 - Eigen::Vector3d(-90, 0, 45) * kDeg).norm(), 1e-15);
-  EXPECT_LT((a.cases[104].theta0 - Eigen::Vector3d(90, 0, 45) * kDeg).norm(), 1e-15);
-  EXPECT_EQ(a.cases[2].target_A, Eigen::Vector2d(0.5, 0));  // second grid target
+  EXPECT_LT((cases[0].theta0 - Eigen::Vector3d(-90, 0, 45) * kDeg).norm(), 1e-15);
+  EXPECT_LT((cases[104].theta0 - Eigen::Vector3d(90, 0, 45) * kDeg).norm(), 1e-15);
+  EXPECT_EQ(cases[2].target_A, Eigen::Vector2d(0.5, 0));  // second grid target
   for (size_t i = 4; i < 104; ++i) {  // the outside shell [F, 1.2 F) of the first start
-    const double r = a.cases[i].target_A.norm();
+    const double r = cases[i].target_A.norm();
     EXPECT_GE(r, s.reach);
     EXPECT_LT(r, kOutsideShell * s.reach);
-    EXPECT_EQ(a.cases[i].region, Region::OutsideReach);
+    EXPECT_EQ(cases[i].region, Region::OutsideReach);
   }
-  const SweepPlan b = loadSweepString(text, RNSIM_MODELS_DIR "/sweeps/inline.yaml");
-  for (size_t i = 0; i < a.cases.size(); ++i) EXPECT_EQ(a.cases[i].target_A, b.cases[i].target_A);
+  const std::vector<SweepCase> b = allCases(loadSweepString(text, RNSIM_MODELS_DIR "/sweeps/inline.yaml"));
+  for (size_t i = 0; i < cases.size(); ++i) EXPECT_EQ(cases[i].target_A, b[i].target_A);
 }
 
 TEST(SweepSummary, CountsPerLawAndRegionAndMedian) {
