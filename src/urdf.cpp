@@ -252,6 +252,46 @@ Model build(const urdf::ModelInterface& u, const std::string& src, const UrdfOpt
 
 namespace {
 
+// The elements of an XML text in order, comments skipped: fn(name, tag, at) with the
+// element's name, the text between its name and '>' (attributes, and a '/' if it closes
+// itself; the rest of the text if there is no '>') and the offset of its '<'. End tags
+// come as "/name".
+template <class Fn>
+void forEachElement(const std::string& xml, Fn fn) {
+  for (size_t lt = xml.find('<'); lt != std::string::npos; lt = xml.find('<', lt + 1)) {
+    if (xml.compare(lt, 4, "<!--") == 0) {  // comments are not elements
+      lt = xml.find("-->", lt + 4);
+      if (lt == std::string::npos) break;
+      continue;
+    }
+    size_t e = lt + 1;
+    if (e < xml.size() && xml[e] == '/') ++e;
+    while (e < xml.size() && (std::isalnum(static_cast<unsigned char>(xml[e])) || xml[e] == '_')) ++e;
+    const size_t gt = xml.find('>', e);
+    fn(xml.substr(lt + 1, e - lt - 1), xml.substr(e, gt == std::string::npos ? std::string::npos : gt - e), lt);
+  }
+}
+
+// Every value of attribute @p attr in an element's tag text (attr="..." or attr='...').
+std::vector<std::string> attributeValues(const std::string& tag, const std::string& attr) {
+  std::vector<std::string> values;
+  for (size_t a = tag.find(attr); a != std::string::npos; a = tag.find(attr, a + 1)) {
+    if (a == 0 || !std::isspace(static_cast<unsigned char>(tag[a - 1]))) continue;
+    size_t q = a + attr.size();
+    while (q < tag.size() && std::isspace(static_cast<unsigned char>(tag[q]))) ++q;
+    if (q >= tag.size() || tag[q] != '=') continue;
+    ++q;
+    while (q < tag.size() && std::isspace(static_cast<unsigned char>(tag[q]))) ++q;
+    if (q >= tag.size() || (tag[q] != '"' && tag[q] != '\'')) continue;
+    const size_t close = tag.find(tag[q], q + 1);
+    if (close == std::string::npos) continue;  // urdfdom reports the malformed XML
+    values.push_back(tag.substr(q + 1, close - q - 1));
+  }
+  return values;
+}
+
+long lineAt(const std::string& xml, size_t at) { return 1 + std::count(xml.begin(), xml.begin() + static_cast<long>(at), '\n'); }
+
 // urdfdom turns an unreadable number into 0 without a word (ixx="abc", mass value="20kg",
 // izz="nan"). Before parsing, every numeric attribute rnsim uses is read here from the
 // text: each whitespace-separated token must be a finite number. The message names the
@@ -264,30 +304,11 @@ void checkNumericAttributes(const std::string& xml, const std::string& src) {
       {"axis", {"xyz"}},
       {"limit", {"lower", "upper", "effort", "velocity"}},
   };
-  for (size_t lt = xml.find('<'); lt != std::string::npos; lt = xml.find('<', lt + 1)) {
-    if (xml.compare(lt, 4, "<!--") == 0) {  // comments are not elements
-      lt = xml.find("-->", lt + 4);
-      if (lt == std::string::npos) break;
-      continue;
-    }
-    size_t p = lt + 1, e = p;
-    while (e < xml.size() && (std::isalnum(static_cast<unsigned char>(xml[e])) || xml[e] == '_')) ++e;
-    const auto it = numeric.find(xml.substr(p, e - p));
-    if (it == numeric.end()) continue;
-    const size_t gt = xml.find('>', e);
-    const std::string tag = xml.substr(e, gt == std::string::npos ? std::string::npos : gt - e);
-    for (const std::string& attr : it->second) {
-      for (size_t a = tag.find(attr); a != std::string::npos; a = tag.find(attr, a + 1)) {
-        if (a == 0 || !std::isspace(static_cast<unsigned char>(tag[a - 1]))) continue;
-        size_t q = a + attr.size();
-        while (q < tag.size() && std::isspace(static_cast<unsigned char>(tag[q]))) ++q;
-        if (q >= tag.size() || tag[q] != '=') continue;
-        ++q;
-        while (q < tag.size() && std::isspace(static_cast<unsigned char>(tag[q]))) ++q;
-        if (q >= tag.size() || (tag[q] != '"' && tag[q] != '\'')) continue;
-        const size_t close = tag.find(tag[q], q + 1);
-        if (close == std::string::npos) continue;  // urdfdom reports the malformed XML
-        const std::string value = tag.substr(q + 1, close - q - 1);
+  forEachElement(xml, [&](const std::string& name, const std::string& tag, size_t lt) {
+    const auto it = numeric.find(name);
+    if (it == numeric.end()) return;
+    for (const std::string& attr : it->second)
+      for (const std::string& value : attributeValues(tag, attr)) {
         std::istringstream tokens(value);
         std::string tok;
         bool ok = true;
@@ -296,12 +317,52 @@ void checkNumericAttributes(const std::string& xml, const std::string& src) {
           const auto r = std::from_chars(tok.data(), tok.data() + tok.size(), v);
           ok = ok && r.ec == std::errc() && r.ptr == tok.data() + tok.size() && std::isfinite(v);
         }
-        if (!ok) {
-          const long line = 1 + std::count(xml.begin(), xml.begin() + static_cast<long>(lt), '\n');
-          throw ModelError(src + ":" + std::to_string(line) + ": <" + it->first + " " + attr + "=\"" + value +
+        if (!ok)
+          throw ModelError(src + ":" + std::to_string(lineAt(xml, lt)) + ": <" + name + " " + attr + "=\"" + value +
                            "\">: expected finite numbers");
-        }
       }
+  });
+}
+
+// urdfdom leaks the whole model when the joints form a cycle (its links own their
+// children). Before parsing: every link is the child of at most one joint, and following
+// parents from any link ends at a root.
+void checkJointTree(const std::string& xml, const std::string& src) {
+  struct Edge {
+    std::string joint, parent;
+    long line = 0;
+  };
+  std::map<std::string, Edge> parent_of;  // child link -> its joint
+  std::string joint, parent, child;
+  long joint_line = 0;
+  int depth = 0;  // inside a <joint> element
+  forEachElement(xml, [&](const std::string& name, const std::string& tag, size_t lt) {
+    const bool closes = !tag.empty() && tag.back() == '/';
+    if (name == "joint" && !closes) {
+      ++depth;
+      const auto names = attributeValues(tag, "name");
+      joint = names.empty() ? "" : names[0];
+      parent.clear();
+      child.clear();
+      joint_line = lineAt(xml, lt);
+    } else if (depth > 0 && (name == "parent" || name == "child")) {
+      const auto links = attributeValues(tag, "link");
+      if (!links.empty()) (name == "parent" ? parent : child) = links[0];
+    } else if (name == "/joint" && depth > 0 && --depth == 0 && !child.empty() && !parent.empty()) {
+      const auto [it, fresh] = parent_of.emplace(child, Edge{joint, parent, joint_line});
+      if (!fresh)
+        throw ModelError(src + ":" + std::to_string(joint_line) + ": link '" + child + "' is the child of joints '" +
+                         it->second.joint + "' and '" + joint + "': a loop (a URDF is a tree)");
+    }
+  });
+  for (const auto& [link, edge] : parent_of) {
+    std::string at = link, path = link;
+    for (size_t steps = 0; parent_of.count(at); ++steps) {
+      at = parent_of.at(at).parent;
+      path = at + " -> " + path;
+      if (at == link || steps > parent_of.size())
+        throw ModelError(src + ":" + std::to_string(edge.line) + ": the joints form a loop (" + path +
+                         "; a URDF is a tree)");
     }
   }
 }
@@ -310,8 +371,7 @@ void checkNumericAttributes(const std::string& xml, const std::string& src) {
 // only well-formed UTF-8 without NUL bytes reaches it.
 void checkText(const std::string& xml, const std::string& src) {
   auto fail = [&](size_t at, const char* what, const char* hint = " (a URDF must be UTF-8 text)") {
-    const long line = 1 + std::count(xml.begin(), xml.begin() + static_cast<long>(at), '\n');
-    throw ModelError(src + ":" + std::to_string(line) + ": " + what + " at byte " + std::to_string(at) + hint);
+    throw ModelError(src + ":" + std::to_string(lineAt(xml, at)) + ": " + what + " at byte " + std::to_string(at) + hint);
   };
   for (size_t i = 0; i < xml.size();) {
     const unsigned char c = static_cast<unsigned char>(xml[i]);
@@ -347,6 +407,7 @@ void checkText(const std::string& xml, const std::string& src) {
 Model loadUrdfString(const std::string& xml, const std::string& source_name, const UrdfOptions& options) {
   checkText(xml, source_name);
   checkNumericAttributes(xml, source_name);
+  checkJointTree(xml, source_name);
   urdf::ModelInterfaceSharedPtr u;
   std::string err;
   {

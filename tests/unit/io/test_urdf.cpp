@@ -83,6 +83,14 @@ TEST(Urdf, RejectsNonPlanarAndInvalidModels) {
   expectContains(errorOf(robot(joint("j1", "revolute", "base", "l1") + link("l1") + joint("j2", "revolute", "l1", "l2") +
                                link("l2") + joint("j3", "revolute", "base", "l2"))),
                  {"test.urdf", "link 'l2'", "loop"});
+  // a cycle with no root, and a joint from a link to itself: refused before urdfdom,
+  // which leaks the model on them (the sanitizer build checks it)
+  expectContains(errorOf("<robot name=\"r\">" + link("a") + link("b") + joint("j1", "revolute", "a", "b") +
+                         joint("j2", "revolute", "b", "a") + "</robot>"),
+                 {"test.urdf:3: the joints form a loop (", "a -> b -> a", "a URDF is a tree"});
+  expectContains(errorOf("<robot name=\"r\">" + link("a") + link("b") + "\n" + joint("j1", "revolute", "b", "b") +
+                         "</robot>"),
+                 {"test.urdf:4: the joints form a loop (b -> b"});
   expectContains(errorOf("<robot name=\"r\"><link name=\"base\">"), {"test.urdf", "not a valid URDF"});
   UrdfOptions o;
   o.end_effector_link = "nope";
