@@ -143,7 +143,8 @@ Eigen::VectorXd unitScale(const Model& m) {
 }
 
 // starts.random {count, seed}: uniform in the ranges, filtered; a stream gives up (with
-// the sweep file's location in the message) after 1000 draws per requested start.
+// the sweep file's location in the message) when one start takes kMaxStartDraws draws.
+constexpr long kMaxStartDraws = 1000000;
 PointSet randomStarts(const Field& rf, const Eigen::MatrixXd& ranges, const StartFilter& keep, const Model& m,
                       const std::string& fail_msg) {
   rf.allowOnly({"count", "seed"});
@@ -151,20 +152,19 @@ PointSet randomStarts(const Field& rf, const Eigen::MatrixXd& ranges, const Star
   set.count = rf["count"].wholeNumber(1, kMaxSweepItems);
   const uint64_t seed = static_cast<uint64_t>(rf.has("seed") ? rf["seed"].wholeNumber(0, kMaxSeed) : 1);
   const Eigen::VectorXd scale = unitScale(m);
-  const long max_tries = 1000 * set.count;
   set.open = [=]() -> PointStream {
     auto rng = std::make_shared<std::mt19937_64>(seed);
-    auto state = std::make_shared<std::pair<long, long>>(0, 0);  // starts given, draws made
+    auto given = std::make_shared<long>(0);
     return [=](Eigen::VectorXd& th) {
-      if (state->first == set.count) return false;
+      if (*given == set.count) return false;
       std::uniform_real_distribution<double> u(0, 1);
       th.resize(ranges.rows());
-      for (;;) {
+      for (long draws = 0;; ) {
         for (int k = 0; k < th.size(); ++k) th(k) = ranges(k, 0) + u(*rng) * (ranges(k, 1) - ranges(k, 0));
-        if (++state->second > max_tries) throw PlanError(fail_msg);
         if (keep.keep(th)) break;
+        if (++draws == kMaxStartDraws) throw PlanError(fail_msg);
       }
-      ++state->first;
+      ++*given;
       th = th.cwiseProduct(scale);
       return true;
     };
@@ -225,7 +225,8 @@ PointSet parseStarts(const Field& sf, const Model& m) {
   if (sf.has("random") == sf.has("grid")) sf.fail("give exactly one of 'random' or 'grid'");
   const PointSet set = sf.has("random")
       ? randomStarts(sf["random"], ranges, keep, m,
-                     sf.has("exclude") ? sf["exclude"].where() + ": the exclusion rejects (almost) every random start"
+                     sf.has("exclude") ? sf["exclude"].where() + ": the exclusion rejects (almost) every random start (none kept in " +
+                                             std::to_string(kMaxStartDraws) + " draws)"
                                        : sf.where() + ": no random start found")
       : gridStarts(sf["grid"], ranges, keep, m);
   if (set.count == 0) sf.fail("no start posture is left after the exclusion");

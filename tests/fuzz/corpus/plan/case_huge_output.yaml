@@ -1,0 +1,5 @@
+model: {urdf: ../../tests/cli/cases/../../../models/paper_3r.urdf}
+initial: {joints_deg: [0, 30, 30]}
+simulation: {output_dt: 1e-300}
+phases:
+  - {name: a, controller: hold, duration: 2}

@@ -1,0 +1,7 @@
+model:
+  urdf: ../../tests/cli/cases/../../../models/paper_3r.urdf
+initial:
+  joints_deg: [0, 30, 30]
+simulation: {mode: kinematic, output_dt: 0.5}
+phases:
+  - {name: push, duration: 1, controller: torque, torques: [1, 0, 0]}

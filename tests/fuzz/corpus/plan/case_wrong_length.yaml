@@ -1,0 +1,6 @@
+model:
+  urdf: ../../tests/cli/cases/../../../models/paper_3r.urdf
+initial:
+  joints_deg: [0, 30]
+phases:
+  - {name: hold, duration: 1, controller: hold}

@@ -1,0 +1,2 @@
+model: {urdf: /dev/zero}
+phases: [{name: a, controller: hold, duration: 1}]
