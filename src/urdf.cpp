@@ -11,6 +11,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <set>
 #include <mutex>
 #include <sstream>
 #include <urdf_parser/urdf_parser.h>
@@ -330,11 +331,11 @@ void checkNumericAttributes(const std::string& xml, const std::string& src) {
 void checkJointTree(const std::string& xml, const std::string& src) {
   struct Edge {
     std::string joint, parent;
-    long line = 0;
+    size_t at = 0;  // offset of the <joint> (lines are counted only for a message)
   };
   std::map<std::string, Edge> parent_of;  // child link -> its joint
   std::string joint, parent, child;
-  long joint_line = 0;
+  size_t joint_at = 0;
   int depth = 0;  // inside a <joint> element
   forEachElement(xml, [&](const std::string& name, const std::string& tag, size_t lt) {
     const bool closes = !tag.empty() && tag.back() == '/';
@@ -344,26 +345,34 @@ void checkJointTree(const std::string& xml, const std::string& src) {
       joint = names.empty() ? "" : names[0];
       parent.clear();
       child.clear();
-      joint_line = lineAt(xml, lt);
+      joint_at = lt;
     } else if (depth > 0 && (name == "parent" || name == "child")) {
       const auto links = attributeValues(tag, "link");
       if (!links.empty()) (name == "parent" ? parent : child) = links[0];
     } else if (name == "/joint" && depth > 0 && --depth == 0 && !child.empty() && !parent.empty()) {
-      const auto [it, fresh] = parent_of.emplace(child, Edge{joint, parent, joint_line});
+      const auto [it, fresh] = parent_of.emplace(child, Edge{joint, parent, joint_at});
       if (!fresh)
-        throw ModelError(src + ":" + std::to_string(joint_line) + ": link '" + child + "' is the child of joints '" +
+        throw ModelError(src + ":" + std::to_string(lineAt(xml, joint_at)) + ": link '" + child + "' is the child of joints '" +
                          it->second.joint + "' and '" + joint + "': a loop (a URDF is a tree)");
     }
   });
+  // follow parents from each link until a root or a link already known to reach one:
+  // O(n log n) in all, each link walked once
+  std::set<std::string> reaches_root;
   for (const auto& [link, edge] : parent_of) {
-    std::string at = link, path = link;
-    for (size_t steps = 0; parent_of.count(at); ++steps) {
+    std::vector<std::string> path = {link};
+    std::set<std::string> on_path = {link};
+    for (std::string at = link; parent_of.count(at) && !reaches_root.count(at);) {
       at = parent_of.at(at).parent;
-      path = at + " -> " + path;
-      if (at == link || steps > parent_of.size())
-        throw ModelError(src + ":" + std::to_string(edge.line) + ": the joints form a loop (" + path +
-                         "; a URDF is a tree)");
+      path.push_back(at);
+      if (!on_path.insert(at).second) {
+        std::string loop = at;
+        for (size_t i = path.size() - 1; i-- > 0 && path[i] != at;) loop = path[i] + " -> " + loop;
+        throw ModelError(src + ":" + std::to_string(lineAt(xml, parent_of.at(at).at)) + ": the joints form a loop (" + at +
+                         " -> " + loop + "; a URDF is a tree)");
+      }
     }
+    reaches_root.insert(path.begin(), path.end());
   }
 }
 

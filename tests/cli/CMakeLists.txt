@@ -83,6 +83,9 @@ cli_case(sweep_unknown_key 3 "bad_sweep.yaml:5:29: laws\\[0\\]\\.kpp: unknown ke
 cli_case(sweep_bad_region 3 "bad_sweep_region.yaml:5:47: targets\\.random\\.region: unknown value 'middle'" ${RNSIM} sweep ${CASES}/bad_sweep_region.yaml -o out.csv)
 cli_case(sweep_missing_file 3 "nope.yaml: cannot open sweep file" ${RNSIM} sweep nope.yaml -o out.csv)
 cli_case(sweep_bad_shard 2 "usage error: --shard '4/3': need 1 <= K <= N" ${RNSIM} sweep ${CASES}/small_sweep.yaml --shard 4/3 -o out.csv)
+# The reliability issue's attacks (outputs, signals, sizes, malformed input), all clean.
+add_test(NAME cli.attacks COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/attack/attack.py ${RNSIM} ${PROJECT_SOURCE_DIR}/models)
+set_tests_properties(cli.attacks PROPERTIES LABELS cli)
 # Streaming: progress at once and a clean SIGTERM on a 10^7-case sweep; RSS flat in the cases.
 if(RNSIM_SANITIZE)
   set(_rss --no-rss)
