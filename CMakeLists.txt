@@ -15,6 +15,7 @@ option(RNSIM_BUILD_TESTS "Build the tests" ON)
 option(RNSIM_BUILD_BENCHMARKS "Build the Google Benchmark suites" ON)
 option(RNSIM_BUILD_APPS "Build the rnsim command-line tool" ON)
 option(RNSIM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(RNSIM_PYTHON "Build the Python package (pybind11; skipped with a note when pybind11 is not found)" ON)
 option(RNSIM_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang; see tools/fuzz)" OFF)
 option(RNSIM_ARGUMENT_CHECKS "Check argument sizes of the public algorithms (rnsim/check.hpp)" ON)
 
@@ -106,6 +107,40 @@ endif()
 if(RNSIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# --- Python package (python/): pybind11 and NumPy from Debian, for the Debian interpreter
+# that python3-numpy and python3-pytest belong to unless -DPython_EXECUTABLE=... says otherwise
+if(RNSIM_PYTHON)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3 AND NOT SKBUILD)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(Python COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG QUIET)
+  if(Python_FOUND AND pybind11_FOUND)
+    if(NOT DEFINED RNSIM_PYTHON_INSTALL_DIR)
+      # the interpreter's own site directory when installing into its prefix (e.g.
+      # /usr/local/lib/python3.11/dist-packages), else PREFIX/lib/pythonX.Y/site-packages
+      # (where colcon's setup.bash puts PYTHONPATH); "." in a wheel (scikit-build-core)
+      execute_process(COMMAND ${Python_EXECUTABLE} -c "
+import os, sys, sysconfig
+prefix = os.path.realpath(sys.argv[1])
+own = sysconfig.get_path('platlib')
+if os.path.realpath(own).startswith(prefix + os.sep):
+    print(os.path.relpath(own, prefix))
+else:
+    print(sysconfig.get_path('platlib', 'posix_prefix', {'platbase': '/', 'base': '/'}).lstrip('/'))
+" ${CMAKE_INSTALL_PREFIX} OUTPUT_VARIABLE _pydir OUTPUT_STRIP_TRAILING_WHITESPACE)
+      if(SKBUILD)
+        set(_pydir ".")
+      endif()
+      set(RNSIM_PYTHON_INSTALL_DIR ${_pydir} CACHE STRING "Python package install directory, relative to the prefix")
+    endif()
+    add_subdirectory(python)
+  else()
+    message(STATUS "rnsim: the Python package is not built (pybind11 or the Python development files not found; tools/setup installs them)")
+  endif()
 endif()
 if(RNSIM_FUZZ)
   enable_testing()

@@ -46,21 +46,89 @@ std::string csvField(const std::string& field) {
   return q + "\"";
 }
 
-CsvWriter::CsvWriter(AtomicFile& file, const Model& model, const std::vector<Phase>& phases) : file_(file) {
-  for (const Phase& p : phases) phase_names_.push_back(csvField(p.name));  // RFC 4180 quoting
-  std::string h = "t_s,phase,base_x_m,base_y_m,base_phi_deg,base_w_deg_s";
-  auto col = [](const std::string& name) { return "," + csvField(name); };
+TrajectoryColumns::TrajectoryColumns(const Model& model, const std::vector<Phase>& phases) {
+  for (const Phase& p : phases) phase_fields_.push_back(csvField(p.name));  // RFC 4180 quoting
+  names_ = {"t_s", "phase", "base_x_m", "base_y_m", "base_phi_deg", "base_w_deg_s"};
   for (int k = 0; k < model.nj(); ++k) {
     prismatic_.push_back(model.bodies[model.dof_body[k]].joint == JointType::Prismatic);
-    h += col(model.jointName(k) + (prismatic_[k] ? "_m" : "_deg"));
+    names_.push_back(model.jointName(k) + (prismatic_[k] ? "_m" : "_deg"));
   }
-  for (int k = 0; k < model.nj(); ++k) h += col(model.jointName(k) + (prismatic_[k] ? "_rate_m_s" : "_rate_deg_s"));
-  h += ",ee_x_m,ee_y_m,ee_A_x_m,ee_A_y_m,ee_error_m";
-  for (int k = 0; k < model.nj(); ++k) h += col("tau_" + model.jointName(k) + (prismatic_[k] ? "_N" : "_Nm"));
-  h += ",tau_rw_Nm,rw_saturated,h_w_Nms,L_total_Nms,L_drift_Nms,sigma_min_m,target_x_m,target_y_m";
-  for (int k = 0; k < model.nj(); ++k) h += col(model.jointName(k) + "_x_m") + col(model.jointName(k) + "_y_m");
-  h += "\n";
-  file_.write(h);
+  for (int k = 0; k < model.nj(); ++k) names_.push_back(model.jointName(k) + (prismatic_[k] ? "_rate_m_s" : "_rate_deg_s"));
+  for (const char* c : {"ee_x_m", "ee_y_m", "ee_A_x_m", "ee_A_y_m", "ee_error_m"}) names_.push_back(c);
+  empty_if_nan_.push_back(size() - 1);
+  for (int k = 0; k < model.nj(); ++k) names_.push_back("tau_" + model.jointName(k) + (prismatic_[k] ? "_N" : "_Nm"));
+  for (const char* c : {"tau_rw_Nm", "rw_saturated", "h_w_Nms", "L_total_Nms", "L_drift_Nms", "sigma_min_m", "target_x_m",
+                        "target_y_m"})
+    names_.push_back(c);
+  empty_if_nan_.push_back(size() - 2);
+  empty_if_nan_.push_back(size() - 1);
+  for (int k = 0; k < model.nj(); ++k) {
+    names_.push_back(model.jointName(k) + "_x_m");
+    names_.push_back(model.jointName(k) + "_y_m");
+  }
+}
+
+std::string TrajectoryColumns::header() const {
+  std::string h;
+  for (size_t i = 0; i < names_.size(); ++i) h += (i ? "," : "") + csvField(names_[i]);
+  return h + "\n";
+}
+
+void TrajectoryColumns::values(const Sample& s, double* o) {
+  if (first_) {
+    L0_ = s.L_total;
+    first_ = false;
+  }
+  *o++ = s.t;
+  *o++ = s.phase;
+  *o++ = s.base(0);
+  *o++ = s.base(1);
+  *o++ = s.phi_b * kRadToDeg;
+  *o++ = s.w_b * kRadToDeg;
+  for (int k = 0; k < s.theta.size(); ++k) *o++ = prismatic_[k] ? s.theta(k) : s.theta(k) * kRadToDeg;
+  for (int k = 0; k < s.dtheta.size(); ++k) *o++ = prismatic_[k] ? s.dtheta(k) : s.dtheta(k) * kRadToDeg;
+  for (double v : {s.ee(0), s.ee(1), s.ee_A(0), s.ee_A(1), s.ee_error}) *o++ = v;
+  for (int k = 0; k < s.tau.size(); ++k) *o++ = s.tau(k);
+  for (double v : {s.tau_rw, s.saturated ? 1.0 : 0.0, s.h_w, s.L_total, s.L_total - L0_, s.sigma_min, s.target(0),
+                   s.target(1)})
+    *o++ = v;
+  for (int k = 0; k < s.joint_positions.cols(); ++k) {
+    *o++ = s.joint_positions(0, k);
+    *o++ = s.joint_positions(1, k);
+  }
+}
+
+void TrajectoryColumns::formatRow(const double* v, std::string& o) const {
+  o.clear();
+  appendNumber(o, v[0]);
+  o += ',';
+  o += phase_fields_[static_cast<size_t>(v[1])];
+  size_t next_empty = 0;
+  for (int i = 2; i < size(); ++i) {
+    o += ',';
+    if (next_empty < empty_if_nan_.size() && empty_if_nan_[next_empty] == i) {
+      ++next_empty;
+      if (std::isnan(v[i])) continue;
+    }
+    appendNumber(o, v[i]);
+  }
+  o += '\n';
+}
+
+CsvWriter::CsvWriter(AtomicFile& file, const Model& model, const std::vector<Phase>& phases)
+    : file_(file), columns_(model, phases), values_(static_cast<size_t>(columns_.size())) {
+  file_.write(columns_.header());
+}
+
+void CsvWriter::write(const Sample& s) {
+  columns_.values(s, values_.data());
+  writeValues(values_.data());
+}
+
+void CsvWriter::writeValues(const double* v) {
+  columns_.formatRow(v, line_);
+  file_.write(line_);  // throws at the first failed write: the run stops, nothing is renamed
+  ++rows_;
 }
 
 namespace {
@@ -152,52 +220,7 @@ void appendNumber(std::string& out, double v) {
   out.append(buf, p);
 }
 
-void CsvWriter::write(const Sample& s) {
-  if (first_) {
-    L0_ = s.L_total;
-    first_ = false;
-  }
-  std::string& o = line_;
-  o.clear();
-  auto put = [&o](double v) {
-    o += ',';
-    appendNumber(o, v);
-  };
-  appendNumber(o, s.t);
-  o += ',';
-  o += phase_names_[s.phase];
-  put(s.base(0));
-  put(s.base(1));
-  put(s.phi_b * kRadToDeg);
-  put(s.w_b * kRadToDeg);
-  for (int k = 0; k < s.theta.size(); ++k) put(prismatic_[k] ? s.theta(k) : s.theta(k) * kRadToDeg);
-  for (int k = 0; k < s.dtheta.size(); ++k) put(prismatic_[k] ? s.dtheta(k) : s.dtheta(k) * kRadToDeg);
-  put(s.ee(0));
-  put(s.ee(1));
-  put(s.ee_A(0));
-  put(s.ee_A(1));
-  if (std::isnan(s.ee_error)) o += ','; else put(s.ee_error);
-  for (int k = 0; k < s.tau.size(); ++k) put(s.tau(k));
-  put(s.tau_rw);
-  o += s.saturated ? ",1" : ",0";
-  put(s.h_w);
-  put(s.L_total);
-  put(s.L_total - L0_);
-  put(s.sigma_min);
-  if (std::isnan(s.target(0))) {
-    o += ",,";
-  } else {
-    put(s.target(0));
-    put(s.target(1));
-  }
-  for (int k = 0; k < s.joint_positions.cols(); ++k) {
-    put(s.joint_positions(0, k));
-    put(s.joint_positions(1, k));
-  }
-  o += '\n';
-  file_.write(o);  // throws at the first failed write: the run stops, nothing is renamed
-  ++rows_;
-}
+
 
 std::string formatReport(const Plan& plan, const SimResult& r) {
   std::ostringstream o;

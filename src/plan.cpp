@@ -151,7 +151,9 @@ Phase parsePhase(const Field& f, size_t i, Plan& plan, double max_att, double ma
 
 }  // namespace
 
-Plan loadPlanString(const std::string& yaml, const std::string& path) {
+namespace {
+
+Plan parsePlan(const std::string& yaml, const std::string& path, const Model* given) {
   const YAML::Node root = parseYaml(yaml, path);
   const Field top(path, root, "", root.Mark());
   if (!root.IsMap()) top.fail("a plan must be a mapping with keys model, initial, phases, ...");
@@ -159,9 +161,15 @@ Plan loadPlanString(const std::string& yaml, const std::string& path) {
   Plan plan;
   plan.path = path;
   plan.name = top.has("name") ? top["name"].text() : fs::path(path).stem().string();
-  const Field mf = top["model"];
-  plan.model = parseModel(mf, path, plan.urdf_path);
-  if (plan.model.nj() < 1) mf["urdf"].fail("the robot has no moving joint");
+  if (given) {
+    if (top.has("model")) top["model"].fail("the model is given as an argument: leave 'model' out of the plan");
+    plan.model = *given;
+    if (plan.model.nj() < 1) top.fail("the robot has no moving joint");
+  } else {
+    const Field mf = top["model"];
+    plan.model = parseModel(mf, path, plan.urdf_path);
+    if (plan.model.nj() < 1) mf["urdf"].fail("the robot has no moving joint");
+  }
   if (top.has("joint_limits")) parseJointLimits(top["joint_limits"], plan.model);
   parseInitial(top["initial"], plan);
   if (top.has("simulation")) {
@@ -182,6 +190,25 @@ Plan loadPlanString(const std::string& yaml, const std::string& path) {
   const std::vector<std::string> w = validatePlan(plan);
   plan.warnings.insert(plan.warnings.end(), w.begin(), w.end());
   return plan;
+}
+
+}  // namespace
+
+Plan loadPlanString(const std::string& yaml, const std::string& path) { return parsePlan(yaml, path, nullptr); }
+
+Plan loadPlanString(const std::string& yaml, const std::string& path, const Model& model) {
+  return parsePlan(yaml, path, &model);
+}
+
+Phase loadPhaseString(const std::string& yaml, const std::string& path, const Model& model) {
+  const YAML::Node root = parseYaml(yaml, path);
+  const Field f(path, root, "", root.Mark());
+  if (!root.IsMap()) f.fail("a phase must be a mapping with keys name, controller, duration, ...");
+  Plan plan;
+  plan.path = path;
+  plan.model = model;
+  const double inf = std::numeric_limits<double>::infinity();
+  return parsePhase(f, 0, plan, inf, inf);
 }
 
 Plan loadPlan(const std::string& path) { return loadPlanString(readTextFile(path, "plan"), path); }

@@ -11,24 +11,49 @@
 
 namespace rnsim {
 
-/// Streams samples as CSV rows. Columns: t_s, phase, base_x_m, base_y_m, base_phi_deg,
-/// base_w_deg_s, <joint>_deg..., <joint>_rate_deg_s..., ee_x_m, ee_y_m, ee_A_x_m,
-/// ee_A_y_m, ee_error_m, tau_<joint>_Nm..., tau_rw_Nm, rw_saturated, h_w_Nms,
+/// The trajectory's columns, in one place for the CSV and the Python arrays: names (units
+/// in every name) and each sample's values. Columns: t_s, phase, base_x_m, base_y_m,
+/// base_phi_deg, base_w_deg_s, <joint>_deg..., <joint>_rate_deg_s..., ee_x_m, ee_y_m,
+/// ee_A_x_m, ee_A_y_m, ee_error_m, tau_<joint>_Nm..., tau_rw_Nm, rw_saturated, h_w_Nms,
 /// L_total_Nms, L_drift_Nms, sigma_min_m, target_x_m, target_y_m, <joint>_x_m,
-/// <joint>_y_m... (prismatic joints in m and m/s; target empty without one).
+/// <joint>_y_m... (prismatic joints in m, m/s and N). As values, `phase` is the phase
+/// index and a missing ee_error or target is NaN (an empty CSV field).
+class TrajectoryColumns {
+ public:
+  TrajectoryColumns(const Model& model, const std::vector<Phase>& phases);
+  const std::vector<std::string>& names() const { return names_; }
+  int size() const { return static_cast<int>(names_.size()); }
+  /// The CSV header line (RFC 4180 quoting, with newline).
+  std::string header() const;
+  /// The values of sample @p s into @p out (size() of them). L_drift is relative to the
+  /// first sample given.
+  void values(const Sample& s, double* out);
+  /// The CSV row (with newline) of values @p v, as the CLI writes it.
+  void formatRow(const double* v, std::string& line) const;
+
+ private:
+  std::vector<std::string> names_, phase_fields_;
+  std::vector<bool> prismatic_;
+  std::vector<int> empty_if_nan_;  // columns written as an empty field when NaN
+  double L0_ = 0;
+  bool first_ = true;
+};
+
+/// Streams samples as CSV rows (TrajectoryColumns), header first.
 class CsvWriter {
  public:
   CsvWriter(AtomicFile& file, const Model& model, const std::vector<Phase>& phases);
   void write(const Sample& s);
+  /// Writes one row of values (as TrajectoryColumns::values gives them).
+  void writeValues(const double* v);
   long rows() const { return rows_; }
+  const TrajectoryColumns& columns() const { return columns_; }
 
  private:
   AtomicFile& file_;
-  std::string line_;  // reused row buffer
-  std::vector<std::string> phase_names_;
-  std::vector<bool> prismatic_;
-  double L0_ = 0;
-  bool first_ = true;
+  TrajectoryColumns columns_;
+  std::string line_;           // reused row buffer
+  std::vector<double> values_;
   long rows_ = 0;
 };
 

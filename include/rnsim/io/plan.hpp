@@ -40,6 +40,14 @@ Plan loadPlan(const std::string& path);
 /// relative URDF paths.
 Plan loadPlanString(const std::string& yaml, const std::string& path);
 
+/// As loadPlanString for a plan without a `model` key, on @p model (a robot built in code).
+Plan loadPlanString(const std::string& yaml, const std::string& path, const Model& model);
+
+/// One phase mapping (as an element of a plan's `phases`, YAML text) on @p model: its
+/// controller from the registry with its keys, goal, payload and wheel checked as in plans
+/// (PlanError "PATH:LINE:COL: KEY: ..."). For building a law without a plan file.
+Phase loadPhaseString(const std::string& yaml, const std::string& path, const Model& model);
+
 /// Checks a parsed plan against its model, the checks that need the robot's geometry
 /// (loadPlan calls it; run, check and sweeps see the same messages):
 ///  - every end-effector target within the arm's reach from joint 1 (PlanError);

@@ -112,6 +112,26 @@ void pointJacobian(const ModelTpl<Scalar>& model, const DataTpl<Scalar>& data, i
   }
 }
 
+/// Inertial position [m] of named frame @p frame (an index into model.frames, see
+/// Model::frameIndex). Requires forwardKinematics.
+template <typename Scalar>
+Eigen::Matrix<Scalar, 2, 1> framePosition(const ModelTpl<Scalar>& model, const DataTpl<Scalar>& data, int frame) {
+  if (frame < 0 || frame >= static_cast<int>(model.frames.size()))
+    throw ArgumentError("framePosition: frame index " + std::to_string(frame) + " is not in [0, " +
+                        std::to_string(model.frames.size()) + ")");
+  const FrameTpl<Scalar>& f = model.frames[static_cast<size_t>(frame)];
+  return data.origin.col(f.body) + planar::rotate(data.cs(0, f.body), data.cs(1, f.body), f.offset);
+}
+
+/// Jacobian (2 x nq) of the position of named frame @p frame into @p J_out: d(position)
+/// = J dq. Requires forwardKinematics.
+template <typename Scalar, typename DJ>
+void frameJacobian(const ModelTpl<Scalar>& model, const DataTpl<Scalar>& data, int frame,
+                   const Eigen::MatrixBase<DJ>& J_out) {
+  const Eigen::Matrix<Scalar, 2, 1> p = framePosition(model, data, frame);
+  pointJacobian(model, data, model.frames[static_cast<size_t>(frame)].body, p, J_out);
+}
+
 /// End-effector Jacobian (2 x nq) into data.J_ee; returns it. Requires forwardKinematics.
 template <typename Scalar>
 const Eigen::Matrix<Scalar, 2, Eigen::Dynamic>& endEffectorJacobian(const ModelTpl<Scalar>& model,

@@ -92,3 +92,32 @@ TEST(Builder, PointMassParallelAxis) {
   EXPECT_NEAR(b.izz, 20.0 / 12 + 20 * (0.5 - c) * (0.5 - c) + 10 * (1 - c) * (1 - c), 1e-13);
   EXPECT_THROW(addPointMass(m, m.endEffector().body, m.endEffector().offset, -25.0), ModelError);
 }
+
+TEST(Frames, PositionAndJacobianAgainstFiniteDifferences) {
+  // a branched robot with an extra frame on a middle body, prismatic and fixed joints
+  Model m = rnsim_test::branchedModel();
+  m.frames.push_back({"mid", m.bodyIndex("b2"), Eigen::Vector2d(0.2, 0.3)});
+  std::mt19937 rng(5);
+  for (const Model& model : {rnsim_test::paperModel(), m}) {
+    Data d(model);
+    const Eigen::VectorXd q = rnsim_test::randomVector(rng, model.nq(), -1.5, 1.5);
+    forwardKinematics(model, d, q);
+    EXPECT_LT((framePosition(model, d, model.ee_frame) - d.ee).norm(), 1e-15);
+    for (int f = 0; f < static_cast<int>(model.frames.size()); ++f) {
+      Eigen::Matrix2Xd J(2, model.nq());
+      frameJacobian(model, d, f, J);
+      for (int k = 0; k < model.nq(); ++k) {
+        const double h = 1e-6;
+        Eigen::VectorXd qp = q, qm = q;
+        qp(k) += h;
+        qm(k) -= h;
+        Data dp(model), dm(model);
+        forwardKinematics(model, dp, qp);
+        forwardKinematics(model, dm, qm);
+        const Eigen::Vector2d fd = (framePosition(model, dp, f) - framePosition(model, dm, f)) / (2 * h);
+        EXPECT_LT((J.col(k) - fd).norm(), 1e-8) << "frame " << f << " dof " << k;
+      }
+    }
+  }
+  EXPECT_THROW(framePosition(m, Data(m), static_cast<int>(m.frames.size())), ArgumentError);
+}

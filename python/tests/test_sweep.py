@@ -1,0 +1,56 @@
+"""Sweeps from Python: the CLI's rows, deterministic for any jobs, interruptible."""
+import os
+import signal
+import subprocess
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import rnsim
+from conftest import CASES, CLI, MODELS
+
+SMALL = str(CASES / "small_sweep.yaml")
+
+
+def test_jobs_1_and_2_identical_and_equal_to_the_cli(tmp_path):
+    a = rnsim.sweep(SMALL, jobs=1)
+    b = rnsim.sweep(SMALL, jobs=2)
+    assert a.csv_text() == b.csv_text() and len(a) == 40
+    subprocess.run([CLI, "sweep", SMALL, "-q", "-j", "2", "-o", str(tmp_path / "s.csv"),
+                    "--summary", str(tmp_path / "s.txt")], check=True)
+    assert a.csv_text() == (tmp_path / "s.csv").read_text()
+    assert a.summary == (tmp_path / "s.txt").read_text()
+    assert set(a["outcome"]) <= {"reached", "stalled", "timeout", "failed"}
+    assert a["case"].tolist() == list(range(40)) and a["final_error_m"].dtype == float
+
+
+def test_shards_partition_the_sweep():
+    full = rnsim.sweep(SMALL, jobs=2)
+    parts = [rnsim.sweep(SMALL, jobs=2, shard=(k, 3)) for k in (1, 2, 3)]
+    ids = sorted(np.concatenate([p["case"] for p in parts]).tolist())
+    assert ids == full["case"].tolist()
+    assert set(parts[1]["shard"]) == {"2/3"}
+    with pytest.raises(ValueError, match="shard"):
+        rnsim.sweep(SMALL, shard=(4, 3))
+
+
+def test_sweep_from_dict_and_errors():
+    spec = {"model": {"urdf": str(MODELS / "paper_3r.urdf")}, "time_limit": 0.2, "sample_dt": 0.1,
+            "laws": [{"controller": "split_ptp"}], "starts": {"random": {"count": 2}},
+            "targets": {"random": {"count": 2}}}
+    assert len(rnsim.sweep(spec, jobs=1)) == 4
+    with pytest.raises(rnsim.PlanError, match="must be between 1 and 100000000, got '1e300'") as e:
+        rnsim.load_sweep(str(CASES / "sweep_count_huge.yaml"))
+    assert e.value.line == 3
+
+
+def test_keyboard_interrupt_during_a_long_sweep():
+    spec = {"model": {"urdf": str(MODELS / "paper_3r.urdf")}, "laws": [{"controller": "split_ptp"}],
+            "starts": {"random": {"count": 1000}}, "targets": {"random": {"count": 1000}}}
+    threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+    t0 = time.monotonic()
+    with pytest.raises(KeyboardInterrupt):
+        rnsim.sweep(spec, jobs=2)
+    assert time.monotonic() - t0 < 10
