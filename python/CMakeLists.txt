@@ -22,12 +22,17 @@ endforeach()
 add_custom_target(rnsim_python_files ALL DEPENDS ${_copied})
 add_dependencies(rnsim_python rnsim_python_files)
 
-install(TARGETS rnsim_python LIBRARY DESTINATION ${RNSIM_PYTHON_INSTALL_DIR}/rnsim)
-install(FILES ${RNSIM_PY_FILES} DESTINATION ${RNSIM_PYTHON_INSTALL_DIR}/rnsim)
+install(TARGETS rnsim_python LIBRARY DESTINATION ${RNSIM_PYTHON_INSTALL_DIR}/rnsim COMPONENT python)
+install(FILES ${RNSIM_PY_FILES} DESTINATION ${RNSIM_PYTHON_INSTALL_DIR}/rnsim COMPONENT python)
 
-if(RNSIM_BUILD_TESTS)
-  add_test(NAME python.pytest
-           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-  set_tests_properties(python.pytest PROPERTIES LABELS python TIMEOUT 600
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;RNSIM_MODELS_DIR=${PROJECT_SOURCE_DIR}/models;RNSIM_CLI=$<TARGET_FILE:rnsim_cli>;RNSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+if(RNSIM_BUILD_TESTS AND TARGET rnsim_cli)
+  # one ctest test per pytest file (they run in parallel); they compare with the CLI
+  file(GLOB _pytests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
+  foreach(t IN LISTS _pytests)
+    get_filename_component(_n ${t} NAME_WE)
+    add_test(NAME python.${_n} COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${t}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+    set_tests_properties(python.${_n} PROPERTIES LABELS python TIMEOUT 600
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;RNSIM_CLI=$<TARGET_FILE:rnsim_cli>;RNSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endforeach()
 endif()

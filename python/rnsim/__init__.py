@@ -150,6 +150,7 @@ class Result:
 
     @property
     def constraints_ok(self):
+        """No phase violated a task constraint (attitude, wheel torque, momentum drift, joint limits)."""
         return bool(self.summary["constraints_ok"])
 
     def write_csv(self, path):
@@ -206,6 +207,7 @@ class SweepResult:
         return len(self._rows)
 
     def to_dict(self):
+        """{column: array} for every column."""
         return dict(self._data)
 
     def csv_text(self):

@@ -48,7 +48,8 @@ void bindTerms(py::module_& m) {
           "Hwm", [](const rnsim::PlanarTerms& t) { return Eigen::MatrixXd(t.Hwm); }, "m~wm of eq. (1), (1, nj)")
       .def_readonly("x", &rnsim::PlanarTerms::x, "task point [m]")
       .def_readonly("J", &rnsim::PlanarTerms::J, "task Jacobian (2 x nj)")
-      .def_property_readonly("frame", [](const rnsim::PlanarTerms& t) { return rnsim::taskFrameName(t.frame); });
+      .def_property_readonly(
+          "frame", [](const rnsim::PlanarTerms& t) { return rnsim::taskFrameName(t.frame); }, "'inertial' or 'A'");
   m.def(
       "floating_base_terms",
       [](const rnsim::Model& mo, rnsim::Data& d, const Eigen::VectorXd& r, const Eigen::Vector2d& com,
@@ -64,7 +65,9 @@ void bindLaw(py::module_& m) {
                                   "A joint-rate law: a registry controller (make_controller) or a Python callable "
                                   "(python_controller). Pure: the phase's memory is the PhaseState of begin().")
       .def_property_readonly("kind", [](const LawHandle& h) { return h.law->kind(); }, "controller name")
-      .def_property_readonly("task_frame", [](const LawHandle& h) { return rnsim::taskFrameName(h.law->taskFrame()); })
+      .def_property_readonly(
+          "task_frame", [](const LawHandle& h) { return rnsim::taskFrameName(h.law->taskFrame()); },
+          "frame of the terms the law reads: 'inertial' or 'A'")
       .def(
           "begin", [](const LawHandle& h, const rnsim::PlanarTerms& t) { return h.law->begin(t); }, py::arg("terms"),
           "the phase state (a NumPy array) the law records at a phase start")

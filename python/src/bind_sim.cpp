@@ -85,19 +85,21 @@ void writeCsv(const RunOutput& r, const std::string& path) {
 
 void bindPlan(py::module_& m) {
   py::class_<rnsim::Phase>(m, "Phase", "One phase of a plan: its name, duration and law")
-      .def_readonly("name", &rnsim::Phase::name)
+      .def_readonly("name", &rnsim::Phase::name, "phase name")
       .def_readonly("duration", &rnsim::Phase::duration, "[s]")
       .def_property_readonly(
           "law", [](const rnsim::Phase& p) { return p.law ? py::cast(LawHandle{p.law}) : py::none(); },
           "the phase's Law (None for open-loop torque)")
-      .def_property_readonly("controller", [](const rnsim::Phase& p) { return p.law ? p.law->kind() : std::string("torque"); });
+      .def_property_readonly(
+          "controller", [](const rnsim::Phase& p) { return p.law ? p.law->kind() : std::string("torque"); },
+          "controller name");
   py::class_<rnsim::Plan, std::shared_ptr<rnsim::Plan>>(m, "Plan", "A phase plan (docs/plan.md), validated")
-      .def_readonly("path", &rnsim::Plan::path)
-      .def_readonly("name", &rnsim::Plan::name)
-      .def_readonly("model", &rnsim::Plan::model)
+      .def_readonly("path", &rnsim::Plan::path, "the plan file (or the source name of a dict)")
+      .def_readonly("name", &rnsim::Plan::name, "plan name")
+      .def_readonly("model", &rnsim::Plan::model, "the robot")
       .def_readonly("theta0", &rnsim::Plan::theta0, "initial joint positions [rad, m]")
-      .def_readonly("phases", &rnsim::Plan::phases)
-      .def_readonly("warnings", &rnsim::Plan::warnings)
+      .def_readonly("phases", &rnsim::Plan::phases, "the phases in order")
+      .def_readonly("warnings", &rnsim::Plan::warnings, "what the CLI prints as warnings (e.g. a target outside R_ex)")
       .def_property(
           "mode", [](const rnsim::Plan& p) { return p.options.mode == rnsim::SimMode::Dynamic ? "dynamic" : "kinematic"; },
           [](rnsim::Plan& p, const std::string& v) {
@@ -105,7 +107,7 @@ void bindPlan(py::module_& m) {
             p.options.mode = v == "dynamic" ? rnsim::SimMode::Dynamic : rnsim::SimMode::Kinematic;
           },
           "simulation mode, 'kinematic' or 'dynamic'")
-      .def("default_csv_path", &rnsim::Plan::defaultCsvPath);
+      .def("default_csv_path", &rnsim::Plan::defaultCsvPath, "where the CLI writes the CSV by default");
   m.def("load_plan", &rnsim::loadPlan, py::arg("path"),
         "Reads and validates a plan file: PlanError / ModelError with the CLI's FILE:LINE:COL: KEY messages.");
   m.def(
@@ -158,12 +160,12 @@ SweepOutput runSweep(const rnsim::SweepPlan& plan, int jobs, int k, int n) {
 
 void bindSweep(py::module_& m) {
   py::class_<rnsim::SweepPlan>(m, "SweepPlan", "A parsed sweep file (docs/sweeps.md)")
-      .def_readonly("path", &rnsim::SweepPlan::path)
-      .def_readonly("fingerprint", &rnsim::SweepPlan::fingerprint)
-      .def_property_readonly("name", [](const rnsim::SweepPlan& p) { return p.spec.name; })
-      .def_property_readonly("model", [](const rnsim::SweepPlan& p) { return p.spec.model; })
-      .def_property_readonly("case_count", &rnsim::SweepPlan::caseCount)
-      .def_property_readonly("law_names", &rnsim::SweepPlan::lawNames);
+      .def_readonly("path", &rnsim::SweepPlan::path, "the sweep file")
+      .def_readonly("fingerprint", &rnsim::SweepPlan::fingerprint, "16 hex digits of the sweep file and its URDF")
+      .def_property_readonly("name", [](const rnsim::SweepPlan& p) { return p.spec.name; }, "sweep name")
+      .def_property_readonly("model", [](const rnsim::SweepPlan& p) { return p.spec.model; }, "the robot")
+      .def_property_readonly("case_count", &rnsim::SweepPlan::caseCount, "cases (starts x targets x laws)")
+      .def_property_readonly("law_names", &rnsim::SweepPlan::lawNames, "the laws' controller names");
   m.def("load_sweep", &rnsim::loadSweep, py::arg("path"), "Reads and validates a sweep file (PlanError as the CLI).");
   m.def("_sweep_from_text", &rnsim::loadSweepString, py::arg("yaml"), py::arg("source"));
   py::class_<SweepOutput>(m, "_SweepOutput")
