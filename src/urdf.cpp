@@ -8,6 +8,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -259,6 +260,7 @@ namespace {
 // come as "/name".
 template <class Fn>
 void forEachElement(const std::string& xml, Fn fn) {
+  auto nameChar = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.' || c == ':'; };
   for (size_t lt = xml.find('<'); lt != std::string::npos; lt = xml.find('<', lt + 1)) {
     if (xml.compare(lt, 4, "<!--") == 0) {  // comments are not elements
       lt = xml.find("-->", lt + 4);
@@ -267,10 +269,52 @@ void forEachElement(const std::string& xml, Fn fn) {
     }
     size_t e = lt + 1;
     if (e < xml.size() && xml[e] == '/') ++e;
-    while (e < xml.size() && (std::isalnum(static_cast<unsigned char>(xml[e])) || xml[e] == '_')) ++e;
-    const size_t gt = xml.find('>', e);
-    fn(xml.substr(lt + 1, e - lt - 1), xml.substr(e, gt == std::string::npos ? std::string::npos : gt - e), lt);
+    while (e < xml.size() && nameChar(xml[e])) ++e;
+    size_t gt = e;  // the '>' that ends the tag: not one inside a quoted attribute value
+    for (char quote = 0; gt < xml.size() && (quote || xml[gt] != '>'); ++gt)
+      if (xml[gt] == '"' || xml[gt] == '\'') quote = quote == xml[gt] ? 0 : quote ? quote : xml[gt];
+    fn(xml.substr(lt + 1, e - lt - 1), xml.substr(e, gt - e), lt);
   }
+}
+
+// @p text with XML's character references decoded (&amp; &lt; &gt; &quot; &apos; &#N; &#xH;),
+// as TinyXML gives attribute values to urdfdom. Unknown or malformed ones stay as they are.
+std::string decodeEntities(const std::string& text) {
+  if (text.find('&') == std::string::npos) return text;
+  static const std::map<std::string, char> named = {{"amp", '&'}, {"lt", '<'}, {"gt", '>'}, {"quot", '"'}, {"apos", '\''}};
+  std::string out;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const size_t semi = text[i] == '&' ? text.find(';', i) : std::string::npos;
+    if (semi == std::string::npos || semi - i > 10) {
+      out += text[i];
+      continue;
+    }
+    const std::string ref = text.substr(i + 1, semi - i - 1);
+    long code = -1;
+    if (named.count(ref)) code = named.at(ref);
+    else if (ref.size() > 1 && ref[0] == '#') code = std::strtol(ref.c_str() + (ref[1] == 'x' ? 2 : 1), nullptr, ref[1] == 'x' ? 16 : 10);
+    if (code <= 0 || code > 0x10ffff) {
+      out += text[i];
+      continue;
+    }
+    if (code < 0x80) {  // UTF-8
+      out += static_cast<char>(code);
+    } else if (code < 0x800) {
+      out += static_cast<char>(0xc0 | (code >> 6));
+      out += static_cast<char>(0x80 | (code & 0x3f));
+    } else if (code < 0x10000) {
+      out += static_cast<char>(0xe0 | (code >> 12));
+      out += static_cast<char>(0x80 | ((code >> 6) & 0x3f));
+      out += static_cast<char>(0x80 | (code & 0x3f));
+    } else {
+      out += static_cast<char>(0xf0 | (code >> 18));
+      out += static_cast<char>(0x80 | ((code >> 12) & 0x3f));
+      out += static_cast<char>(0x80 | ((code >> 6) & 0x3f));
+      out += static_cast<char>(0x80 | (code & 0x3f));
+    }
+    i = semi;
+  }
+  return out;
 }
 
 // Every value of attribute @p attr in an element's tag text (attr="..." or attr='...').
@@ -334,27 +378,41 @@ void checkJointTree(const std::string& xml, const std::string& src) {
     size_t at = 0;  // offset of the <joint> (lines are counted only for a message)
   };
   std::map<std::string, Edge> parent_of;  // child link -> its joint
+  // As urdfdom reads them: the <joint> children of the root element, each with the link
+  // of its first <parent> and first <child> child element, names with entities decoded.
   std::string joint, parent, child;
   size_t joint_at = 0;
-  int depth = 0;  // inside a <joint> element
+  int depth = 0;           // elements open before this tag
+  bool in_joint = false;   // inside a top-level <joint>
+  auto first = [](const std::string& tag, const char* attr, std::string& to) {
+    if (!to.empty()) return;
+    const auto v = attributeValues(tag, attr);
+    if (!v.empty()) to = decodeEntities(v[0]);
+  };
   forEachElement(xml, [&](const std::string& name, const std::string& tag, size_t lt) {
-    const bool closes = !tag.empty() && tag.back() == '/';
-    if (name == "joint" && !closes) {
-      ++depth;
-      const auto names = attributeValues(tag, "name");
-      joint = names.empty() ? "" : names[0];
-      parent.clear();
-      child.clear();
-      joint_at = lt;
-    } else if (depth > 0 && (name == "parent" || name == "child")) {
-      const auto links = attributeValues(tag, "link");
-      if (!links.empty()) (name == "parent" ? parent : child) = links[0];
-    } else if (name == "/joint" && depth > 0 && --depth == 0 && !child.empty() && !parent.empty()) {
-      const auto [it, fresh] = parent_of.emplace(child, Edge{joint, parent, joint_at});
-      if (!fresh)
-        throw ModelError(src + ":" + std::to_string(lineAt(xml, joint_at)) + ": link '" + child + "' is the child of joints '" +
-                         it->second.joint + "' and '" + joint + "': a loop (a URDF is a tree)");
+    if (name.empty()) return;  // <?xml ...?>, <!DOCTYPE ...>, stray '<'
+    if (name[0] == '/') {
+      if (--depth == 1 && in_joint && name == "/joint") {
+        in_joint = false;
+        if (child.empty() || parent.empty()) return;
+        const auto [it, fresh] = parent_of.emplace(child, Edge{joint, parent, joint_at});
+        if (!fresh)
+          throw ModelError(src + ":" + std::to_string(lineAt(xml, joint_at)) + ": link '" + child +
+                           "' is the child of joints '" + it->second.joint + "' and '" + joint +
+                           "': a loop (a URDF is a tree)");
+      }
+      return;
     }
+    const bool closes = !tag.empty() && tag.back() == '/';
+    if (depth == 1 && name == "joint" && !closes) {
+      in_joint = true;
+      joint = parent = child = "";
+      first(tag, "name", joint);
+      joint_at = lt;
+    } else if (depth == 2 && in_joint && (name == "parent" || name == "child")) {
+      first(tag, "link", name == "parent" ? parent : child);
+    }
+    if (!closes) ++depth;
   });
   // follow parents from each link until a root or a link already known to reach one:
   // O(n log n) in all, each link walked once

@@ -36,10 +36,11 @@ std::shared_ptr<const rnsim::Plan> withOverrides(const rnsim::Plan& plan_in, con
       throw py::value_error("mode must be 'kinematic' or 'dynamic', got '" + *mode + "'");
     plan->options.mode = *mode == "dynamic" ? rnsim::SimMode::Dynamic : rnsim::SimMode::Kinematic;
   }
-  for (const auto& [name, law] : laws) {
+  for (const auto& entry : laws) {
+    const std::string& name = entry.first;
     auto it = std::find_if(plan->phases.begin(), plan->phases.end(), [&](const rnsim::Phase& p) { return p.name == name; });
     if (it == plan->phases.end()) throw py::key_error("controllers: no phase '" + name + "' in plan '" + plan->name + "'");
-    it->law = law.law;
+    it->law = entry.second.law;
   }
   return plan;
 }

@@ -121,3 +121,10 @@ def test_keyboard_interrupt_during_a_long_run():
     with pytest.raises(KeyboardInterrupt):
         rnsim.run(d)
     assert time.monotonic() - t0 < 10
+
+
+def test_simulation_errors_are_simulation_errors():
+    with pytest.raises(rnsim.SimulationError):
+        rnsim.run(str(CASES / "cvode_failure.yaml"))
+    with pytest.raises(rnsim.PlanError, match="needs mode='dynamic'"):
+        rnsim.run(str(CASES / "torque_ok.yaml"), mode="kinematic")

@@ -54,3 +54,17 @@ def test_keyboard_interrupt_during_a_long_sweep():
     with pytest.raises(KeyboardInterrupt):
         rnsim.sweep(spec, jobs=2)
     assert time.monotonic() - t0 < 10
+
+
+def test_the_gil_is_released_during_a_sweep():
+    """Another Python thread runs while C++ simulates (with the GIL held it would not)."""
+    done = threading.Event()
+    result = []
+    t = threading.Thread(target=lambda: (result.append(rnsim.sweep(SMALL, jobs=1)), done.set()))
+    t.start()
+    ticks = 0
+    while not done.is_set():
+        ticks += 1
+        time.sleep(0.001)
+    t.join()
+    assert len(result[0]) == 40 and ticks > 50

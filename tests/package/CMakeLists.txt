@@ -23,3 +23,12 @@ add_test(NAME package.no_generated_files
 ! find '${stage}/share/rnsim' -name '*.csv' -o -name '*.json' | grep -q ."
 )
 set_tests_properties(package.no_generated_files PROPERTIES FIXTURES_REQUIRED rnsim_stage LABELS package)
+# The Python package is installed under the prefix (RNSIM_PYTHON_INSTALL_DIR) and imports
+# from there with PYTHONPATH set, as docs/python.md says.
+if(TARGET rnsim_python)
+  add_test(NAME package.python_import
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${stage}/${RNSIM_PYTHON_INSTALL_DIR}
+            ${Python_EXECUTABLE} -c "import rnsim, sys; assert rnsim.__file__.startswith(sys.argv[1]), rnsim.__file__; print(rnsim.__version__, rnsim.load_urdf(sys.argv[2]))"
+            ${stage} ${PROJECT_SOURCE_DIR}/models/paper_3r.urdf)
+  set_tests_properties(package.python_import PROPERTIES FIXTURES_REQUIRED rnsim_stage LABELS package)
+endif()

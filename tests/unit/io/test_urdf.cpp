@@ -91,6 +91,15 @@ TEST(Urdf, RejectsNonPlanarAndInvalidModels) {
   expectContains(errorOf("<robot name=\"r\">" + link("a") + link("b") + "\n" + joint("j1", "revolute", "b", "b") +
                          "</robot>"),
                  {"test.urdf:4: the joints form a loop (b -> b"});
+  // as urdfdom reads a joint: its first <parent> and <child> (found by the fuzzer: a
+  // second <parent> hid the self-loop a -> a), entities decoded, nested joints ignored
+  expectContains(errorOf("<robot name=\"r\">" + link("a") + link("b") +
+                         "<joint name=\"j1\" type=\"revolute\"><parent link=\"a\"/><x link=\"b\"/><parent link=\"b\"/>"
+                         "<child link=\"a\"/><axis xyz=\"0 0 1\"/></joint></robot>"),
+                 {"the joints form a loop (a -> a"});
+  expectContains(errorOf("<robot name=\"r\">" + link("a&amp;b") + link("c") + joint("j1", "revolute", "a&#38;b", "c") +
+                         joint("j2", "revolute", "c", "a&#x26;b") + "</robot>"),
+                 {"the joints form a loop (", "a&b -> c -> a&b"});
   expectContains(errorOf("<robot name=\"r\"><link name=\"base\">"), {"test.urdf", "not a valid URDF"});
   UrdfOptions o;
   o.end_effector_link = "nope";
