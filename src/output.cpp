@@ -55,17 +55,18 @@ TrajectoryColumns::TrajectoryColumns(const Model& model, const std::vector<Phase
   }
   for (int k = 0; k < model.nj(); ++k) names_.push_back(model.jointName(k) + (prismatic_[k] ? "_rate_m_s" : "_rate_deg_s"));
   for (const char* c : {"ee_x_m", "ee_y_m", "ee_A_x_m", "ee_A_y_m", "ee_error_m"}) names_.push_back(c);
-  empty_if_nan_.push_back(size() - 1);
+  const int ee_error = size() - 1;
   for (int k = 0; k < model.nj(); ++k) names_.push_back("tau_" + model.jointName(k) + (prismatic_[k] ? "_N" : "_Nm"));
   for (const char* c : {"tau_rw_Nm", "rw_saturated", "h_w_Nms", "L_total_Nms", "L_drift_Nms", "sigma_min_m", "target_x_m",
                         "target_y_m"})
     names_.push_back(c);
-  empty_if_nan_.push_back(size() - 2);
-  empty_if_nan_.push_back(size() - 1);
+  const int target = size() - 2;
   for (int k = 0; k < model.nj(); ++k) {
     names_.push_back(model.jointName(k) + "_x_m");
     names_.push_back(model.jointName(k) + "_y_m");
   }
+  empty_if_nan_.assign(names_.size(), 0);
+  empty_if_nan_[ee_error] = empty_if_nan_[target] = empty_if_nan_[target + 1] = 1;
 }
 
 std::string TrajectoryColumns::header() const {
@@ -103,14 +104,11 @@ void TrajectoryColumns::formatRow(const double* v, std::string& o) const {
   appendNumber(o, v[0]);
   o += ',';
   o += phase_fields_[static_cast<size_t>(v[1])];
-  size_t next_empty = 0;
-  for (int i = 2; i < size(); ++i) {
+  const int n = size();
+  const unsigned char* empty = empty_if_nan_.data();
+  for (int i = 2; i < n; ++i) {
     o += ',';
-    if (next_empty < empty_if_nan_.size() && empty_if_nan_[next_empty] == i) {
-      ++next_empty;
-      if (std::isnan(v[i])) continue;
-    }
-    appendNumber(o, v[i]);
+    if (!(empty[i] && std::isnan(v[i]))) appendNumber(o, v[i]);
   }
   o += '\n';
 }

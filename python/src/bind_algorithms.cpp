@@ -15,6 +15,13 @@ void fk(const rnsim::Model& m, rnsim::Data& d, RefV q, const char* fn) {
   rnsim::forwardKinematics(m, d, q);
 }
 
+// forward kinematics and velocities at (q, v), shapes checked
+void fkv(const rnsim::Model& m, rnsim::Data& d, RefV q, RefV v, const char* fn) {
+  fk(m, d, q, fn);
+  checkSize(fn, "v", v.size(), m.nq());
+  rnsim::forwardVelocities(m, d, v);
+}
+
 int frameOf(const rnsim::Model& m, const py::object& frame) {
   if (py::isinstance<py::str>(frame)) return m.frameIndex(frame.cast<std::string>());
   const int f = frame.cast<int>();
@@ -43,9 +50,7 @@ void bindRigidBody(py::module_& m) {
   m.def(
       "nonlinear_effects",
       [](const rnsim::Model& mo, rnsim::Data& d, RefV q, RefV v) {
-        fk(mo, d, q, "nonlinear_effects");
-        checkSize("nonlinear_effects", "v", v.size(), mo.nq());
-        rnsim::forwardVelocities(mo, d, v);
+        fkv(mo, d, q, v, "nonlinear_effects");
         return Vec(rnsim::nonlinearEffects(mo, d));
       },
       py::arg("model"), py::arg("data"), py::arg("q"), py::arg("v"),
@@ -77,9 +82,7 @@ void bindRigidBody(py::module_& m) {
   m.def(
       "centroidal_momentum",
       [](const rnsim::Model& mo, rnsim::Data& d, RefV q, RefV v) {
-        fk(mo, d, q, "centroidal_momentum");
-        checkSize("centroidal_momentum", "v", v.size(), mo.nq());
-        rnsim::forwardVelocities(mo, d, v);
+        fkv(mo, d, q, v, "centroidal_momentum");
         return py::make_tuple(Eigen::Vector2d(rnsim::linearMomentum(mo, d)), rnsim::angularMomentumAboutCom(mo, d));
       },
       py::arg("model"), py::arg("data"), py::arg("q"), py::arg("v"),
@@ -88,9 +91,7 @@ void bindRigidBody(py::module_& m) {
   m.def(
       "kinetic_energy",
       [](const rnsim::Model& mo, rnsim::Data& d, RefV q, RefV v) {
-        fk(mo, d, q, "kinetic_energy");
-        checkSize("kinetic_energy", "v", v.size(), mo.nq());
-        rnsim::forwardVelocities(mo, d, v);
+        fkv(mo, d, q, v, "kinetic_energy");
         return rnsim::kineticEnergy(mo, d);
       },
       py::arg("model"), py::arg("data"), py::arg("q"), py::arg("v"), "Kinetic energy of the bodies [J].");

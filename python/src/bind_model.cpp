@@ -15,6 +15,14 @@ py::dict jointLimits(const rnsim::Model& m) {
   return d;
 }
 
+// f(k) for k in [0, n) as a list
+template <class F>
+std::vector<std::string> listOf(int n, F f) {
+  std::vector<std::string> v;
+  for (int k = 0; k < n; ++k) v.push_back(f(k));
+  return v;
+}
+
 void bindModelClass(py::module_& m) {
   py::class_<rnsim::Model>(m, "Model",
                            "A planar free-floating robot: base (x_b, y_b, phi_b) and a tree of revolute, prismatic "
@@ -25,25 +33,16 @@ void bindModelClass(py::module_& m) {
       .def_property_readonly("nj", &rnsim::Model::nj, "moving joints (revolute and prismatic)")
       .def_property_readonly("nb", &rnsim::Model::nb, "bodies, the base included")
       .def_property_readonly(
-          "joint_names", [](const rnsim::Model& s) {
-            std::vector<std::string> v;
-            for (int k = 0; k < s.nj(); ++k) v.push_back(s.jointName(k));
-            return v;
-          },
+          "joint_names", [](const rnsim::Model& s) { return listOf(s.nj(), [&](int k) { return s.jointName(k); }); },
           "moving joints in the order of theta")
       .def_property_readonly(
-          "joint_types", [](const rnsim::Model& s) {
-            std::vector<std::string> v;
-            for (int k = 0; k < s.nj(); ++k) v.push_back(rnsim::jointTypeName(s.bodies[s.dof_body[k]].joint));
-            return v;
+          "joint_types",
+          [](const rnsim::Model& s) {
+            return listOf(s.nj(), [&](int k) { return std::string(rnsim::jointTypeName(s.bodies[s.dof_body[k]].joint)); });
           },
           "'revolute' or 'prismatic' per moving joint")
       .def_property_readonly(
-          "body_names", [](const rnsim::Model& s) {
-            std::vector<std::string> v;
-            for (const auto& b : s.bodies) v.push_back(b.name);
-            return v;
-          },
+          "body_names", [](const rnsim::Model& s) { return listOf(s.nb(), [&](int i) { return s.bodies[i].name; }); },
           "bodies in depth-first order, the base first")
       .def_property_readonly(
           "masses", [](const rnsim::Model& s) {
@@ -54,10 +53,9 @@ void bindModelClass(py::module_& m) {
           "body masses [kg] (body_names order)")
       .def_property_readonly("total_mass", &rnsim::Model::totalMass, "[kg]")
       .def_property_readonly(
-          "frame_names", [](const rnsim::Model& s) {
-            std::vector<std::string> v;
-            for (const auto& f : s.frames) v.push_back(f.name);
-            return v;
+          "frame_names",
+          [](const rnsim::Model& s) {
+            return listOf(static_cast<int>(s.frames.size()), [&](int i) { return s.frames[i].name; });
           },
           "named frames (tool points), the end-effector among them")
       .def_property_readonly("end_effector", [](const rnsim::Model& s) { return s.endEffector().name; },

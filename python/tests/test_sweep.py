@@ -61,10 +61,13 @@ def test_the_gil_is_released_during_a_sweep():
     done = threading.Event()
     result = []
     t = threading.Thread(target=lambda: (result.append(rnsim.sweep(SMALL, jobs=1)), done.set()))
+    t0 = time.monotonic()
     t.start()
     ticks = 0
     while not done.is_set():
         ticks += 1
         time.sleep(0.001)
+    elapsed_ms = 1000 * (time.monotonic() - t0)
     t.join()
-    assert len(result[0]) == 40 and ticks > 50
+    # with the GIL held for the whole sweep this loop would barely tick at all
+    assert len(result[0]) == 40 and ticks >= 0.25 * elapsed_ms and ticks >= 20, (ticks, elapsed_ms)

@@ -34,7 +34,7 @@ class TrajectoryColumns {
  private:
   std::vector<std::string> names_, phase_fields_;
   std::vector<bool> prismatic_;
-  std::vector<int> empty_if_nan_;  // columns written as an empty field when NaN
+  std::vector<unsigned char> empty_if_nan_;  // per column: written as an empty field when NaN
   double L0_ = 0;
   bool first_ = true;
 };
