@@ -55,7 +55,6 @@ class Data:
     com: Array
     angle: Array
     ee: Array
-    J_ee: Array
 
 class ModelBuilder:
     def __init__(self, name: str, base: str, mass: float, com: ArrayLike = ..., izz: float = ...) -> None: ...

@@ -88,8 +88,7 @@ void bindDataClass(py::module_& m) {
       .def_readonly("origin", &D::origin, "body frame origins (2 x nb) [m]")
       .def_readonly("com", &D::com, "body CoMs (2 x nb) [m]")
       .def_readonly("angle", &D::angle, "absolute body angles (nb) [rad]")
-      .def_readonly("ee", &D::ee, "end-effector position [m]")
-      .def_readonly("J_ee", &D::J_ee, "end-effector Jacobian (2 x nq)");
+      .def_readonly("ee", &D::ee, "end-effector position [m]");
 }
 
 void bindBuilder(py::module_& m) {
