@@ -260,20 +260,25 @@ namespace {
 // come as "/name".
 template <class Fn>
 void forEachElement(const std::string& xml, Fn fn) {
-  auto nameChar = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.' || c == ':'; };
+  // TinyXML's rules: a name starts with a letter, '_' or a byte >= 0x80 (else the tag is
+  // an "unknown" node without children) and goes on with those, digits, '-', '.', ':'
+  auto nameStart = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_' || (c & 0x80); };
+  auto nameChar = [&](char c) { return nameStart(c) || std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '.' || c == ':'; };
   for (size_t lt = xml.find('<'); lt != std::string::npos; lt = xml.find('<', lt + 1)) {
-    if (xml.compare(lt, 4, "<!--") == 0) {  // comments are not elements
-      lt = xml.find("-->", lt + 4);
+    if (xml.compare(lt, 4, "<!--") == 0 || xml.compare(lt, 9, "<![CDATA[") == 0) {  // no elements inside
+      lt = xml.find(xml[lt + 2] == '-' ? "-->" : "]]>", lt + 4);
       if (lt == std::string::npos) break;
       continue;
     }
     size_t e = lt + 1;
     if (e < xml.size() && xml[e] == '/') ++e;
-    while (e < xml.size() && nameChar(xml[e])) ++e;
+    if (e < xml.size() && nameStart(xml[e]))
+      while (e < xml.size() && nameChar(xml[e])) ++e;
     size_t gt = e;  // the '>' that ends the tag: not one inside a quoted attribute value
     for (char quote = 0; gt < xml.size() && (quote || xml[gt] != '>'); ++gt)
       if (xml[gt] == '"' || xml[gt] == '\'') quote = quote == xml[gt] ? 0 : quote ? quote : xml[gt];
-    fn(xml.substr(lt + 1, e - lt - 1), xml.substr(e, gt - e), lt);
+    const std::string name = xml.substr(lt + 1, e - lt - 1);
+    fn(name == "/" ? std::string() : name, xml.substr(e, gt - e), lt);
   }
 }
 
@@ -317,7 +322,8 @@ std::string decodeEntities(const std::string& text) {
   return out;
 }
 
-// Every value of attribute @p attr in an element's tag text (attr="..." or attr='...').
+// Every value of attribute @p attr in an element's tag text: attr="...", attr='...', or
+// unquoted up to a space, '/' or the end (TinyXML accepts that too).
 std::vector<std::string> attributeValues(const std::string& tag, const std::string& attr) {
   std::vector<std::string> values;
   for (size_t a = tag.find(attr); a != std::string::npos; a = tag.find(attr, a + 1)) {
@@ -327,7 +333,13 @@ std::vector<std::string> attributeValues(const std::string& tag, const std::stri
     if (q >= tag.size() || tag[q] != '=') continue;
     ++q;
     while (q < tag.size() && std::isspace(static_cast<unsigned char>(tag[q]))) ++q;
-    if (q >= tag.size() || (tag[q] != '"' && tag[q] != '\'')) continue;
+    if (q >= tag.size()) continue;
+    if (tag[q] != '"' && tag[q] != '\'') {
+      size_t end = q;
+      while (end < tag.size() && !std::isspace(static_cast<unsigned char>(tag[end])) && tag[end] != '/') ++end;
+      values.push_back(tag.substr(q, end - q));
+      continue;
+    }
     const size_t close = tag.find(tag[q], q + 1);
     if (close == std::string::npos) continue;  // urdfdom reports the malformed XML
     values.push_back(tag.substr(q + 1, close - q - 1));
