@@ -260,25 +260,36 @@ namespace {
 // come as "/name".
 template <class Fn>
 void forEachElement(const std::string& xml, Fn fn) {
-  // TinyXML's rules: a name starts with a letter, '_' or a byte >= 0x80 (else the tag is
-  // an "unknown" node without children) and goes on with those, digits, '-', '.', ':'
-  auto nameStart = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_' || (c & 0x80); };
+  // Node by node as TinyXML reads them: comments to "-->", CDATA to "]]>", declarations and
+  // other "<!...", "<?..." or "<" + non-name nodes ("unknown") to the first '>', elements
+  // to the '>' outside quoted attribute values. A name starts with a letter, '_' or a byte
+  // >= 127 and goes on with those, digits, '-', '.', ':'.
+  auto nameStart = [](char c) {
+    const auto u = static_cast<unsigned char>(c);
+    return u >= 127 || std::isalpha(u) || c == '_';
+  };
   auto nameChar = [&](char c) { return nameStart(c) || std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '.' || c == ':'; };
-  for (size_t lt = xml.find('<'); lt != std::string::npos; lt = xml.find('<', lt + 1)) {
-    if (xml.compare(lt, 4, "<!--") == 0 || xml.compare(lt, 9, "<![CDATA[") == 0) {  // no elements inside
-      lt = xml.find(xml[lt + 2] == '-' ? "-->" : "]]>", lt + 4);
-      if (lt == std::string::npos) break;
-      continue;
-    }
-    size_t e = lt + 1;
-    if (e < xml.size() && xml[e] == '/') ++e;
-    if (e < xml.size() && nameStart(xml[e]))
+  auto skipTo = [&](size_t from, const char* end) {
+    const size_t at = xml.find(end, from);
+    return at == std::string::npos ? std::string::npos : at + std::strlen(end);
+  };
+  for (size_t pos = 0, lt; (lt = xml.find('<', pos)) != std::string::npos;) {
+    if (xml.compare(lt, 4, "<!--") == 0) {
+      pos = skipTo(lt + 4, "-->");
+    } else if (xml.compare(lt, 9, "<![CDATA[") == 0) {
+      pos = skipTo(lt + 9, "]]>");
+    } else if (lt + 1 < xml.size() && (nameStart(xml[lt + 1]) || (xml[lt + 1] == '/' && lt + 2 < xml.size() && nameStart(xml[lt + 2])))) {
+      size_t e = lt + (xml[lt + 1] == '/' ? 2 : 1);
       while (e < xml.size() && nameChar(xml[e])) ++e;
-    size_t gt = e;  // the '>' that ends the tag: not one inside a quoted attribute value
-    for (char quote = 0; gt < xml.size() && (quote || xml[gt] != '>'); ++gt)
-      if (xml[gt] == '"' || xml[gt] == '\'') quote = quote == xml[gt] ? 0 : quote ? quote : xml[gt];
-    const std::string name = xml.substr(lt + 1, e - lt - 1);
-    fn(name == "/" ? std::string() : name, xml.substr(e, gt - e), lt);
+      size_t gt = e;  // the '>' that ends the tag: not one inside a quoted attribute value
+      for (char quote = 0; gt < xml.size() && (quote || xml[gt] != '>'); ++gt)
+        if (xml[gt] == '"' || xml[gt] == '\'') quote = quote == xml[gt] ? 0 : quote ? quote : xml[gt];
+      fn(xml.substr(lt + 1, e - lt - 1), xml.substr(e, gt - e), lt);
+      pos = gt == xml.size() ? std::string::npos : gt + 1;
+    } else {
+      pos = skipTo(lt + 1, ">");
+    }
+    if (pos == std::string::npos) break;
   }
 }
 
@@ -402,7 +413,6 @@ void checkJointTree(const std::string& xml, const std::string& src) {
     if (!v.empty()) to = decodeEntities(v[0]);
   };
   forEachElement(xml, [&](const std::string& name, const std::string& tag, size_t lt) {
-    if (name.empty()) return;  // <?xml ...?>, <!DOCTYPE ...>, stray '<'
     if (name[0] == '/') {
       if (--depth == 1 && in_joint && name == "/joint") {
         in_joint = false;

@@ -100,13 +100,14 @@ TEST(Urdf, RejectsNonPlanarAndInvalidModels) {
   expectContains(errorOf("<robot name=\"r\">" + link("a&amp;b") + link("c") + joint("j1", "revolute", "a&#38;b", "c") +
                          joint("j2", "revolute", "c", "a&#x26;b") + "</robot>"),
                  {"the joints form a loop (", "a&b -> c -> a&b"});
-  // found by the fuzzer: a stray "<<2" before the text (TinyXML skips it: not an element
-  // name) hid the loop; also unquoted attribute values and a CDATA section with tags
+  // found by the fuzzer: stray "<<2 ...>" and "<  ... <![CDATA[ ...>" nodes (TinyXML reads
+  // them as unknown nodes up to the first '>') hid loops; also unquoted attribute values
+  // and a CDATA section with tags
   const std::string self_loop = joint("j2", "revolute", "b", "b");
-  expectContains(errorOf("<<2<robot name=\"r\">" + link("a") + link("b") + joint("j1", "revolute", "a", "b") + self_loop +
+  expectContains(errorOf("<<2 x><robot name=\"r\">" + link("a") + link("b") + joint("j1", "revolute", "a", "b") + self_loop +
                          "</robot>"),
                  {"link 'b' is the child of joints 'j1' and 'j2': a loop"});
-  expectContains(errorOf("<robot name=\"r\">" + link("a") + link("b") + "<x><![CDATA[<y>]]></x>" +
+  expectContains(errorOf("<robot name=\"r\">" + link("a") + link("b") + "<x><![CDATA[<y>]]></x><  u <![CDATA[ v>" +
                          "<joint name=\"j1\" type=\"revolute\"><parent link=a/><child link=a/><axis xyz=\"0 0 1\"/></joint>"
                          "</robot>"),
                  {"the joints form a loop (a -> a"});
