@@ -293,42 +293,37 @@ void forEachElement(const std::string& xml, Fn fn) {
   }
 }
 
-// @p text with XML's character references decoded (&amp; &lt; &gt; &quot; &apos; &#N; &#xH;),
-// as TinyXML gives attribute values to urdfdom. Unknown or malformed ones stay as they are.
+// @p text with character references decoded as TinyXML decodes them for urdfdom: &amp;
+// &lt; &gt; &quot; &apos;, &#N; and &#xH; (as UTF-8); any other '&' is dropped (TinyXML
+// 2.6: "l1&" reads as "l1").
 std::string decodeEntities(const std::string& text) {
   if (text.find('&') == std::string::npos) return text;
-  static const std::map<std::string, char> named = {{"amp", '&'}, {"lt", '<'}, {"gt", '>'}, {"quot", '"'}, {"apos", '\''}};
+  static const std::pair<const char*, char> named[] = {{"&amp;", '&'}, {"&lt;", '<'}, {"&gt;", '>'}, {"&quot;", '"'}, {"&apos;", '\''}};
   std::string out;
   for (size_t i = 0; i < text.size(); ++i) {
-    const size_t semi = text[i] == '&' ? text.find(';', i) : std::string::npos;
-    if (semi == std::string::npos || semi - i > 10) {
+    if (text[i] != '&') {
       out += text[i];
       continue;
     }
-    const std::string ref = text.substr(i + 1, semi - i - 1);
-    long code = -1;
-    if (named.count(ref)) code = named.at(ref);
-    else if (ref.size() > 1 && ref[0] == '#') code = std::strtol(ref.c_str() + (ref[1] == 'x' ? 2 : 1), nullptr, ref[1] == 'x' ? 16 : 10);
-    if (code <= 0 || code > 0x10ffff) {
-      out += text[i];
+    const size_t semi = text.find(';', i);
+    if (i + 2 < text.size() && text[i + 1] == '#' && semi != std::string::npos) {
+      const bool hex = text[i + 2] == 'x';
+      unsigned long code = std::strtoul(text.c_str() + i + (hex ? 3 : 2), nullptr, hex ? 16 : 10);
+      int n = code < 0x80 ? 1 : code < 0x800 ? 2 : code < 0x10000 ? 3 : code < 0x200000 ? 4 : 0;
+      static const unsigned char first[] = {0, 0, 0xc0, 0xe0, 0xf0};
+      std::string utf8(static_cast<size_t>(n), '\0');
+      for (int k = n - 1; k > 0; --k, code >>= 6) utf8[static_cast<size_t>(k)] = static_cast<char>(0x80 | (code & 0x3f));
+      if (n > 0) utf8[0] = static_cast<char>(first[n] | code);
+      out += utf8;
+      i = semi;
       continue;
     }
-    if (code < 0x80) {  // UTF-8
-      out += static_cast<char>(code);
-    } else if (code < 0x800) {
-      out += static_cast<char>(0xc0 | (code >> 6));
-      out += static_cast<char>(0x80 | (code & 0x3f));
-    } else if (code < 0x10000) {
-      out += static_cast<char>(0xe0 | (code >> 12));
-      out += static_cast<char>(0x80 | ((code >> 6) & 0x3f));
-      out += static_cast<char>(0x80 | (code & 0x3f));
-    } else {
-      out += static_cast<char>(0xf0 | (code >> 18));
-      out += static_cast<char>(0x80 | ((code >> 12) & 0x3f));
-      out += static_cast<char>(0x80 | ((code >> 6) & 0x3f));
-      out += static_cast<char>(0x80 | (code & 0x3f));
-    }
-    i = semi;
+    for (const auto& [entity, c] : named)
+      if (text.compare(i, std::strlen(entity), entity) == 0) {
+        out += c;
+        i += std::strlen(entity) - 1;
+        break;
+      }
   }
   return out;
 }

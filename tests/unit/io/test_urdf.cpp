@@ -100,6 +100,10 @@ TEST(Urdf, RejectsNonPlanarAndInvalidModels) {
   expectContains(errorOf("<robot name=\"r\">" + link("a&amp;b") + link("c") + joint("j1", "revolute", "a&#38;b", "c") +
                          joint("j2", "revolute", "c", "a&#x26;b") + "</robot>"),
                  {"the joints form a loop (", "a&b -> c -> a&b"});
+  // TinyXML drops an unknown '&' ("b&" reads as "b"; found by the fuzzer)
+  expectContains(errorOf("<robot name=\"r\">" + link("a") + link("b") + joint("j1", "revolute", "a", "b") +
+                         joint("j2", "revolute", "b", "a&") + "</robot>"),
+                 {"the joints form a loop (a -> b -> a"});
   // found by the fuzzer: stray "<<2 ...>" and "<  ... <![CDATA[ ...>" nodes (TinyXML reads
   // them as unknown nodes up to the first '>') hid loops; also unquoted attribute values
   // and a CDATA section with tags
