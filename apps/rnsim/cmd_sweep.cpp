@@ -74,6 +74,85 @@ void parseShard(const std::string& s, int& k, int& n) {
 }
 
 
+// rnsim sweep: cases streamed through the thread pool into the CSV, summary at the end.
+int runSweepCommand(const SweepOptions& o) {
+  const rnsim::SweepPlan plan = rnsim::loadSweep(o.sweep);
+  rnsim::Shard shard;
+  if (!o.shard.empty()) parseShard(o.shard, shard.k, shard.n);
+  std::string csv_path = o.csv;
+  if (csv_path.empty()) {
+    std::filesystem::path p(o.sweep);
+    p.replace_extension(shard.n > 1 ? ".shard-" + std::to_string(shard.k) + "-of-" + std::to_string(shard.n) + ".csv"
+                                    : ".csv");
+    csv_path = p.string();
+  }
+  rnsim::protectInput(o.sweep);
+  rnsim::protectInput(plan.urdf_path);
+  rnsim::AtomicFile out(csv_path);  // both outputs checked and opened before any case runs
+  std::unique_ptr<rnsim::AtomicFile> summary;
+  if (!o.summary.empty()) summary = std::make_unique<rnsim::AtomicFile>(o.summary);
+  const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const long total = shard.caseCount(plan.caseCount());
+  Progress progress(o.quiet);
+  const auto t0 = std::chrono::steady_clock::now();
+  rnsim::SweepCaseStream cases(plan, shard);
+  rnsim::SweepSummary sums(plan.lawNames());
+  out.write(rnsim::sweepCsvHeader(plan) + "\n");
+  const long ran = rnsim::runSweep(
+      plan.spec, [&](rnsim::SweepCase& c) { return cases.next(c); },
+      [&](const rnsim::SweepCase& c, const rnsim::CaseResult& r) {  // in case order, on this thread
+        out.write(rnsim::sweepCsvRow(plan, c, r, shard) + "\n");
+        sums.add(rnsim::sweepRecord(plan, c, r));
+      },
+      jobs, total, [&](long d, long t) { progress(d, t); });
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const std::string table = rnsim::formatSummary(sums.rows());
+  if (summary) summary->write(table);
+  out.commit();
+  if (summary) summary->commit();
+  if (!o.quiet) {
+    std::printf("sweep '%s': %ld of %ld cases%s, %d threads, %.2f s (%.0f cases/s)\n", plan.spec.name.c_str(), ran,
+                plan.caseCount(), shard.n > 1 ? (" (shard " + o.shard + ")").c_str() : "", jobs, wall,
+                ran / std::max(wall, 1e-9));
+    std::fputs(table.c_str(), stdout);
+    std::printf("csv: %s\n", csv_path.c_str());
+  }
+  return kOk;
+}
+
+// rnsim sweep-merge: shards read row by row into one CSV and summary.
+int runMergeCommand(const MergeOptions& o) {
+  long total = 0;
+  std::string fingerprint;
+  if (!o.sweep.empty()) {
+    rnsim::protectInput(o.sweep);
+    const rnsim::SweepPlan sp = rnsim::loadSweep(o.sweep);
+    total = sp.caseCount();
+    fingerprint = sp.fingerprint;
+  }
+  for (const std::string& s : o.shards) rnsim::protectInput(s);
+  rnsim::AtomicFile out(o.csv);
+  std::unique_ptr<rnsim::AtomicFile> summary;
+  if (!o.summary.empty()) summary = std::make_unique<rnsim::AtomicFile>(o.summary);
+  rnsim::SweepCsvMerge merge(o.shards, total, fingerprint);
+  rnsim::SweepSummary sums;
+  out.write(merge.header() + "\n");
+  long rows = 0;
+  std::string line;
+  for (rnsim::SweepRecord rec; merge.next(line, rec); ++rows) {
+    out.write(line + "\n");
+    sums.add(rec);
+  }
+  const std::string table = rnsim::formatSummary(sums.rows());
+  if (summary) summary->write(table);
+  out.commit();
+  if (summary) summary->commit();
+  std::printf("merged %zu shards, %ld cases\n", o.shards.size(), rows);
+  std::fputs(table.c_str(), stdout);
+  std::printf("csv: %s\n", o.csv.c_str());
+  return kOk;
+}
+
 }  // namespace
 
 void setupSweep(CLI::App& app, std::function<int()>& action) {
@@ -86,50 +165,7 @@ void setupSweep(CLI::App& app, std::function<int()>& action) {
   c->add_option("--summary", opt->summary, "Also write the summary table to this file");
   c->add_flag("-q,--quiet", opt->quiet, "No progress, no table");
   c->callback([&action, opt] {
-    action = [opt]() -> int {
-      const rnsim::SweepPlan plan = rnsim::loadSweep(opt->sweep);
-      rnsim::Shard shard;
-      if (!opt->shard.empty()) parseShard(opt->shard, shard.k, shard.n);
-      std::string csv_path = opt->csv;
-      if (csv_path.empty()) {
-        std::filesystem::path p(opt->sweep);
-        p.replace_extension(shard.n > 1 ? ".shard-" + std::to_string(shard.k) + "-of-" + std::to_string(shard.n) + ".csv"
-                                        : ".csv");
-        csv_path = p.string();
-      }
-      rnsim::protectInput(opt->sweep);
-      rnsim::protectInput(plan.urdf_path);
-      rnsim::AtomicFile out(csv_path);  // both outputs checked and opened before any case runs
-      std::unique_ptr<rnsim::AtomicFile> summary;
-      if (!opt->summary.empty()) summary = std::make_unique<rnsim::AtomicFile>(opt->summary);
-      const int jobs = opt->jobs > 0 ? opt->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-      const long total = shard.caseCount(plan.caseCount());
-      Progress progress(opt->quiet);
-      const auto t0 = std::chrono::steady_clock::now();
-      rnsim::SweepCaseStream cases(plan, shard);
-      rnsim::SweepSummary sums(plan.lawNames());
-      out.write(rnsim::sweepCsvHeader(plan) + "\n");
-      const long ran = rnsim::runSweep(
-          plan.spec, [&](rnsim::SweepCase& c) { return cases.next(c); },
-          [&](const rnsim::SweepCase& c, const rnsim::CaseResult& r) {  // in case order, on this thread
-            out.write(rnsim::sweepCsvRow(plan, c, r, shard) + "\n");
-            sums.add(rnsim::sweepRecord(plan, c, r));
-          },
-          jobs, total, [&](long d, long t) { progress(d, t); });
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const std::string table = rnsim::formatSummary(sums.rows());
-      if (summary) summary->write(table);
-      out.commit();
-      if (summary) summary->commit();
-      if (!opt->quiet) {
-        std::printf("sweep '%s': %ld of %ld cases%s, %d threads, %.2f s (%.0f cases/s)\n", plan.spec.name.c_str(), ran,
-                    plan.caseCount(), shard.n > 1 ? (" (shard " + opt->shard + ")").c_str() : "", jobs, wall,
-                    ran / std::max(wall, 1e-9));
-        std::fputs(table.c_str(), stdout);
-        std::printf("csv: %s\n", csv_path.c_str());
-      }
-      return kOk;
-    };
+    action = [opt] { return runSweepCommand(*opt); };
   });
 
   auto mo = std::make_shared<MergeOptions>();
@@ -139,37 +175,7 @@ void setupSweep(CLI::App& app, std::function<int()>& action) {
   m->add_option("--sweep", mo->sweep, "The sweep file: also check that no case is missing");
   m->add_option("--summary", mo->summary, "Also write the summary table to this file");
   m->callback([&action, mo] {
-    action = [mo]() -> int {
-      long total = 0;
-      std::string fingerprint;
-      if (!mo->sweep.empty()) {
-        rnsim::protectInput(mo->sweep);
-        const rnsim::SweepPlan sp = rnsim::loadSweep(mo->sweep);
-        total = sp.caseCount();
-        fingerprint = sp.fingerprint;
-      }
-      for (const std::string& s : mo->shards) rnsim::protectInput(s);
-      rnsim::AtomicFile out(mo->csv);
-      std::unique_ptr<rnsim::AtomicFile> summary;
-      if (!mo->summary.empty()) summary = std::make_unique<rnsim::AtomicFile>(mo->summary);
-      rnsim::SweepCsvMerge merge(mo->shards, total, fingerprint);
-      rnsim::SweepSummary sums;
-      out.write(merge.header() + "\n");
-      long rows = 0;
-      std::string line;
-      for (rnsim::SweepRecord rec; merge.next(line, rec); ++rows) {
-        out.write(line + "\n");
-        sums.add(rec);
-      }
-      const std::string table = rnsim::formatSummary(sums.rows());
-      if (summary) summary->write(table);
-      out.commit();
-      if (summary) summary->commit();
-      std::printf("merged %zu shards, %ld cases\n", mo->shards.size(), rows);
-      std::fputs(table.c_str(), stdout);
-      std::printf("csv: %s\n", mo->csv.c_str());
-      return kOk;
-    };
+    action = [mo] { return runMergeCommand(*mo); };
   });
 }
 
