@@ -531,8 +531,8 @@ void SweepCsvReader::fail(const std::string& what) const {
 
 // One line without its end (LF or CRLF); false at the end of the input.
 bool SweepCsvReader::getLine(std::string& l) {
-  l.resize(static_cast<size_t>(kMaxCsvLine) + 1);
-  in_->getline(&l[0], kMaxCsvLine + 1);
+  buf_.resize(static_cast<size_t>(kMaxCsvLine) + 1);  // once: the row buffer is the reader's
+  in_->getline(buf_.data(), kMaxCsvLine + 1);
   const std::streamsize got = in_->gcount();
   ++lineno_;
   if (in_->bad()) fail("read error");
@@ -542,7 +542,7 @@ bool SweepCsvReader::getLine(std::string& l) {
   }
   if (in_->fail() && !in_->eof()) fail("line longer than " + std::to_string(kMaxCsvLine) + " bytes");
   if (in_->eof()) fail("the file ends in the middle of a row (cut short?)");
-  l.resize(static_cast<size_t>(got - 1));  // gcount counts the '\n'
+  l.assign(buf_.data(), static_cast<size_t>(got - 1));  // gcount counts the '\n'
   if (!l.empty() && l.back() == '\r') l.pop_back();
   return true;
 }

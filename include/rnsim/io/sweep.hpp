@@ -110,6 +110,7 @@ class SweepCsvReader {
   Shard shard_;
   long lineno_ = 0, last_id_ = -1;
   std::vector<std::string> laws_;
+  std::vector<char> buf_;  // one row as read (kMaxCsvLine + 1 bytes, allocated once)
   void readHeader();
   bool getLine(std::string& l);
   [[noreturn]] void fail(const std::string& what) const;
