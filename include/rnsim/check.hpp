@@ -24,6 +24,10 @@ namespace detail {
   throw ArgumentError(std::string(function) + ": argument '" + argument + "' has size " + std::to_string(actual) +
                       ", expected " + std::to_string(expected));
 }
+[[noreturn]] inline void argumentIndexError(const char* function, const char* argument, long index, long count) {
+  throw ArgumentError(std::string(function) + ": argument '" + argument + "' is " + std::to_string(index) +
+                      ", expected 0 <= " + argument + " < " + std::to_string(count));
+}
 }  // namespace detail
 
 }  // namespace rnsim
@@ -39,6 +43,14 @@ namespace detail {
       ::rnsim::detail::argumentSizeError(function, argument, rnsim_expected_, rnsim_actual_);             \
   } while (false)
 #endif
+
+/// Throws ArgumentError unless 0 <= @p index < @p count (an index argument of @p function).
+#define RNSIM_CHECK_INDEX(function, argument, index, count)                                             \
+  do {                                                                                                  \
+    const long rnsim_index_ = static_cast<long>(index), rnsim_count_ = static_cast<long>(count);        \
+    if (rnsim_index_ < 0 || rnsim_index_ >= rnsim_count_)                                               \
+      ::rnsim::detail::argumentIndexError(function, argument, rnsim_index_, rnsim_count_);              \
+  } while (false)
 
 /// Throws ArgumentError unless @p data was built for @p model (DataTpl(model)).
 #define RNSIM_CHECK_DATA(function, model, data)                                            \
