@@ -61,7 +61,7 @@ endif()
 set_target_properties(rnsim_core PROPERTIES EXPORT_NAME core)
 
 # --- URDF input (urdfdom stays private) ---
-add_library(rnsim_urdf src/urdf.cpp)
+add_library(rnsim_urdf src/urdf.cpp src/urdf_spatial.cpp)
 add_library(rnsim::urdf ALIAS rnsim_urdf)
 target_link_libraries(rnsim_urdf PUBLIC rnsim_core PRIVATE urdfdom::urdfdom_model)
 set_target_properties(rnsim_urdf PROPERTIES EXPORT_NAME urdf POSITION_INDEPENDENT_CODE ON)

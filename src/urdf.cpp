@@ -21,6 +21,7 @@
 
 #include "rnsim/io/format.hpp"
 #include "rnsim/io/urdf.hpp"
+#include "urdf_parse.hpp"
 
 namespace rnsim {
 
@@ -141,20 +142,8 @@ void PlanarBuilder::jointType(const urdf::Joint& j, BodySpec& s) const {
   }
 }
 
-// URDF: lower/upper bound revolute and prismatic joints (not continuous ones; both 0 means
-// not given); velocity and effort of 0 mean "not given" (ROS's convention for passive joints).
 void PlanarBuilder::jointLimits(const urdf::Joint& j, BodySpec& s) const {
-  if (!j.limits || s.joint == JointType::Fixed) return;
-  const urdf::JointLimits& l = *j.limits;
-  if (!std::isfinite(l.lower) || !std::isfinite(l.upper) || l.velocity < 0 || l.effort < 0 || l.lower > l.upper)
-    fail("joint '" + j.name + "': <limit lower=\"" + num(l.lower) + "\" upper=\"" + num(l.upper) + "\" velocity=\"" +
-         num(l.velocity) + "\" effort=\"" + num(l.effort) + "\"> needs lower <= upper and velocity, effort >= 0");
-  if (j.type != urdf::Joint::CONTINUOUS && (l.lower != 0 || l.upper != 0)) {
-    s.limits.lower = l.lower;
-    s.limits.upper = l.upper;
-  }
-  if (l.velocity > 0) s.limits.velocity = l.velocity;
-  if (l.effort > 0) s.limits.effort = l.effort;
+  if (s.joint != JointType::Fixed) readJointLimits(j, src_, s.limits);
 }
 
 // A non-root link: a body on its joint, or (massless on a fixed joint, no children) a frame.
@@ -488,7 +477,7 @@ void checkText(const std::string& xml, const std::string& src) {
 
 }  // namespace
 
-Model loadUrdfString(const std::string& xml, const std::string& source_name, const UrdfOptions& options) {
+urdf::ModelInterfaceSharedPtr parseUrdfChecked(const std::string& xml, const std::string& source_name) {
   checkText(xml, source_name);
   checkNumericAttributes(xml, source_name);
   checkJointTree(xml, source_name);
@@ -508,10 +497,38 @@ Model loadUrdfString(const std::string& xml, const std::string& source_name, con
     err = h.first_error;
   }
   if (!u) throw ModelError(source_name + ": not a valid URDF: " + oneLine(err.empty() ? "parse failed" : err));
-  return build(*u, source_name, options);
+  return u;
 }
 
-Model loadUrdf(const std::string& path, const UrdfOptions& options) {
+std::string urdfLocation(const std::string& xml, const std::string& src, const char* element, const std::string& name) {
+  const std::string open = std::string("<") + element;
+  for (size_t lt = xml.find(open); lt != std::string::npos; lt = xml.find(open, lt + 1)) {
+    const size_t gt = xml.find('>', lt);
+    const std::string tag = xml.substr(lt, gt == std::string::npos ? std::string::npos : gt - lt);
+    for (const std::string& v : attributeValues(tag, "name"))
+      if (decodeEntities(v) == name) return src + ":" + std::to_string(lineAt(xml, lt));
+  }
+  return src;
+}
+
+// URDF: lower/upper bound revolute and prismatic joints (not continuous ones; both 0 means
+// not given); velocity and effort of 0 mean "not given" (ROS's convention for passive joints).
+void readJointLimits(const urdf::Joint& j, const std::string& src, JointLimits& out) {
+  if (!j.limits) return;
+  const urdf::JointLimits& l = *j.limits;
+  if (!std::isfinite(l.lower) || !std::isfinite(l.upper) || l.velocity < 0 || l.effort < 0 || l.lower > l.upper)
+    throw ModelError(src + ": joint '" + j.name + "': <limit lower=\"" + num(l.lower) + "\" upper=\"" + num(l.upper) +
+                     "\" velocity=\"" + num(l.velocity) + "\" effort=\"" + num(l.effort) +
+                     "\"> needs lower <= upper and velocity, effort >= 0");
+  if (j.type != urdf::Joint::CONTINUOUS && (l.lower != 0 || l.upper != 0)) {
+    out.lower = l.lower;
+    out.upper = l.upper;
+  }
+  if (l.velocity > 0) out.velocity = l.velocity;
+  if (l.effort > 0) out.effort = l.effort;
+}
+
+std::string readUrdfFile(const std::string& path) {
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0)
     throw ModelError(path + ": cannot open URDF file (" + std::strerror(errno) + ")");
@@ -521,7 +538,15 @@ Model loadUrdf(const std::string& path, const UrdfOptions& options) {
   if (!in) throw ModelError(path + ": cannot open URDF file (does it exist?)");
   std::stringstream ss;
   ss << in.rdbuf();
-  return loadUrdfString(ss.str(), path, options);
+  return ss.str();
+}
+
+Model loadUrdfString(const std::string& xml, const std::string& source_name, const UrdfOptions& options) {
+  return build(*parseUrdfChecked(xml, source_name), source_name, options);
+}
+
+Model loadUrdf(const std::string& path, const UrdfOptions& options) {
+  return loadUrdfString(readUrdfFile(path), path, options);
 }
 
 }  // namespace rnsim

@@ -222,6 +222,11 @@ class ModelBuilder {
 /// physical, else what is wrong ("principal moments (a, b, c) ...").
 std::string inertiaProblem(const Eigen::Matrix3d& inertia);
 
+/// A copy of @p model with its reaction wheels replaced by @p wheels (checked as
+/// ModelBuilder::addWheel does; axes normalised). URDF has no wheel element: plans and
+/// sidecar files add them this way.
+Model withWheels(const Model& model, const std::vector<Wheel>& wheels);
+
 /// A copy of @p model with a rigid body (mass [kg], CoM @p com [m] and inertia about
 /// that CoM @p inertia [kg m^2], both in frame @p frame's axes and origin) merged into
 /// the body that frame is on (payload capture). ModelError if the result is not physical.

@@ -113,19 +113,37 @@ inline ModelBuilder& ModelBuilder::selectEndEffector(const std::string& name) {
   return *this;
 }
 
-inline ModelBuilder& ModelBuilder::addWheel(const Wheel& w) {
-  const std::string at = detail::where(name_, "wheel", w.name);
+namespace detail {
+
+// A validated copy of @p w (axis normalised) for a model that already has @p others.
+inline Wheel checkedWheel(const std::string& model, const Wheel& w, const std::vector<Wheel>& others) {
+  const std::string at = where(model, "wheel", w.name);
   const double n = w.axis.norm();
-  if (!std::isfinite(n) || n < 1e-12) throw ModelError(at + ": axis " + detail::vec(w.axis) + " must be nonzero");
+  if (!std::isfinite(n) || n < 1e-12) throw ModelError(at + ": axis " + vec(w.axis) + " must be a nonzero vector");
   if (!(w.inertia > 0) || !std::isfinite(w.inertia))
-    throw ModelError(at + ": axial inertia must be > 0 kg m^2, got " + detail::num(w.inertia));
-  if (!(w.max_torque > 0) || !(w.max_momentum > 0)) throw ModelError(at + ": torque and momentum limits must be > 0");
-  for (const Wheel& o : wheels_)
-    if (o.name == w.name) throw ModelError("model '" + name_ + "': wheel '" + w.name + "' defined twice");
+    throw ModelError(at + ": axial inertia must be > 0 kg m^2, got " + num(w.inertia));
+  if (!(w.max_torque > 0) || !(w.max_momentum > 0))
+    throw ModelError(at + ": max_torque and max_momentum must be > 0 (got " + num(w.max_torque) + ", " +
+                     num(w.max_momentum) + ")");
+  for (const Wheel& o : others)
+    if (o.name == w.name) throw ModelError("model '" + model + "': wheel '" + w.name + "' defined twice");
   Wheel c = w;
   c.axis /= n;
-  wheels_.push_back(c);
+  return c;
+}
+
+}  // namespace detail
+
+inline ModelBuilder& ModelBuilder::addWheel(const Wheel& w) {
+  wheels_.push_back(detail::checkedWheel(name_, w, wheels_));
   return *this;
+}
+
+inline Model withWheels(const Model& model, const std::vector<Wheel>& wheels) {
+  Model m = model;
+  m.wheels.clear();
+  for (const Wheel& w : wheels) m.wheels.push_back(detail::checkedWheel(model.name, w, m.wheels));
+  return m;
 }
 
 namespace detail {
