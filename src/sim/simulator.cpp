@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "equations.hpp"
+#include "output_grid.hpp"
 #include "metrics.hpp"
 #include "rnsim/planar/momentum.hpp"
 #include "rnsim/planar/reduced.hpp"
@@ -119,27 +120,8 @@ PhaseReport Simulator::Impl::runPhase(const Phase& ph, int index, Integrator& in
     metrics.record(smp);
     if (on_sample) on_sample(smp);
   };
-  const double t1 = t + ph.duration, dt = opt.output_dt;
-  record(t);  // the phase's start state (also the previous phase's end state)
-  integ.reset(t, y);
-  integ.setStopTime(t1);
-  bool stopped = false;
-  for (; k * dt < t1 - 1e-9 * dt; ++k) {
-    const double tk = k * dt;
-    t = integ.advance(tk, y);
-    record(tk);
-    if (opt.stop_error > 0 && smp.ee_error < opt.stop_error) {
-      stopped = true;
-      ++k;
-      break;
-    }
-  }
-  if (!stopped) {
-    integ.advance(t1, y);
-    t = t1;
-    if (std::abs(k * dt - t1) <= 1e-9 * dt) ++k;  // t1 is on the grid: recorded here
-    record(t1);
-  }
+  sim::integrateOnGrid(integ, t, t + ph.duration, k, opt.output_dt, y, record,
+                       [&] { return opt.stop_error > 0 && smp.ee_error < opt.stop_error; });
   PhaseReport rep = metrics.finish(smp, eq.terms(), eq.workspace(), opt.stall_rel_tol, opt.momentum_drift_tolerance);
   const IntegratorStats st1 = integ.stats();
   rep.steps = st1.steps - st0.steps;

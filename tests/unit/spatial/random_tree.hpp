@@ -1,7 +1,9 @@
 // Random spatial robots and states for the spatial backend's tests.
 #pragma once
 
+#include <cstdio>
 #include <random>
+#include <string>
 
 #include "rnsim/spatial.hpp"
 
@@ -65,6 +67,13 @@ inline void randomState(const rnsim::spatial::Model& m, unsigned seed, Eigen::Ve
   for (int i = 0; i < m.nq(); ++i) q(i) = u(g);
   for (int i = 0; i < m.nv(); ++i) v(i) = speed * u(g);
   q.segment<4>(3).normalize();
+}
+
+/// @p x as "%.3g" (for RecordProperty: the measured figures in the XML report).
+inline std::string sci(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", x);
+  return b;
 }
 
 }  // namespace rnsim_test

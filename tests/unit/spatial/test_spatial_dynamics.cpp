@@ -39,7 +39,7 @@ TEST(SpatialDynamics, CrbaRneaAbaAgreeOnRandomTrees) {
       ASSERT_LT(rel(H, H.transpose()), 1e-14);
       ASSERT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(H).eigenvalues().minCoeff(), 0);
     }
-  RecordProperty("worst_relative", std::to_string(worst));
+  RecordProperty("worst_relative", rnsim_test::sci(worst));
 }
 
 // Local chart around the configuration q0: x = [p (inertial), phi, theta] with

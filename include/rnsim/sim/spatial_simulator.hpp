@@ -1,0 +1,143 @@
+/// @file
+/// Torque-driven simulation of a spatial free-floating robot, integrated by CVODE:
+/// joint torques from an open-loop or a joint-PD law, reaction-wheel motor torques, a
+/// payload captured at a phase start. (The reactionless rate laws for spatial robots
+/// are the next step; see docs/spatial.md.)
+///
+/// Two formulations of the same equations:
+///  - Reduced (default): the base translation eliminated by zero linear momentum (the
+///    system CoM fixed); state y = [quaternion (4), theta (n), w_b (3), theta_dot (n), h (nw)].
+///  - Full: the 6-DOF base integrated; y = [p_b (3), quaternion (4), theta (n), v_b (3),
+///    w_b (3), theta_dot (n), h (nw)]. Linear momentum and CoM are then conserved only to
+///    the integration error (their drift measures it).
+/// The quaternion is integrated as four states with the norm-restoring term of
+/// quaternionRate (gain SimOptions::quaternion_gain); every use normalises it.
+#pragma once
+
+#include <functional>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rnsim/sim/integrator.hpp"
+#include "rnsim/spatial/model.hpp"
+
+namespace rnsim::spatial {
+
+/// How the base translation is handled (see the file comment).
+enum class Formulation { Reduced, Full };
+inline const char* formulationName(Formulation f) { return f == Formulation::Reduced ? "reduced" : "full"; }
+
+/// A rigid payload attached to a frame at the start of a phase, at rest in the inertial
+/// frame before (generalized momentum H v is conserved across the attachment, so the
+/// system's linear and angular momentum are too).
+struct Payload {
+  int frame = -1;                                      ///< frame it is attached to (-1: none)
+  double mass = 0;                                     ///< [kg]
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();       ///< CoM in the frame [m]
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();   ///< about its CoM, frame axes [kg m^2]
+};
+
+/// One phase: a joint torque law and the wheels' motor torques.
+struct TorquePhase {
+  enum class Law { OpenLoop, JointPd };
+  std::string name;
+  double duration = 0;                ///< [s], > 0
+  Law law = Law::OpenLoop;
+  Eigen::VectorXd torque;             ///< OpenLoop: joint torques/forces (dim n) [N m or N]
+  Eigen::VectorXd goal;               ///< JointPd: goal positions (dim n) [rad or m]
+  Eigen::VectorXd kp, kd;             ///< JointPd: tau = kp (ref - theta) + kd (ref_dot - theta_dot), per joint
+  double ramp_time = 0;               ///< JointPd: quintic reference from the start posture over this [s]; 0: a step
+  Eigen::VectorXd wheel_torque;       ///< motor torque of each wheel (dim nw) [N m]; clipped at the wheel's limit
+  Payload payload;                    ///< attached at the phase start (frame -1: none)
+  /// Controller name for reports ("torque" or "joint_pd").
+  const char* controllerName() const { return law == Law::OpenLoop ? "torque" : "joint_pd"; }
+};
+
+/// Simulation settings.
+struct SimOptions {
+  Formulation formulation = Formulation::Reduced;
+  IntegratorOptions integrator;
+  double output_dt = 0.01;        ///< sample period [s]
+  double quaternion_gain = 1.0;   ///< gamma of the quaternion's norm-restoring term [1/s]
+};
+
+/// The state at t = 0.
+struct InitialState {
+  Eigen::VectorXd theta;                                   ///< joint positions (dim n) [rad or m]
+  Eigen::VectorXd dtheta;                                  ///< joint rates (dim n); empty: 0
+  Eigen::Vector3d w_b = Eigen::Vector3d::Zero();           ///< base angular velocity, base frame [rad/s]
+  Eigen::Vector4d quaternion = Eigen::Vector4d(0, 0, 0, 1);  ///< base orientation (x, y, z, w)
+  Eigen::VectorXd h;                                       ///< wheel momenta (dim nw) [N m s]; empty: 0
+};
+
+/// One output sample (inertial frame, SI units).
+struct Sample {
+  double t = 0;
+  int phase = 0;
+  Eigen::Vector3d base_position = Eigen::Vector3d::Zero();  ///< base frame origin [m]
+  Eigen::Vector4d quaternion = Eigen::Vector4d(0, 0, 0, 1);  ///< normalised (x, y, z, w)
+  double quaternion_norm = 1;                                ///< |q| of the integrated state
+  Eigen::Vector3d w_b = Eigen::Vector3d::Zero();             ///< base frame [rad/s]
+  Eigen::Vector3d v_b = Eigen::Vector3d::Zero();             ///< base origin velocity, base frame [m/s]
+  Eigen::VectorXd theta, dtheta, tau;                        ///< joints (dim n)
+  Eigen::VectorXd h, tau_w;                                  ///< wheels (dim nw)
+  Eigen::Matrix3Xd frames;                                   ///< origin of every model frame (3 x frames) [m]
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();             ///< system CoM [m]
+  Eigen::Vector3d P = Eigen::Vector3d::Zero();               ///< linear momentum [kg m/s]
+  Eigen::Vector3d L = Eigen::Vector3d::Zero();               ///< angular momentum about the CoM, wheels included [N m s]
+  double energy = 0;                                         ///< kinetic energy, wheels' axial energy included [J]
+  double momentum_scale = 0;  ///< sum over bodies of |I w| + |m (c - g) x cdot| + sum |h_k| [N m s] (drift reference)
+};
+
+/// Per-phase figures.
+struct PhaseReport {
+  std::string name, controller;
+  double t_start = 0, t_end = 0;
+  double max_attitude_change_deg = 0;  ///< max rotation angle of the base from its phase-start attitude [deg]
+  double max_P_drift = 0;              ///< max |P - P(run start)| [kg m/s]
+  double max_L_drift = 0;              ///< max |L - L(run start)| [N m s]
+  double max_com_drift = 0;            ///< max |CoM - CoM(phase start)| [m] (a capture moves the CoM)
+  double max_energy_drift = std::numeric_limits<double>::quiet_NaN();  ///< torque-free phases: max |E - E(phase start)| [J]
+  double momentum_scale = 0;           ///< max Sample::momentum_scale [N m s]
+  double max_quaternion_norm_error = 0;  ///< max ||q| - 1|
+  double final_joint_error = std::numeric_limits<double>::quiet_NaN();  ///< JointPd: max |goal - theta| at the end
+  double peak_wheel_torque = 0;        ///< max |tau_k| [N m]
+  double peak_wheel_momentum = 0;      ///< max |h_k| [N m s]
+  bool wheel_momentum_exceeded = false;  ///< some |h_k| beyond its max_momentum
+  long steps = 0, rhs_evals = 0;
+  double wall_time = 0;                ///< [s]
+};
+
+/// Result of a run.
+struct SimResult {
+  std::vector<PhaseReport> phases;
+  IntegratorStats stats;
+  double wall_time = 0;
+};
+
+/// Runs a sequence of torque phases. Samples go to a callback at every multiple of
+/// output_dt and at each phase's start and end. Errors (IntegrationError, ModelError,
+/// ArgumentError for inputs of the wrong size) are prefixed with the phase and time.
+class Simulator {
+ public:
+  Simulator(Model model, SimOptions options);
+  ~Simulator();
+  SimResult run(const InitialState& initial, const std::vector<TorquePhase>& phases,
+                const std::function<void(const Sample&)>& on_sample = {});
+  /// The state y of @p initial in this simulator's formulation (layout: file comment).
+  Eigen::VectorXd initialState(const InitialState& initial);
+  /// y' = f(t, y) for phase @p phase starting at t = 0 from @p y0 (its PD reference
+  /// starts there): exactly what CVODE evaluates inside run(). For tests and benchmarks.
+  void rhs(const TorquePhase& phase, const Eigen::VectorXd& y0, double t, const Eigen::Ref<const Eigen::VectorXd>& y,
+           Eigen::Ref<Eigen::VectorXd> ydot);
+  /// The sample at state @p y (as run() records it).
+  Sample sample(const TorquePhase& phase, double t, const Eigen::Ref<const Eigen::VectorXd>& y);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace rnsim::spatial

@@ -1,0 +1,324 @@
+// The spatial torque-driven simulator (include/rnsim/sim/spatial_simulator.hpp).
+#include "rnsim/sim/spatial_simulator.hpp"
+
+#include <chrono>
+
+#include "output_grid.hpp"
+#include "rnsim/control/quintic.hpp"
+#include "rnsim/io/format.hpp"
+#include "rnsim/spatial.hpp"
+
+namespace rnsim::spatial {
+
+namespace {
+
+// Offsets into y for n joints and nw wheels (file comment of the header).
+struct Layout {
+  int n = 0, nw = 0;
+  bool full = false;
+  int quat() const { return full ? 3 : 0; }
+  int theta() const { return quat() + 4; }
+  int vel() const { return theta() + n; }       // full: v (6 + n); reduced: r_dot (3 + n)
+  int wb() const { return vel() + (full ? 3 : 0); }
+  int thetaDot() const { return wb() + 3; }
+  int wheels() const { return thetaDot() + n; }
+  int size() const { return wheels() + nw; }
+};
+
+}  // namespace
+
+struct Simulator::Impl {
+  Model model;
+  SimOptions opt;
+  Layout L;
+  std::unique_ptr<Data> data;
+  Eigen::Vector3d g = Eigen::Vector3d::Zero();  // reduced: the fixed system CoM
+  const TorquePhase* phase = nullptr;
+  double t0 = 0;                                 // phase start
+  Eigen::VectorXd theta_start;                   // PD reference start
+  Eigen::VectorXd tau, tau_w, tau_full, tau_r, ref, ref_d, ref_dd;
+
+  Impl(Model m, SimOptions o) : model(std::move(m)), opt(std::move(o)) { setModel(model); }
+
+  void setModel(Model m) {
+    model = std::move(m);
+    data = std::make_unique<Data>(model);
+    L.n = model.nj();
+    L.nw = model.nw();
+    L.full = opt.formulation == Formulation::Full;
+    tau = ref = ref_d = ref_dd = Eigen::VectorXd::Zero(L.n);
+    tau_w = Eigen::VectorXd::Zero(L.nw);
+    tau_full = Eigen::VectorXd::Zero(model.nv());
+    tau_r = Eigen::VectorXd::Zero(model.nr());
+  }
+
+  void checkPhase(const TorquePhase& ph) const;
+  void begin(const TorquePhase& ph, double t, Eigen::VectorXd& y);
+  void capture(const Payload& p, Eigen::VectorXd& y);
+  void torques(double t, const Eigen::Ref<const Eigen::VectorXd>& y);
+  void evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> yd);
+  void state(const Eigen::Ref<const Eigen::VectorXd>& y);  // data.q, data.vfull and the kinematics at y
+  Sample sample(double t, const Eigen::Ref<const Eigen::VectorXd>& y);
+  PhaseReport runPhase(const TorquePhase& ph, int index, Integrator& integ, double& t, long& k, Eigen::VectorXd& y,
+                       const std::function<void(const Sample&)>& on_sample, const Sample& first);
+};
+
+void Simulator::Impl::checkPhase(const TorquePhase& ph) const {
+  const std::string at = "phase '" + ph.name + "': ";
+  if (!(ph.duration > 0) || !std::isfinite(ph.duration))
+    throw ModelError(at + "duration must be > 0 s, got " + formatNumber(ph.duration, 10));
+  if (ph.law == TorquePhase::Law::OpenLoop) {
+    RNSIM_CHECK_ARGUMENT_SIZE("spatial::Simulator", "torque", ph.torque.size(), L.n);
+  } else {
+    RNSIM_CHECK_ARGUMENT_SIZE("spatial::Simulator", "goal", ph.goal.size(), L.n);
+    RNSIM_CHECK_ARGUMENT_SIZE("spatial::Simulator", "kp", ph.kp.size(), L.n);
+    RNSIM_CHECK_ARGUMENT_SIZE("spatial::Simulator", "kd", ph.kd.size(), L.n);
+  }
+  if (ph.wheel_torque.size() != 0) RNSIM_CHECK_ARGUMENT_SIZE("spatial::Simulator", "wheel_torque", ph.wheel_torque.size(), L.nw);
+}
+
+void Simulator::Impl::state(const Eigen::Ref<const Eigen::VectorXd>& y) {
+  Data& d = *data;
+  if (L.full) {
+    d.q = y.head(model.nq());
+    d.vfull = y.segment(L.vel(), model.nv());
+    forwardKinematics(model, d, d.q);
+    forwardVelocities(model, d, d.vfull);
+  } else {
+    placeBaseAtCom(model, d, y.head(4 + L.n), g);
+    baseVelocityFromMomentum(model, d, y.segment(L.vel(), model.nr()));
+  }
+}
+
+// Joint torques (tau) and wheel torques (tau_w) at time t and state y.
+void Simulator::Impl::torques(double t, const Eigen::Ref<const Eigen::VectorXd>& y) {
+  const TorquePhase& ph = *phase;
+  if (ph.law == TorquePhase::Law::OpenLoop) {
+    tau = ph.torque;
+  } else {
+    if (ph.ramp_time > 0) {
+      quinticTrajectory(theta_start, ph.goal, ph.ramp_time, t - t0, ref, ref_d, ref_dd);
+    } else {
+      ref = ph.goal;
+      ref_d.setZero();
+    }
+    tau = ph.kp.cwiseProduct(ref - y.segment(L.theta(), L.n)) + ph.kd.cwiseProduct(ref_d - y.segment(L.thetaDot(), L.n));
+  }
+  for (int k = 0; k < L.nw; ++k) {
+    const double lim = model.wheels[k].max_torque, u = ph.wheel_torque.size() ? ph.wheel_torque(k) : 0.0;
+    tau_w(k) = std::max(-lim, std::min(lim, u));
+  }
+}
+
+void Simulator::Impl::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> yd) {
+  torques(t, y);
+  const auto q4 = y.segment<4>(L.quat());
+  const auto wb = y.segment<3>(L.wb());
+  const Eigen::Vector3d nb = wheelBaseMoment(model, wb, y.tail(L.nw), tau_w);
+  Data& d = *data;
+  if (L.full) {
+    tau_full << Eigen::Vector3d::Zero(), nb, tau;
+    forwardDynamicsAba(model, d, y.head(model.nq()), y.segment(L.vel(), model.nv()), tau_full);
+    yd.head<3>() = d.R[0] * y.segment<3>(L.vel());
+    yd.segment(L.vel(), model.nv()) = d.ddq;
+  } else {
+    tau_r << nb, tau;
+    reducedForwardDynamicsAba(model, d, y.head(4 + L.n), y.segment(L.vel(), model.nr()), g, tau_r);
+    yd.segment(L.vel(), model.nr()) = d.rdd;
+  }
+  yd.segment<4>(L.quat()) = quaternionRate<double>(q4, wb, opt.quaternion_gain);
+  yd.segment(L.theta(), L.n) = y.segment(L.thetaDot(), L.n);
+  yd.tail(L.nw) = tau_w;
+}
+
+Sample Simulator::Impl::sample(double t, const Eigen::Ref<const Eigen::VectorXd>& y) {
+  torques(t, y);
+  state(y);
+  Data& d = *data;
+  Sample s;
+  s.t = t;
+  s.base_position = d.base_position;
+  s.quaternion_norm = y.segment<4>(L.quat()).norm();
+  s.quaternion = y.segment<4>(L.quat()) / s.quaternion_norm;
+  s.v_b = d.vfull.head<3>();
+  s.w_b = d.vfull.segment<3>(3);
+  s.theta = d.q.tail(L.n);
+  s.dtheta = d.vfull.tail(L.n);
+  s.tau = tau;
+  s.tau_w = tau_w;
+  s.h = y.tail(L.nw);
+  s.frames.resize(3, static_cast<Eigen::Index>(model.frames.size()));
+  for (int f = 0; f < static_cast<int>(model.frames.size()); ++f) s.frames.col(f) = framePosition(model, d, f);
+  s.com = centerOfMass(model, d);
+  const Vector6Tpl<double> hg = centroidalMomentum(model, d, s.h);
+  s.P = hg.head<3>();
+  s.L = hg.tail<3>();
+  s.energy = kineticEnergy(model, d) + wheelEnergy(model, s.h);
+  const Eigen::Vector3d gr = comFromBase(model, d);
+  for (int i = 0; i < model.nb(); ++i) {  // the size of the terms whose sum L is
+    const Eigen::Vector3d w = d.v[i].head<3>(), vc = d.v[i].tail<3>() + w.cross(d.com[i]);
+    s.momentum_scale += (d.R[i] * model.bodies[i].inertia * d.R[i].transpose() * w).norm() +
+                        model.bodies[i].mass * (d.com[i] - gr).cross(vc).norm();
+  }
+  s.momentum_scale += s.h.cwiseAbs().sum();
+  return s;
+}
+
+// The payload joins the body of its frame; v' = H'^-1 H v keeps the generalized momentum.
+void Simulator::Impl::capture(const Payload& p, Eigen::VectorXd& y) {
+  state(y);
+  Data& d = *data;
+  const Eigen::VectorXd q = d.q;
+  const Eigen::VectorXd mom = massMatrix(model, d, q) * d.vfull;
+  Model m = attachBody(model, p.frame, p.mass, p.com, p.inertia);
+  setModel(std::move(m));
+  Data& d2 = *data;
+  const Eigen::VectorXd v = massMatrix(model, d2, q).llt().solve(mom);
+  forwardKinematics(model, d2, q);
+  g = centerOfMass(model, d2);
+  if (L.full) {
+    y.segment(L.vel(), model.nv()) = v;
+  } else {
+    y.segment(L.vel(), model.nr()) = v.tail(model.nr());
+  }
+}
+
+void Simulator::Impl::begin(const TorquePhase& ph, double t, Eigen::VectorXd& y) {
+  checkPhase(ph);
+  phase = &ph;
+  t0 = t;
+  if (ph.payload.frame >= 0) capture(ph.payload, y);
+  theta_start = y.segment(L.theta(), L.n);
+}
+
+PhaseReport Simulator::Impl::runPhase(const TorquePhase& ph, int index, Integrator& integ, double& t, long& k,
+                                      Eigen::VectorXd& y, const std::function<void(const Sample&)>& on_sample,
+                                      const Sample& first) {
+  const auto w0 = std::chrono::steady_clock::now();
+  const IntegratorStats st0 = integ.stats();
+  begin(ph, t, y);
+  PhaseReport r;
+  r.name = ph.name;
+  r.controller = ph.controllerName();
+  r.t_start = t;
+  const bool torque_free = ph.law == TorquePhase::Law::OpenLoop && ph.torque.isZero(0) &&
+                           (ph.wheel_torque.size() == 0 || ph.wheel_torque.isZero(0));
+  const Eigen::Matrix3d R0 = quaternionToMatrix<double>(y.segment<4>(L.quat()));
+  double E0 = 0;
+  Eigen::Vector3d com0 = Eigen::Vector3d::Zero();
+  bool started = false;
+  auto record = [&](double tt) {
+    Sample s = sample(tt, y);
+    s.phase = index;
+    if (!started) {  // after a capture the CoM and the energy start anew
+      E0 = s.energy;
+      com0 = s.com;
+      started = true;
+    }
+    const Eigen::Matrix3d R = quaternionToMatrix<double>(s.quaternion);
+    r.max_attitude_change_deg = std::max(r.max_attitude_change_deg, matrixToRotationVector<double>(R0.transpose() * R).norm() * 180 / M_PI);
+    r.max_P_drift = std::max(r.max_P_drift, (s.P - first.P).norm());
+    r.max_L_drift = std::max(r.max_L_drift, (s.L - first.L).norm());
+    r.max_com_drift = std::max(r.max_com_drift, (s.com - com0).norm());
+    if (torque_free) r.max_energy_drift = std::max(std::isnan(r.max_energy_drift) ? 0.0 : r.max_energy_drift, std::abs(s.energy - E0));
+    r.momentum_scale = std::max(r.momentum_scale, s.momentum_scale);
+    r.max_quaternion_norm_error = std::max(r.max_quaternion_norm_error, std::abs(s.quaternion_norm - 1));
+    for (int j = 0; j < L.nw; ++j) {
+      r.peak_wheel_torque = std::max(r.peak_wheel_torque, std::abs(s.tau_w(j)));
+      r.peak_wheel_momentum = std::max(r.peak_wheel_momentum, std::abs(s.h(j)));
+      r.wheel_momentum_exceeded = r.wheel_momentum_exceeded || std::abs(s.h(j)) > model.wheels[j].max_momentum;
+    }
+    if (ph.law == TorquePhase::Law::JointPd) r.final_joint_error = (ph.goal - s.theta).cwiseAbs().maxCoeff();
+    if (on_sample) on_sample(s);
+  };
+  sim::integrateOnGrid(integ, t, t + ph.duration, k, opt.output_dt, y, record, [] { return false; });
+  r.t_end = t;
+  const IntegratorStats st1 = integ.stats();
+  r.steps = st1.steps - st0.steps;
+  r.rhs_evals = st1.rhs_evals - st0.rhs_evals;
+  r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+  return r;
+}
+
+Simulator::Simulator(Model model, SimOptions options) : impl_(new Impl(std::move(model), std::move(options))) {}
+Simulator::~Simulator() = default;
+
+Eigen::VectorXd Simulator::initialState(const InitialState& in) {
+  Impl& s = *impl_;
+  const Model& m = s.model;
+  RNSIM_CHECK_ARGUMENT_SIZE("spatial::Simulator", "theta", in.theta.size(), m.nj());
+  if (in.dtheta.size()) RNSIM_CHECK_ARGUMENT_SIZE("spatial::Simulator", "dtheta", in.dtheta.size(), m.nj());
+  if (in.h.size()) RNSIM_CHECK_ARGUMENT_SIZE("spatial::Simulator", "h", in.h.size(), m.nw());
+  if (!(in.quaternion.norm() > 1e-12) || !in.quaternion.allFinite())
+    throw ModelError("initial quaternion must be finite and nonzero");
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(s.L.size());
+  y.segment<4>(s.L.quat()) = in.quaternion.normalized();
+  y.segment(s.L.theta(), m.nj()) = in.theta;
+  y.segment<3>(s.L.wb()) = in.w_b;
+  if (in.dtheta.size()) y.segment(s.L.thetaDot(), m.nj()) = in.dtheta;
+  if (in.h.size()) y.tail(m.nw()) = in.h;
+  Data& d = *s.data;
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(m.nq());  // the base frame at the inertial origin at t = 0
+  q.segment(3, 4 + m.nj()) = y.segment(s.L.quat(), 4 + m.nj());
+  forwardKinematics(m, d, q);
+  s.g = centerOfMass(m, d);
+  if (s.L.full) {  // the base linear velocity of zero linear momentum
+    placeBaseAtCom(m, d, q.tail(4 + m.nj()), s.g);
+    y.segment<3>(s.L.vel()) = baseVelocityFromMomentum(m, d, y.segment(s.L.wb(), m.nr())).head<3>();
+  }
+  return y;
+}
+
+void Simulator::rhs(const TorquePhase& phase, const Eigen::VectorXd& y0, double t, const Eigen::Ref<const Eigen::VectorXd>& y,
+                    Eigen::Ref<Eigen::VectorXd> ydot) {
+  Impl& s = *impl_;
+  RNSIM_CHECK_ARGUMENT_SIZE("spatial::Simulator::rhs", "y", y.size(), s.L.size());
+  RNSIM_CHECK_ARGUMENT_SIZE("spatial::Simulator::rhs", "ydot", ydot.size(), s.L.size());
+  if (s.phase != &phase) {
+    s.checkPhase(phase);
+    s.phase = &phase;
+    s.t0 = 0;
+    s.theta_start = y0.segment(s.L.theta(), s.L.n);
+  }
+  s.evaluate(t, y, ydot);
+}
+
+Sample Simulator::sample(const TorquePhase& phase, double t, const Eigen::Ref<const Eigen::VectorXd>& y) {
+  Impl& s = *impl_;
+  s.checkPhase(phase);
+  s.phase = &phase;
+  return s.sample(t, y);
+}
+
+SimResult Simulator::run(const InitialState& initial, const std::vector<TorquePhase>& phases,
+                         const std::function<void(const Sample&)>& on_sample) {
+  Impl& s = *impl_;
+  const auto w0 = std::chrono::steady_clock::now();
+  for (const TorquePhase& ph : phases) s.checkPhase(ph);
+  Eigen::VectorXd y = initialState(initial);
+  Integrator integ(
+      s.L.size(),
+      [&s](double t, const Eigen::Ref<const Eigen::VectorXd>& yy, Eigen::Ref<Eigen::VectorXd> yd) { s.evaluate(t, yy, yd); },
+      s.opt.integrator);
+  if (phases.empty()) return {};
+  s.phase = &phases[0];
+  const Sample first = s.sample(0.0, y);
+  SimResult res;
+  double t = 0;
+  long k = 1;
+  for (size_t i = 0; i < phases.size(); ++i) {
+    const std::string where = "phase '" + phases[i].name + "' at t = ";
+    try {
+      res.phases.push_back(s.runPhase(phases[i], static_cast<int>(i), integ, t, k, y, on_sample, first));
+    } catch (const IntegrationError& e) {
+      throw IntegrationError(where + formatNumber(t, 6) + " s: " + e.what());
+    } catch (const ModelError& e) {
+      throw ModelError(where + formatNumber(t, 6) + " s: " + e.what());
+    }
+  }
+  res.stats = integ.stats();
+  res.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+  return res;
+}
+
+}  // namespace rnsim::spatial
