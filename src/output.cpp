@@ -20,6 +20,7 @@ namespace {
 constexpr double kRadToDeg = 180.0 / M_PI;
 
 std::string num(double v, int prec = 6) { return formatNumber(v, prec); }
+}  // namespace
 
 std::string jsonNum(double v) { return std::isfinite(v) ? formatNumber(v, 12) : "null"; }
 
@@ -37,7 +38,6 @@ std::string jsonStr(const std::string& s) {
   }
   return o + "\"";
 }
-}  // namespace
 
 std::string csvField(const std::string& field) {
   if (field.find_first_of(",\"\r\n") == std::string::npos) return field;

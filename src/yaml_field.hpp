@@ -272,13 +272,41 @@ inline std::string readTextFile(const std::string& path, const std::string& what
   return ss.str();
 }
 
-/// The `model` mapping {urdf, end_effector: {link, offset}} of a plan or sweep: loads the
-/// URDF (relative to the directory of @p source_path). Sets @p urdf_out to its path.
-inline Model parseModel(const Field& mf, const std::string& source_path, std::string& urdf_out) {
-  mf.allowOnly({"urdf", "end_effector"});
+/// The URDF path of a `model` mapping (relative to the directory of @p source_path),
+/// checked to be an existing regular file (PlanError at model.urdf otherwise).
+inline std::string resolveUrdfPath(const Field& mf, const std::string& source_path) {
   std::filesystem::path urdf = mf["urdf"].text();
   if (urdf.is_relative()) urdf = std::filesystem::path(source_path).parent_path() / urdf;
-  urdf_out = urdf.lexically_normal().string();
+  const std::string out = urdf.lexically_normal().string();
+  std::error_code ec;
+  const auto st = std::filesystem::status(urdf, ec);  // no exception for an over-long name
+  if (ec && ec != std::errc::no_such_file_or_directory) mf["urdf"].fail("URDF file '" + out + "': " + ec.message());
+  if (!std::filesystem::exists(st)) mf["urdf"].fail("URDF file '" + out + "' does not exist");
+  if (!std::filesystem::is_regular_file(st)) mf["urdf"].fail("URDF file '" + out + "' is not a regular file");
+  return out;
+}
+
+/// Runs @p load (a URDF loader), turning its ModelError into a PlanError at model.urdf (or
+/// at model.end_effector.link when the message is about the end-effector link).
+template <typename Load>
+auto loadModelAt(const Field& mf, Load&& load) -> decltype(load()) {
+  try {
+    return load();
+  } catch (const ModelError& e) {
+    const std::string what = e.what();
+    if (what.find("end-effector link") != std::string::npos && mf.has("end_effector")) mf["end_effector"]["link"].fail(what);
+    mf["urdf"].fail(what);
+  }
+}
+
+/// The `model` mapping {urdf, backend, end_effector: {link, offset}} of a planar plan or
+/// sweep: loads the URDF. Sets @p urdf_out to its path.
+inline Model parseModel(const Field& mf, const std::string& source_path, std::string& urdf_out) {
+  mf.allowOnly({"urdf", "backend", "end_effector", "wheels"});
+  if (mf.has("backend") && mf["backend"].choice({"auto", "planar", "spatial"}) == "spatial")
+    mf["backend"].fail("this input is read by the planar backend; spatial robots run plans only (docs/spatial.md)");
+  if (mf.has("wheels")) mf["wheels"].fail("reaction-wheel arrays are for spatial robots (model.backend: spatial)");
+  urdf_out = resolveUrdfPath(mf, source_path);
   UrdfOptions uo;
   if (mf.has("end_effector")) {
     const Field ee = mf["end_effector"];
@@ -286,19 +314,7 @@ inline Model parseModel(const Field& mf, const std::string& source_path, std::st
     uo.end_effector_link = ee["link"].text();
     if (ee.has("offset")) uo.end_effector_offset = ee["offset"].vector(2);
   }
-  std::error_code ec;
-  const auto st = std::filesystem::status(urdf, ec);  // no exception for an over-long name
-  if (ec && ec != std::errc::no_such_file_or_directory)
-    mf["urdf"].fail("URDF file '" + urdf_out + "': " + ec.message());
-  if (!std::filesystem::exists(st)) mf["urdf"].fail("URDF file '" + urdf_out + "' does not exist");
-  if (!std::filesystem::is_regular_file(st)) mf["urdf"].fail("URDF file '" + urdf_out + "' is not a regular file");
-  try {
-    return loadUrdf(urdf_out, uo);
-  } catch (const ModelError& e) {
-    const std::string what = e.what();
-    if (what.find("end-effector link") != std::string::npos && mf.has("end_effector")) mf["end_effector"]["link"].fail(what);
-    mf["urdf"].fail(what);
-  }
+  return loadModelAt(mf, [&] { return loadUrdf(urdf_out, uo); });
 }
 
 /// The `integrator` mapping {method, rtol, atol, max_step, max_num_steps} into @p o

@@ -3,6 +3,7 @@
 
 #include "commands.hpp"
 #include "rnsim/io/plan.hpp"
+#include "rnsim/io/spatial_plan.hpp"
 
 namespace rnsim_cli {
 
@@ -12,6 +13,18 @@ void setupCheck(CLI::App& app, std::function<int()>& action) {
   c->add_option("plan", *plan_path, "Phase plan (YAML)")->required();
   c->callback([&action, plan_path] {
     action = [plan_path]() -> int {
+      if (rnsim::planBackend(*plan_path) == rnsim::Backend::Spatial) {
+        const rnsim::spatial::Plan plan = rnsim::spatial::loadPlan(*plan_path);
+        double total = 0;
+        for (const auto& p : plan.phases) total += p.duration;
+        std::cout << *plan_path << ": ok: plan '" << plan.name << "', spatial robot '" << plan.model.name << "' ("
+                  << plan.model.nj() << " joints, " << plan.model.nw() << " wheels), " << plan.phases.size() << " phases, "
+                  << total << " s, " << rnsim::spatial::formulationName(plan.options.formulation) << " formulation\n";
+        for (const auto& p : plan.phases)
+          std::cout << "  " << p.name << ": " << p.controllerName() << ", " << p.duration << " s"
+                    << (p.payload.frame >= 0 ? ", payload " + std::to_string(p.payload.mass) + " kg" : "") << "\n";
+        return kOk;
+      }
       const rnsim::Plan plan = rnsim::loadPlan(*plan_path);
       for (const std::string& w : plan.warnings) std::cerr << "rnsim: warning: " << w << "\n";
       double total = 0;

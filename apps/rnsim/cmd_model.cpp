@@ -4,25 +4,41 @@
 
 #include "commands.hpp"
 #include "rnsim/control/diagnostics.hpp"
+#include "rnsim/io/spatial_output.hpp"
 #include "rnsim/io/urdf.hpp"
 
 namespace rnsim_cli {
 
 namespace {
 struct ModelOptions {
-  std::string urdf, ee_link;
+  std::string urdf, ee_link, backend = "auto";
   std::vector<double> ee_offset;
 };
+
+int printSpatial(const ModelOptions& opt) {
+  rnsim::spatial::UrdfOptions uo;
+  uo.end_effector_link = opt.ee_link;
+  if (opt.ee_offset.size() == 2) throw UsageError("--ee-offset takes 3 numbers (x y z) for a spatial robot");
+  if (opt.ee_offset.size() == 3) uo.end_effector_offset = Eigen::Vector3d(opt.ee_offset[0], opt.ee_offset[1], opt.ee_offset[2]);
+  std::cout << rnsim::spatial::describeModel(rnsim::spatial::loadUrdf(opt.urdf, uo));
+  return kOk;
+}
 }  // namespace
 
 void setupModel(CLI::App& app, std::function<int()>& action) {
   auto opt = std::make_shared<ModelOptions>();
-  CLI::App* c = app.add_subcommand("model", "Print a URDF robot as rnsim parses it (bodies, joints, R_ex)");
-  c->add_option("urdf", opt->urdf, "Robot description (URDF, planar)")->required();
+  CLI::App* c = app.add_subcommand("model", "Print a URDF robot as rnsim parses it (bodies, joints, inertias, frames)");
+  c->add_option("urdf", opt->urdf, "Robot description (URDF, planar or spatial)")->required();
+  c->add_option("--backend", opt->backend,
+                "planar, spatial, or auto (default): planar if every joint keeps the robot in the xy plane")
+      ->check(CLI::IsMember({"auto", "planar", "spatial"}));
   c->add_option("--ee-link", opt->ee_link, "End-effector link (default: the only massless leaf frame)");
-  c->add_option("--ee-offset", opt->ee_offset, "End-effector point in that link's frame [m] (x y)")->expected(2);
+  c->add_option("--ee-offset", opt->ee_offset, "End-effector point in that link's frame [m] (x y, or x y z spatial)")
+      ->expected(2, 3);
   c->callback([&action, opt] {
     action = [opt]() -> int {
+      if (opt->backend == "spatial" || (opt->backend == "auto" && !rnsim::urdfIsPlanar(opt->urdf))) return printSpatial(*opt);
+      if (opt->ee_offset.size() == 3) throw UsageError("--ee-offset takes 2 numbers (x y) for a planar robot");
       rnsim::UrdfOptions uo;
       uo.end_effector_link = opt->ee_link;
       if (opt->ee_offset.size() == 2) uo.end_effector_offset = Eigen::Vector2d(opt->ee_offset[0], opt->ee_offset[1]);

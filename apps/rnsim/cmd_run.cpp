@@ -4,15 +4,9 @@
 #include "commands.hpp"
 #include "rnsim/io/output.hpp"
 #include "rnsim/io/plan.hpp"
+#include "rnsim/io/spatial_plan.hpp"
 
 namespace rnsim_cli {
-
-namespace {
-struct RunOptions {
-  std::string plan, csv, json, mode;
-  bool strict = false, quiet = false, no_csv = false;
-};
-}  // namespace
 
 void setupRun(CLI::App& app, std::function<int()>& action) {
   auto opt = std::make_shared<RunOptions>();
@@ -23,12 +17,13 @@ void setupRun(CLI::App& app, std::function<int()>& action) {
                   "regular file is replaced atomically; a device, FIFO, directory, symbolic link or an input of the "
                   "run never is (exit 6)");
   run->add_option("--report-json", opt->json, "Also write the per-phase report as JSON to this file");
-  run->add_option("--mode", opt->mode, "Override simulation.mode of the plan")->check(CLI::IsMember({"kinematic", "dynamic"}));
+  run->add_option("--mode", opt->mode, "Override simulation.mode of the plan (planar robots)")->check(CLI::IsMember({"kinematic", "dynamic"}));
   run->add_flag("--strict", opt->strict, "Exit 5 if a task constraint is violated or a phase goal is missed");
   run->add_flag("--no-csv", opt->no_csv, "Do not write the trajectory CSV");
   run->add_flag("-q,--quiet", opt->quiet, "Do not print the report table (warnings and errors still go to stderr)");
   run->callback([&action, opt] {
     action = [opt]() -> int {
+      if (rnsim::planBackend(opt->plan) == rnsim::Backend::Spatial) return runSpatialPlan(*opt);
       rnsim::Plan plan = rnsim::loadPlan(opt->plan);
       if (!opt->mode.empty())
         plan.options.mode = opt->mode == "kinematic" ? rnsim::SimMode::Kinematic : rnsim::SimMode::Dynamic;

@@ -54,6 +54,15 @@ inline int guarded(const std::function<int()>& body) {
   }
 }
 
+/// Options of `rnsim run`.
+struct RunOptions {
+  std::string plan, csv, json, mode;
+  bool strict = false, quiet = false, no_csv = false;
+};
+
+/// `rnsim run` for a spatial plan (cmd_run_spatial.cpp).
+int runSpatialPlan(const RunOptions& opt);
+
 void setupRun(CLI::App& app, std::function<int()>& action);
 void setupCheck(CLI::App& app, std::function<int()>& action);
 void setupModel(CLI::App& app, std::function<int()>& action);

@@ -1,5 +1,5 @@
 /// @file
-/// Umbrella header: the whole public API (the planar backend, the controllers and their
+/// Umbrella header: the whole public API (the planar and the spatial backends, the controllers and their
 /// registry, the simulator and sweeps, URDF/plan/sweep input and CSV/report output).
 /// The compiled parts need the rnsim::rnsim target (or the component targets).
 #pragma once
@@ -18,10 +18,13 @@
 #include "rnsim/control/wheel.hpp"
 #include "rnsim/control/workspace.hpp"
 #include "rnsim/errors.hpp"
+#include "rnsim/joint.hpp"
 #include "rnsim/io/atomic_file.hpp"
 #include "rnsim/io/format.hpp"
 #include "rnsim/io/output.hpp"
 #include "rnsim/io/plan.hpp"
+#include "rnsim/io/spatial_output.hpp"
+#include "rnsim/io/spatial_plan.hpp"
 #include "rnsim/io/sweep.hpp"
 #include "rnsim/io/urdf.hpp"
 #include "rnsim/math/dual.hpp"
@@ -35,5 +38,15 @@
 #include "rnsim/planar/terms.hpp"
 #include "rnsim/sim/integrator.hpp"
 #include "rnsim/sim/simulator.hpp"
+#include "rnsim/sim/spatial_simulator.hpp"
 #include "rnsim/sim/sweep.hpp"
 #include "rnsim/sim/systems.hpp"
+#include "rnsim/spatial.hpp"
+#include "rnsim/spatial/algebra.hpp"
+#include "rnsim/spatial/data.hpp"
+#include "rnsim/spatial/dynamics.hpp"
+#include "rnsim/spatial/kinematics.hpp"
+#include "rnsim/spatial/model.hpp"
+#include "rnsim/spatial/momentum.hpp"
+#include "rnsim/spatial/reduced.hpp"
+#include "rnsim/spatial/rotation.hpp"

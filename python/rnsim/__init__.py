@@ -43,7 +43,6 @@ from ._rnsim import (  # noqa: F401  (the public API)
     generalized_jacobian,
     is_stalled,
     kinetic_energy,
-    load_plan,
     load_sweep,
     load_urdf,
     mass_matrix,
@@ -68,9 +67,19 @@ __all__ = [
     "controllers", "make_controller", "python_controller", "Law", "FloatingBaseTerms", "floating_base_terms",
     "rns_projector", "far_jacobian", "split_joint_map", "split_jacobian", "smallest_singular_value",
     "is_stalled", "accessible_area",
-    "Plan", "Phase", "load_plan", "plan_from_dict", "run", "Result",
+    "Plan", "Phase", "load_plan", "plan_from_dict", "run", "Result", "spatial",
     "SweepPlan", "load_sweep", "sweep_from_dict", "sweep", "SweepResult",
 ]
+
+
+def load_plan(path):
+    """Reads and validates a plan file: a Plan, or an rnsim.spatial.Plan when the plan's
+    robot is spatial (model.backend, or a URDF that leaves the xy plane). PlanError /
+    ModelError with the CLI's FILE:LINE:COL: KEY messages."""
+    path = _os.fspath(path)
+    if _rnsim.spatial._plan_backend(path) == "spatial":
+        return spatial.load_plan(path)
+    return _rnsim.load_plan(path)
 
 
 def plan_from_dict(plan, model=None, source="<dict>"):
@@ -93,7 +102,7 @@ def make_controller(model, name, duration=1.0, goal=None, **keys):
 
 
 def _as_plan(plan_or_path, model=None):
-    if isinstance(plan_or_path, Plan):
+    if isinstance(plan_or_path, (Plan, spatial.Plan)):
         return plan_or_path
     if isinstance(plan_or_path, dict):
         return plan_from_dict(plan_or_path, model)
@@ -169,6 +178,10 @@ def run(plan_or_path, mode=None, controllers=None, model=None):
     python_controller) that replace the plan's. The GIL is released while C++ runs;
     Ctrl-C raises KeyboardInterrupt. Nothing is written to disk."""
     plan = _as_plan(plan_or_path, model)
+    if isinstance(plan, spatial.Plan):
+        if mode is not None or controllers:
+            raise ValueError("mode and controllers are for planar plans; a spatial plan is torque-driven")
+        return spatial.run(plan)
     return Result(_rnsim._run(plan, mode, dict(controllers or {})))
 
 
@@ -240,3 +253,5 @@ def sweep(spec_or_path, jobs=None, shard=(1, 1)):
         raise TypeError(f"expected a SweepPlan, a sweep file path or a dict, got {type(spec_or_path).__name__}")
     k, n = shard
     return SweepResult(_rnsim._sweep(plan, jobs or (_os.cpu_count() or 1), k, n))
+
+from . import spatial  # noqa: E402  (the spatial backend; uses Result)

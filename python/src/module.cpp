@@ -59,4 +59,5 @@ PYBIND11_MODULE(_rnsim, m) {
   bindAlgorithms(m);
   bindControl(m);
   bindSim(m);
+  bindSpatial(m);
 }

@@ -69,6 +69,12 @@ std::string csvField(const std::string& field);
 /// of a run). NaN/inf as "nan"/"inf".
 void appendNumber(std::string& out, double v);
 
+/// @p v as a JSON number (12 significant digits), "null" if not finite.
+std::string jsonNum(double v);
+
+/// @p s as a JSON string (quoted, escaped).
+std::string jsonStr(const std::string& s);
+
 /// Human-readable per-phase report (a fixed-width table and notes).
 std::string formatReport(const Plan& plan, const SimResult& result);
 

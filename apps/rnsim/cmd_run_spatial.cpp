@@ -1,0 +1,49 @@
+// `rnsim run PLAN.yaml` for a spatial robot: simulate, write the CSV, print the report.
+#include <memory>
+
+#include "commands.hpp"
+#include "rnsim/io/spatial_output.hpp"
+
+namespace rnsim_cli {
+
+int runSpatialPlan(const RunOptions& opt) {
+  namespace sp = rnsim::spatial;
+  const sp::Plan plan = sp::loadPlan(opt.plan);
+  if (!opt.mode.empty())
+    throw UsageError("--mode is for planar robots; '" + opt.plan + "' is a spatial plan (torque-driven, always dynamic)");
+  rnsim::protectInput(opt.plan);  // no output may replace an input of the run
+  rnsim::protectInput(plan.urdf_path);
+  if (!plan.wheels_path.empty()) rnsim::protectInput(plan.wheels_path);
+  const std::string csv_path = opt.csv.empty() ? plan.defaultCsvPath() : opt.csv;
+  std::unique_ptr<rnsim::AtomicFile> csv_file, json_file;
+  std::unique_ptr<sp::CsvWriter> csv;
+  if (!opt.no_csv) {
+    csv_file = std::make_unique<rnsim::AtomicFile>(csv_path);
+    csv = std::make_unique<sp::CsvWriter>(*csv_file, plan.model, plan.phases);
+  }
+  if (!opt.json.empty()) json_file = std::make_unique<rnsim::AtomicFile>(opt.json);
+  sp::Simulator sim(plan.model, plan.options);
+  const sp::SimResult res = sim.run(plan.initial, plan.phases, [&](const sp::Sample& s) {
+    if (csv) csv->write(s);
+  });
+  if (csv_file) csv_file->commit();
+  if (json_file) {
+    json_file->write(sp::reportJson(plan, res, opt.no_csv ? "" : csv_path));
+    json_file->commit();
+  }
+  if (!opt.quiet) {
+    std::ostream& rep = (csv && csv_path == "-") || opt.json == "-" ? std::cerr : std::cout;
+    rep << sp::formatReport(plan, res);
+    if (csv) rep << "csv: " << csv_path << " (" << csv->rows() << " rows)\n";
+    if (json_file) rep << "json: " << opt.json << "\n";
+  }
+  bool failed = false;
+  for (const auto& p : res.phases) failed = failed || p.wheel_momentum_exceeded;
+  if (failed && opt.strict) {
+    std::cerr << "rnsim: task failed (--strict): a wheel exceeded its momentum limit\n";
+    return kTaskFailed;
+  }
+  return kOk;
+}
+
+}  // namespace rnsim_cli

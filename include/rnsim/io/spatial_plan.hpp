@@ -1,0 +1,54 @@
+/// @file
+/// Phase plans for spatial robots (`model.backend: spatial`, or a URDF that is not
+/// planar): torque-driven phases (controllers `torque` and `joint_pd`), reaction wheels,
+/// payload capture. Schema: docs/spatial.md. YAML is parsed in src/ only.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "rnsim/sim/spatial_simulator.hpp"
+
+namespace rnsim {
+
+/// Which backend reads a plan.
+enum class Backend { Planar, Spatial };
+
+/// The backend of the plan at @p path: model.backend if given (planar, spatial, auto),
+/// else (auto) planar if its URDF is planar (urdfIsPlanar), spatial otherwise. Throws
+/// PlanError for unreadable YAML or a missing model.urdf (the full parse reports the rest).
+Backend planBackend(const std::string& path);
+
+}  // namespace rnsim
+
+namespace rnsim::spatial {
+
+/// A parsed, checked spatial plan, ready for Simulator::run.
+struct Plan {
+  std::string path;        ///< the plan file
+  std::string name;        ///< plan name (default: the file's stem)
+  std::string urdf_path;   ///< resolved URDF path
+  std::string wheels_path; ///< resolved wheel sidecar file (empty: none or inline)
+  Model model;             ///< the robot with its wheels
+  SimOptions options;
+  InitialState initial;
+  std::vector<TorquePhase> phases;
+  double max_output_gb = 4;  ///< largest trajectory CSV allowed [GB]
+  /// Default CSV path: the plan's directory and stem with ".csv".
+  std::string defaultCsvPath() const;
+};
+
+/// Reads and checks a spatial plan. PlanError "FILE:LINE:COL: KEY: what is wrong (got
+/// VALUE)" for plan problems (unknown keys, wrong types or sizes, NaN, non-positive
+/// durations, an unknown joint or frame, an output estimated beyond max_output_gb);
+/// model problems from the URDF come as PlanError at model.urdf. Nothing is written.
+Plan loadPlan(const std::string& path);
+
+/// As loadPlan, from YAML text (@p path names the source and anchors relative paths).
+Plan loadPlanString(const std::string& yaml, const std::string& path);
+
+/// The spatial controllers a plan may name, with their keys (for --help and errors):
+/// "torque" (open-loop joint torques) and "joint_pd" (PD on a quintic joint reference).
+std::vector<std::string> controllerNames();
+
+}  // namespace rnsim::spatial

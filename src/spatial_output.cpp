@@ -1,0 +1,219 @@
+// Spatial trajectory CSV, per-phase report and `rnsim model` text
+// (include/rnsim/io/spatial_output.hpp).
+#include "rnsim/io/spatial_output.hpp"
+
+#include <Eigen/SVD>
+#include <cstdio>
+#include <sstream>
+
+#include "rnsim/io/format.hpp"
+#include "rnsim/io/output.hpp"
+#include "rnsim/spatial.hpp"
+#include "rnsim/version.hpp"
+
+namespace rnsim::spatial {
+
+namespace {
+
+constexpr double kRad2Deg = 180.0 / M_PI;
+
+std::string num(double v, int digits = 6) { return formatNumber(v, digits); }
+
+bool prismatic(const Model& m, int k) { return m.bodies[m.dof_body[k]].joint == JointType::Prismatic; }
+
+}  // namespace
+
+TrajectoryColumns::TrajectoryColumns(const Model& m, const std::vector<TorquePhase>& phases) {
+  names_ = {"t_s", "phase", "base_x_m", "base_y_m", "base_z_m", "base_qx", "base_qy", "base_qz", "base_qw",
+            "base_roll_deg", "base_pitch_deg", "base_yaw_deg", "base_wx_deg_s", "base_wy_deg_s", "base_wz_deg_s"};
+  const int n = m.nj();
+  for (int k = 0; k < n; ++k) names_.push_back(m.jointName(k) + (prismatic(m, k) ? "_m" : "_deg"));
+  for (int k = 0; k < n; ++k) joint_scale_.push_back(prismatic(m, k) ? 1.0 : kRad2Deg);
+  for (int k = 0; k < n; ++k) names_.push_back(m.jointName(k) + (prismatic(m, k) ? "_rate_m_s" : "_rate_deg_s"));
+  for (int k = 0; k < n; ++k) names_.push_back("tau_" + m.jointName(k) + (prismatic(m, k) ? "_N" : "_Nm"));
+  for (const Frame& f : m.frames)
+    for (const char* a : {"_x_m", "_y_m", "_z_m"}) names_.push_back(f.name + a);
+  for (const Wheel& w : m.wheels) names_.push_back("h_" + w.name + "_Nms");
+  for (const Wheel& w : m.wheels) names_.push_back("tau_" + w.name + "_Nm");
+  for (const char* c : {"com_x_m", "com_y_m", "com_z_m", "P_x_Ns", "P_y_Ns", "P_z_Ns", "L_x_Nms", "L_y_Nms", "L_z_Nms",
+                        "P_drift_Ns", "L_drift_Nms", "energy_J", "quat_norm_error"})
+    names_.push_back(c);
+  for (const TorquePhase& p : phases) phase_fields_.push_back(csvField(p.name));
+}
+
+std::string TrajectoryColumns::header() const {
+  std::string h;
+  for (size_t i = 0; i < names_.size(); ++i) h += (i ? "," : "") + csvField(names_[i]);
+  return h + "\n";
+}
+
+void TrajectoryColumns::values(const Sample& s, double* o) {
+  if (first_) {
+    P0_ = s.P;
+    L0_ = s.L;
+    first_ = false;
+  }
+  *o++ = s.t;
+  *o++ = s.phase;
+  for (int i = 0; i < 3; ++i) *o++ = s.base_position(i);
+  for (int i = 0; i < 4; ++i) *o++ = s.quaternion(i);
+  const Eigen::Vector3d rpy = matrixToRpy<double>(quaternionToMatrix<double>(s.quaternion));
+  for (int i = 0; i < 3; ++i) *o++ = rpy(i) * kRad2Deg;
+  for (int i = 0; i < 3; ++i) *o++ = s.w_b(i) * kRad2Deg;
+  const int n = static_cast<int>(s.theta.size());
+  for (int k = 0; k < n; ++k) *o++ = s.theta(k) * joint_scale_[k];  // degrees, or metres for prismatic joints
+  for (int k = 0; k < n; ++k) *o++ = s.dtheta(k) * joint_scale_[k];
+  for (int k = 0; k < n; ++k) *o++ = s.tau(k);
+  for (int f = 0; f < s.frames.cols(); ++f)
+    for (int i = 0; i < 3; ++i) *o++ = s.frames(i, f);
+  for (int k = 0; k < s.h.size(); ++k) *o++ = s.h(k);
+  for (int k = 0; k < s.tau_w.size(); ++k) *o++ = s.tau_w(k);
+  for (int i = 0; i < 3; ++i) *o++ = s.com(i);
+  for (int i = 0; i < 3; ++i) *o++ = s.P(i);
+  for (int i = 0; i < 3; ++i) *o++ = s.L(i);
+  *o++ = (s.P - P0_).norm();
+  *o++ = (s.L - L0_).norm();
+  *o++ = s.energy;
+  *o++ = s.quaternion_norm - 1;
+}
+
+void TrajectoryColumns::formatRow(const double* v, std::string& o) const {
+  o.clear();
+  appendNumber(o, v[0]);
+  o += ',';
+  o += phase_fields_[static_cast<size_t>(v[1])];
+  for (int i = 2; i < size(); ++i) {
+    o += ',';
+    appendNumber(o, v[i]);
+  }
+  o += '\n';
+}
+
+CsvWriter::CsvWriter(AtomicFile& file, const Model& model, const std::vector<TorquePhase>& phases)
+    : file_(file), columns_(model, phases), values_(static_cast<size_t>(columns_.size())) {
+  file_.write(columns_.header());
+}
+
+void CsvWriter::write(const Sample& s) {
+  columns_.values(s, values_.data());
+  columns_.formatRow(values_.data(), line_);
+  file_.write(line_);
+  ++rows_;
+}
+
+std::string formatReport(const Plan& plan, const SimResult& r) {
+  std::ostringstream o;
+  const auto& io = plan.options.integrator;
+  o << "rnsim " << RNSIM_VERSION_STRING << ": plan '" << plan.name << "' (" << plan.model.name << ", spatial, "
+    << formulationName(plan.options.formulation) << " formulation, " << methodName(io.method) << " rtol " << num(io.rtol)
+    << " atol " << num(io.atol) << ")\n";
+  int wn = 8;
+  for (const PhaseReport& p : r.phases) wn = std::max(wn, static_cast<int>(p.name.size()));
+  char line[1024];
+  std::snprintf(line, sizeof line, "%-*s %-9s %-11s %10s %10s %10s %10s %10s %10s %10s %8s %8s\n", wn, "phase", "controller",
+                "t [s]", "max turn", "P drift", "L drift", "L scale", "E drift", "joint err", "peak|tRW|", "steps", "wall");
+  o << line;
+  std::snprintf(line, sizeof line, "%-*s %-9s %-11s %10s %10s %10s %10s %10s %10s %10s %8s %8s\n", wn, "", "", "", "[deg]",
+                "[N s]", "[N m s]", "[N m s]", "[J]", "[rad|m]", "[N m]", "", "[ms]");
+  o << line;
+  auto opt = [](double v) { return std::isnan(v) ? std::string("-") : num(v, 3); };
+  for (const PhaseReport& p : r.phases) {
+    std::snprintf(line, sizeof line, "%-*s %-9s %-11s %10.4g %10.3g %10.3g %10.4g %10s %10s %10.4g %8ld %8.2f\n", wn,
+                  p.name.c_str(), p.controller.c_str(), (num(p.t_start, 4) + "-" + num(p.t_end, 4)).c_str(),
+                  p.max_attitude_change_deg, p.max_P_drift, p.max_L_drift, p.momentum_scale, opt(p.max_energy_drift).c_str(),
+                  opt(p.final_joint_error).c_str(), p.peak_wheel_torque, p.steps, p.wall_time * 1e3);
+    o << line;
+  }
+  for (const PhaseReport& p : r.phases)
+    if (p.wheel_momentum_exceeded)
+      o << "wheel momentum: phase '" << p.name << "' reached |h| = " << num(p.peak_wheel_momentum, 4)
+        << " N m s, beyond a wheel's max_momentum\n";
+  std::snprintf(line, sizeof line, "total: %ld steps, %ld rhs evaluations, %ld error-test failures, wall %.2f ms\n",
+                r.stats.steps, r.stats.rhs_evals, r.stats.error_test_failures, r.wall_time * 1e3);
+  o << line;
+  return o.str();
+}
+
+std::string reportJson(const Plan& plan, const SimResult& r, const std::string& csv_path) {
+  auto q = [](const std::string& s) { return jsonStr(s); };
+  auto n = [](double v) { return jsonNum(v); };
+  std::ostringstream o;
+  o << "{\n  \"rnsim_version\": " << q(RNSIM_VERSION_STRING) << ",\n  \"plan\": " << q(plan.name) << ",\n  \"backend\": \"spatial\""
+    << ",\n  \"formulation\": " << q(formulationName(plan.options.formulation)) << ",\n  \"csv\": " << (csv_path.empty() ? "null" : q(csv_path))
+    << ",\n  \"phases\": [";
+  for (size_t i = 0; i < r.phases.size(); ++i) {
+    const PhaseReport& p = r.phases[i];
+    o << (i ? "," : "") << "\n    {\"name\": " << q(p.name) << ", \"controller\": " << q(p.controller) << ", \"t_start_s\": "
+      << n(p.t_start) << ", \"t_end_s\": " << n(p.t_end) << ", \"max_attitude_change_deg\": " << n(p.max_attitude_change_deg)
+      << ", \"max_P_drift_Ns\": " << n(p.max_P_drift) << ", \"max_L_drift_Nms\": " << n(p.max_L_drift)
+      << ", \"momentum_scale_Nms\": " << n(p.momentum_scale) << ", \"max_com_drift_m\": " << n(p.max_com_drift)
+      << ", \"max_energy_drift_J\": " << n(p.max_energy_drift) << ", \"max_quaternion_norm_error\": "
+      << n(p.max_quaternion_norm_error) << ", \"final_joint_error\": " << n(p.final_joint_error)
+      << ", \"peak_wheel_torque_Nm\": " << n(p.peak_wheel_torque) << ", \"peak_wheel_momentum_Nms\": " << n(p.peak_wheel_momentum)
+      << ", \"wheel_momentum_exceeded\": " << (p.wheel_momentum_exceeded ? "true" : "false") << ", \"steps\": " << p.steps
+      << ", \"rhs_evals\": " << p.rhs_evals << ", \"wall_time_s\": " << n(p.wall_time) << "}";
+  }
+  bool ok = true;
+  for (const PhaseReport& p : r.phases) ok = ok && !p.wheel_momentum_exceeded;
+  o << "\n  ],\n  \"constraints_ok\": " << (ok ? "true" : "false") << ",\n  \"steps\": " << r.stats.steps << ",\n  \"rhs_evals\": " << r.stats.rhs_evals << ",\n  \"wall_time_s\": "
+    << n(r.wall_time) << "\n}\n";
+  return o.str();
+}
+
+namespace {
+std::string vec3(const Eigen::Vector3d& v) { return "(" + num(v.x(), 5) + ", " + num(v.y(), 5) + ", " + num(v.z(), 5) + ")"; }
+}  // namespace
+
+struct NullSpace {
+  int rank = 0;
+  Eigen::Vector3d Hw_diagonal;
+};
+
+// Rank of H~_wm with every revolute joint at @p angle rad (prismatic at angle / 10 m).
+NullSpace reactionNullSpace(const Model& m, double angle) {
+  Data d(m);
+  Eigen::VectorXd s = Eigen::VectorXd::Zero(4 + m.nj());
+  s(3) = 1;
+  for (int k = 0; k < m.nj(); ++k) s(4 + k) = prismatic(m, k) ? angle / 10 : angle;
+  reducedDynamics(m, d, s, Eigen::VectorXd::Zero(m.nr()), Eigen::Vector3d::Zero());
+  const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(d.Ht.topRightCorner(3, m.nj())).singularValues();
+  NullSpace ns;
+  for (int i = 0; i < sv.size(); ++i) ns.rank += sv(i) > 1e-9 * std::max(1.0, sv(0));
+  ns.Hw_diagonal = d.Ht.topLeftCorner(3, 3).diagonal();
+  return ns;
+}
+
+std::string describeModel(const Model& m) {
+  std::ostringstream o;
+  o << "robot '" << m.name << "' (spatial): " << m.nb() << " bodies, " << m.nj() << " moving joints, " << m.nw()
+    << " reaction wheels, total mass " << num(m.totalMass()) << " kg\n";
+  char line[512];
+  std::snprintf(line, sizeof line, "%-3s %-14s %-10s %-14s %-22s %-24s %10s %-24s %s\n", "#", "body", "joint", "joint name",
+                "axis", "origin [m]", "mass [kg]", "CoM [m]", "principal inertias [kg m2]");
+  o << line;
+  for (int i = 0; i < m.nb(); ++i) {
+    const Body& b = m.bodies[i];
+    const Eigen::Vector3d e = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(b.inertia).eigenvalues();
+    std::snprintf(line, sizeof line, "%-3d %-14s %-10s %-14s %-22s %-24s %10.6g %-24s %s\n", i, b.name.c_str(),
+                  i == 0 ? "floating" : jointTypeName(b.joint), i == 0 ? "-" : b.joint_name.c_str(),
+                  b.joint == JointType::Fixed ? "-" : vec3(b.axis).c_str(), i == 0 ? "-" : vec3(b.joint_origin).c_str(), b.mass,
+                  vec3(b.com).c_str(), vec3(e).c_str());
+    o << line;
+  }
+  for (const Frame& f : m.frames)
+    o << "frame '" << f.name << "': " << vec3(f.origin) << " m in body '" << m.bodies[f.body].name << "'"
+      << (f.name == m.endEffector().name ? " (end-effector)" : "") << "\n";
+  for (const Wheel& w : m.wheels)
+    o << "wheel '" << w.name << "': axis " << vec3(w.axis) << ", J " << num(w.inertia) << " kg m^2, |tau| <= "
+      << num(w.max_torque) << " N m, |h| <= " << num(w.max_momentum) << " N m s\n";
+  // the reaction null space: dim = n - rank(H~_wm), at zero angles and at a generic posture
+  for (const double angle : {0.0, 0.5}) {
+    const NullSpace ns = reactionNullSpace(m, angle);
+    o << "reaction null space at " << (angle == 0 ? "zero joint angles" : "every joint at 0.5 rad (0.05 m prismatic)")
+      << ": dimension " << m.nj() - ns.rank << " (n = " << m.nj() << ", rank H~_wm = " << ns.rank << "); H~_w diagonal "
+      << vec3(ns.Hw_diagonal) << " kg m^2\n";
+  }
+  return o.str();
+}
+
+}  // namespace rnsim::spatial

@@ -1,0 +1,239 @@
+// Spatial phase plans (include/rnsim/io/spatial_plan.hpp). yaml-cpp here and in the
+// planar parsers only.
+#include "rnsim/io/spatial_plan.hpp"
+
+#include <filesystem>
+
+#include "rnsim/control/registry.hpp"
+#include "rnsim/io/urdf.hpp"
+#include "rnsim/spatial/rotation.hpp"
+#include "yaml_field.hpp"
+
+namespace fs = std::filesystem;
+
+namespace rnsim {
+
+namespace {
+using namespace yamlio;
+}  // namespace
+
+Backend planBackend(const std::string& path) {
+  const YAML::Node root = parseYaml(readTextFile(path, "plan"), path);
+  const Field top(path, root, "", root.Mark());
+  if (!root.IsMap() || !top.has("model") || !top["model"].node().IsMap()) return Backend::Planar;  // the parser explains
+  const Field mf = top["model"];
+  const std::string b = mf.has("backend") ? mf["backend"].choice({"auto", "planar", "spatial"}) : "auto";
+  if (b != "auto") return b == "spatial" ? Backend::Spatial : Backend::Planar;
+  if (!mf.has("urdf")) return Backend::Planar;
+  const std::string urdf = resolveUrdfPath(mf, path);
+  return loadModelAt(mf, [&] { return urdfIsPlanar(urdf); }) ? Backend::Planar : Backend::Spatial;
+}
+
+}  // namespace rnsim
+
+namespace rnsim::spatial {
+
+namespace {
+
+using namespace yamlio;
+
+// One wheel mapping {name, axis, inertia, max_torque, max_momentum}.
+Wheel parseWheel(const Field& f, size_t i) {
+  f.requireMap();
+  f.allowOnly({"name", "axis", "inertia", "max_torque", "max_momentum"});
+  Wheel w;
+  w.name = f.has("name") ? f["name"].text() : "rw" + std::to_string(i + 1);
+  w.axis = f["axis"].vector(3);
+  if (!(w.axis.norm() > 1e-12)) f["axis"].fail("must be a nonzero vector (the spin axis in the base frame)");
+  w.inertia = f["inertia"].positive();
+  if (f.has("max_torque")) w.max_torque = f["max_torque"].positiveOrInfinity();
+  if (f.has("max_momentum")) w.max_momentum = f["max_momentum"].positiveOrInfinity();
+  return w;
+}
+
+// model.wheels: a list, or the path of a sidecar YAML file {wheels: [...]}.
+std::vector<Wheel> parseWheels(const Field& f, const std::string& plan_path, std::string& sidecar) {
+  Field list = f;
+  YAML::Node side;
+  if (f.node().IsScalar()) {
+    fs::path p = f.text();
+    if (p.is_relative()) p = fs::path(plan_path).parent_path() / p;
+    sidecar = p.lexically_normal().string();
+    try {
+      side = parseYaml(readTextFile(sidecar, "wheels"), sidecar);
+    } catch (const PlanError& e) {
+      f.fail(e.what());
+    }
+    const Field top(sidecar, side, "", side.Mark());
+    if (!side.IsMap()) top.fail("a wheel file must be a mapping with the key wheels");
+    top.allowOnly({"wheels"});
+    list = top["wheels"];
+  }
+  if (!list.node().IsSequence()) list.fail("expected a list of wheels (or a wheel file's path), got " + list.shown());
+  if (list.size() > 64) list.fail("at most 64 wheels, got " + std::to_string(list.size()));
+  std::vector<Wheel> w;
+  for (size_t i = 0; i < list.size(); ++i) w.push_back(parseWheel(list.at(i), i));
+  return w;
+}
+
+Model parseSpatialModel(const Field& mf, Plan& plan) {
+  mf.allowOnly({"urdf", "backend", "end_effector", "wheels"});
+  if (mf.has("backend")) mf["backend"].choice({"auto", "planar", "spatial"});
+  plan.urdf_path = resolveUrdfPath(mf, plan.path);
+  UrdfOptions uo;
+  if (mf.has("end_effector")) {
+    const Field ee = mf["end_effector"];
+    ee.allowOnly({"link", "offset"});
+    uo.end_effector_link = ee["link"].text();
+    if (ee.has("offset")) uo.end_effector_offset = ee["offset"].vector(3);
+  }
+  Model m = loadModelAt(mf, [&] { return loadUrdf(plan.urdf_path, uo); });
+  if (m.nj() < 1) mf["urdf"].fail("the robot has no moving joint");
+  if (!mf.has("wheels")) return m;
+  const Field wf = mf["wheels"];
+  const std::vector<Wheel> wheels = parseWheels(wf, plan.path, plan.wheels_path);
+  try {
+    return withWheels(m, wheels);
+  } catch (const ModelError& e) {
+    wf.fail(e.what());
+  }
+}
+
+// A joint vector in plan units (degrees or metres) to SI.
+Eigen::VectorXd jointVector(const Field& f, const Model& m, double deg_scale = kDeg) {
+  Eigen::VectorXd v = f.vector(m.nj());
+  for (int k = 0; k < m.nj(); ++k)
+    if (m.bodies[m.dof_body[k]].joint == JointType::Revolute) v(k) *= deg_scale;
+  return v;
+}
+
+// A per-joint gain: one number for all joints or a list of n.
+Eigen::VectorXd gains(const Field& f, int n) {
+  if (f.node().IsScalar()) return Eigen::VectorXd::Constant(n, f.nonNegative());
+  Eigen::VectorXd g = f.vector(n);
+  for (int k = 0; k < n; ++k)
+    if (g(k) < 0) f.at(k).fail("gains must be >= 0, got " + f.at(k).shown());
+  return g;
+}
+
+void parseInitial(const Field& in, Plan& plan) {
+  const Model& m = plan.model;
+  in.allowOnly({"joints_deg", "rates_deg_s", "base_rate_deg_s", "base_rpy_deg", "wheel_momentum_Nms"});
+  plan.initial.theta = jointVector(in["joints_deg"], m);
+  plan.initial.dtheta = in.has("rates_deg_s") ? jointVector(in["rates_deg_s"], m) : Eigen::VectorXd::Zero(m.nj());
+  if (in.has("base_rate_deg_s")) plan.initial.w_b = in["base_rate_deg_s"].vector(3) * kDeg;
+  if (in.has("base_rpy_deg")) {
+    const Eigen::Vector3d r = in["base_rpy_deg"].vector(3) * kDeg;
+    plan.initial.quaternion = matrixToQuaternion<double>(rpyToMatrix<double>(r(0), r(1), r(2)));
+  }
+  plan.initial.h = in.has("wheel_momentum_Nms") ? in["wheel_momentum_Nms"].vector(m.nw()) : Eigen::VectorXd::Zero(m.nw());
+}
+
+void parseSimulation(const Field& s, Plan& plan) {
+  s.allowOnly({"formulation", "output_dt", "quaternion_gain", "max_output_gb"});
+  SimOptions& o = plan.options;
+  if (s.has("formulation")) o.formulation = s["formulation"].choice({"reduced", "full"}) == "full" ? Formulation::Full : Formulation::Reduced;
+  o.output_dt = positiveOr(s, "output_dt", o.output_dt);
+  o.quaternion_gain = nonNegativeOr(s, "quaternion_gain", o.quaternion_gain);
+  plan.max_output_gb = positiveOr(s, "max_output_gb", plan.max_output_gb);
+}
+
+// payload: {mass, frame, com, inertia: [ixx, iyy, izz, ixy, ixz, iyz]}
+Payload parsePayload(const Field& f, const Model& m) {
+  f.allowOnly({"mass", "frame", "com", "inertia"});
+  Payload p;
+  p.mass = f["mass"].positive();
+  const std::string frame = f.has("frame") ? f["frame"].text() : m.endEffector().name;
+  try {
+    p.frame = m.frameIndex(frame);
+  } catch (const ModelError& e) {
+    f["frame"].fail(e.what());
+  }
+  if (f.has("com")) p.com = f["com"].vector(3);
+  if (f.has("inertia")) {
+    const Eigen::VectorXd i = f["inertia"].vector(6);
+    p.inertia << i(0), i(3), i(4), i(3), i(1), i(5), i(4), i(5), i(2);
+    const std::string problem = inertiaProblem(p.inertia);
+    if (!problem.empty()) f["inertia"].fail("[ixx, iyy, izz, ixy, ixz, iyz] " + problem);
+  }
+  return p;
+}
+
+TorquePhase parsePhase(const Field& f, size_t i, const Model& m) {
+  f.requireMap();
+  TorquePhase ph;
+  ph.name = f.has("name") ? f["name"].text() : "phase" + std::to_string(i + 1);
+  ph.duration = f["duration"].positive();
+  const std::string c = f.has("controller") ? f["controller"].text() : "";
+  const std::vector<std::string> common = {"name", "duration", "controller", "wheel_torques_Nm", "payload"};
+  std::vector<std::string> keys = common;
+  if (c == "torque") {
+    keys.push_back("torques");
+    f.allowOnly(keys);
+    ph.torque = f["torques"].vector(m.nj());
+  } else if (c == "joint_pd") {
+    for (const char* k : {"goal", "kp", "kd", "ramp_time"}) keys.push_back(k);
+    f.allowOnly(keys);
+    const Field goal = f["goal"];
+    goal.allowOnly({"joints_deg"});
+    ph.law = TorquePhase::Law::JointPd;
+    ph.goal = jointVector(goal["joints_deg"], m);
+    ph.kp = gains(f["kp"], m.nj());
+    ph.kd = gains(f["kd"], m.nj());
+    ph.ramp_time = nonNegativeOr(f, "ramp_time", 0);
+  } else {
+    const std::vector<std::string> planar = rnsim::controllerNames();
+    if (std::find(planar.begin(), planar.end(), c) != planar.end())
+      f["controller"].fail("'" + c + "' is a planar controller and this robot is spatial (its URDF leaves the xy plane; "
+                           "model.backend: planar forces the planar reading); spatial plans use: " + join(controllerNames()));
+    f["controller"].choice(controllerNames());  // the message lists them and suggests the closest
+  }
+  if (f.has("wheel_torques_Nm")) ph.wheel_torque = f["wheel_torques_Nm"].vector(m.nw());
+  if (f.has("payload")) ph.payload = parsePayload(f["payload"], m);
+  return ph;
+}
+
+}  // namespace
+
+std::vector<std::string> controllerNames() { return {"torque", "joint_pd"}; }
+
+std::string Plan::defaultCsvPath() const {
+  fs::path p(path);
+  p.replace_extension(".csv");
+  return p.string();
+}
+
+Plan loadPlanString(const std::string& yaml, const std::string& path) {
+  const YAML::Node root = parseYaml(yaml, path);
+  const Field top(path, root, "", root.Mark());
+  if (!root.IsMap()) top.fail("a plan must be a mapping with keys model, initial, phases, ...");
+  top.allowOnly({"name", "model", "initial", "simulation", "integrator", "phases"});
+  Plan plan;
+  plan.path = path;
+  plan.name = top.has("name") ? top["name"].text() : fs::path(path).stem().string();
+  plan.model = parseSpatialModel(top["model"], plan);
+  parseInitial(top["initial"], plan);
+  if (top.has("simulation")) parseSimulation(top["simulation"], plan);
+  if (top.has("integrator")) parseIntegrator(top["integrator"], plan.options.integrator);
+  const Field phs = top["phases"];
+  if (!phs.node().IsSequence() || phs.size() == 0) phs.fail("expected a non-empty list of phases, got " + phs.shown());
+  double total = 0;
+  for (size_t i = 0; i < phs.size(); ++i) {
+    plan.phases.push_back(parsePhase(phs.at(i), i, plan.model));
+    for (size_t j = 0; j + 1 < plan.phases.size(); ++j)
+      if (plan.phases[j].name == plan.phases.back().name) phs.at(i)["name"].fail("duplicate phase name '" + plan.phases.back().name + "'");
+    total += plan.phases.back().duration;
+  }
+  // 20 bytes per value is generous for "%.10g," fields
+  const double cols = 30 + 3.0 * plan.model.nj() + 2.0 * plan.model.nw() + 3.0 * plan.model.frames.size();
+  const double gb = (total / plan.options.output_dt + 2.0 * phs.size()) * cols * 20 / 1e9;
+  if (gb > plan.max_output_gb)
+    (top.has("simulation") && top["simulation"].has("output_dt") ? top["simulation"]["output_dt"] : phs)
+        .fail("the trajectory CSV would be about " + fmt(gb) + " GB (more than simulation.max_output_gb = " +
+              fmt(plan.max_output_gb) + "): raise output_dt or shorten the phases");
+  return plan;
+}
+
+Plan loadPlan(const std::string& path) { return loadPlanString(readTextFile(path, "plan"), path); }
+
+}  // namespace rnsim::spatial

@@ -1,0 +1,4 @@
+model: {urdf: ../../../models/sat7.urdf, wheels: no_such_wheels.yaml}
+initial: {joints_deg: [0, 30, 0, -60, 0, 40, 0]}
+phases:
+  - {name: push, duration: 5, controller: torque, torques: [0, 0, 0, 0, 0, 0, 0]}
