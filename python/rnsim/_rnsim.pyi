@@ -10,6 +10,10 @@ Array = npt.NDArray[np.float64]
 
 __version__: str
 
+import types
+
+spatial: types.ModuleType  # typed in rnsim/spatial.pyi (what users import: rnsim.spatial)
+
 class Model:
     @property
     def name(self) -> str: ...

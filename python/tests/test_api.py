@@ -21,8 +21,19 @@ def test_every_public_name_has_a_docstring():
 def test_stubs_declare_the_extension():
     stub = ast.parse((pathlib.Path(rnsim.__file__).parent / "_rnsim.pyi").read_text())
     declared = {n.name for n in stub.body if isinstance(n, (ast.FunctionDef, ast.ClassDef))}
+    declared |= {n.target.id for n in stub.body if isinstance(n, ast.AnnAssign)}
     public = {n for n in dir(_rnsim) if not n.startswith("_")}
     assert public - declared == set()
+
+
+def test_spatial_stubs_and_docstrings():
+    import rnsim.spatial as sp
+    stub = ast.parse((pathlib.Path(rnsim.__file__).parent / "spatial.pyi").read_text())
+    declared = {n.name for n in stub.body if isinstance(n, (ast.FunctionDef, ast.ClassDef))}
+    assert set(sp.__all__) - declared == set()
+    assert {n for n in dir(_rnsim.spatial) if not n.startswith("_")} - declared == set()
+    missing = [n for n in sp.__all__ if not (getattr(sp, n).__doc__ or "").strip()]
+    assert not missing, missing
 
 
 def test_version_is_the_projects():
