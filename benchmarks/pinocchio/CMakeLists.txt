@@ -10,7 +10,7 @@ endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 find_package(pinocchio REQUIRED)
 find_package(benchmark REQUIRED)
-add_executable(rnsim_vs_pinocchio bench_vs_pinocchio.cpp)
+add_executable(rnsim_vs_pinocchio bench_vs_pinocchio.cpp bench_spatial_vs_pinocchio.cpp)
 # rnsim's header-only core, built with the same Eigen (the wheel's) and the same flags
 target_include_directories(rnsim_vs_pinocchio PRIVATE ${RNSIM_SOURCE_DIR}/include ${RNSIM_BINARY_DIR}/include)
 target_link_libraries(rnsim_vs_pinocchio PRIVATE pinocchio::pinocchio benchmark::benchmark)
