@@ -69,11 +69,26 @@ TrajectoryColumns::TrajectoryColumns(const Model& model, const std::vector<Phase
   empty_if_nan_[ee_error] = empty_if_nan_[target] = empty_if_nan_[target + 1] = 1;
 }
 
-std::string TrajectoryColumns::header() const {
+std::string csvHeaderLine(const std::vector<std::string>& names) {
   std::string h;
-  for (size_t i = 0; i < names_.size(); ++i) h += (i ? "," : "") + csvField(names_[i]);
+  for (size_t i = 0; i < names.size(); ++i) h += (i ? "," : "") + csvField(names[i]);
   return h + "\n";
 }
+
+void formatCsvRow(const double* v, int n, const std::vector<std::string>& phase_fields, const unsigned char* empty_if_nan,
+                  std::string& o) {
+  o.clear();
+  appendNumber(o, v[0]);
+  o += ',';
+  o += phase_fields[static_cast<size_t>(v[1])];
+  for (int i = 2; i < n; ++i) {
+    o += ',';
+    if (!(empty_if_nan && empty_if_nan[i] && std::isnan(v[i]))) appendNumber(o, v[i]);
+  }
+  o += '\n';
+}
+
+std::string TrajectoryColumns::header() const { return csvHeaderLine(names_); }
 
 void TrajectoryColumns::values(const Sample& s, double* o) {
   if (first_) {
@@ -100,17 +115,7 @@ void TrajectoryColumns::values(const Sample& s, double* o) {
 }
 
 void TrajectoryColumns::formatRow(const double* v, std::string& o) const {
-  o.clear();
-  appendNumber(o, v[0]);
-  o += ',';
-  o += phase_fields_[static_cast<size_t>(v[1])];
-  const int n = size();
-  const unsigned char* empty = empty_if_nan_.data();
-  for (int i = 2; i < n; ++i) {
-    o += ',';
-    if (!(empty[i] && std::isnan(v[i]))) appendNumber(o, v[i]);
-  }
-  o += '\n';
+  formatCsvRow(v, size(), phase_fields_, empty_if_nan_.data(), o);
 }
 
 CsvWriter::CsvWriter(AtomicFile& file, const Model& model, const std::vector<Phase>& phases)

@@ -41,11 +41,7 @@ TrajectoryColumns::TrajectoryColumns(const Model& m, const std::vector<TorquePha
   for (const TorquePhase& p : phases) phase_fields_.push_back(csvField(p.name));
 }
 
-std::string TrajectoryColumns::header() const {
-  std::string h;
-  for (size_t i = 0; i < names_.size(); ++i) h += (i ? "," : "") + csvField(names_[i]);
-  return h + "\n";
-}
+std::string TrajectoryColumns::header() const { return csvHeaderLine(names_); }
 
 void TrajectoryColumns::values(const Sample& s, double* o) {
   if (first_) {
@@ -78,15 +74,7 @@ void TrajectoryColumns::values(const Sample& s, double* o) {
 }
 
 void TrajectoryColumns::formatRow(const double* v, std::string& o) const {
-  o.clear();
-  appendNumber(o, v[0]);
-  o += ',';
-  o += phase_fields_[static_cast<size_t>(v[1])];
-  for (int i = 2; i < size(); ++i) {
-    o += ',';
-    appendNumber(o, v[i]);
-  }
-  o += '\n';
+  formatCsvRow(v, size(), phase_fields_, nullptr, o);
 }
 
 CsvWriter::CsvWriter(AtomicFile& file, const Model& model, const std::vector<TorquePhase>& phases)

@@ -64,6 +64,15 @@ inline int csvColumnCount(const Model& model) { return 19 + 5 * model.nj(); }
 /// a quote, a carriage return or a newline; unchanged otherwise.
 std::string csvField(const std::string& field);
 
+/// The CSV header line of @p names (RFC 4180 quoting, with newline).
+std::string csvHeaderLine(const std::vector<std::string>& names);
+
+/// One trajectory CSV row (with newline) of the @p n values @p v: v[0] the time, v[1] the
+/// phase index (written as @p phase_fields[v[1]], already CSV-quoted), the rest numbers;
+/// a NaN value is an empty field where @p empty_if_nan (may be null) is nonzero.
+void formatCsvRow(const double* v, int n, const std::vector<std::string>& phase_fields, const unsigned char* empty_if_nan,
+                  std::string& out);
+
 /// Appends @p v as printf's "%.10g" would write it (the same text as std::to_chars with
 /// general format and precision 10, several times faster; CSV formatting is a large part
 /// of a run). NaN/inf as "nan"/"inf".

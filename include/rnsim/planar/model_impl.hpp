@@ -97,22 +97,11 @@ inline Model ModelBuilder::build() const {
     throw ModelError("model '" + name_ + "': " + std::to_string(specs_.size()) + " bodies, more than " +
                      std::to_string(kMaxBodies) + " (Data holds dense (3+n)^2 matrices: a 20,000-link model would need "
                      "tens of GB)");
-  // children lists, then a depth-first preorder from the base
   std::map<std::string, int> index;
   for (int i = 0; i < static_cast<int>(specs_.size()); ++i) index[specs_[i].name] = i;
-  std::vector<std::vector<int>> children(specs_.size());
-  for (int i = 1; i < static_cast<int>(specs_.size()); ++i) children[index.at(specs_[i].parent)].push_back(i);
-
   Model m;
   m.name = name_;
-  std::vector<int> order;  // depth-first preorder, iterative (a 50,000-deep chain needs no stack)
-  std::vector<int> stack{0};
-  while (!stack.empty()) {
-    const int s = stack.back();
-    stack.pop_back();
-    order.push_back(s);
-    for (auto it = children[s].rbegin(); it != children[s].rend(); ++it) stack.push_back(*it);
-  }
+  const std::vector<int> order = detail::preorder(specs_);  // depth-first, iterative
   std::map<int, int> new_index;
   for (int i = 0; i < static_cast<int>(order.size()); ++i) new_index[order[i]] = i;
   for (int i = 0; i < static_cast<int>(order.size()); ++i) {
@@ -136,12 +125,7 @@ inline Model ModelBuilder::build() const {
     }
     m.bodies.push_back(b);
   }
-  // in preorder a subtree is contiguous: its last body is the largest last of its children (O(n))
-  for (int i = 0; i < m.nb(); ++i) m.bodies[i].last_descendant = i;
-  for (int i = m.nb() - 1; i > 0; --i) {
-    Body& p = m.bodies[m.bodies[i].parent];
-    p.last_descendant = std::max(p.last_descendant, m.bodies[i].last_descendant);
-  }
+  detail::setSubtreeRanges(m.bodies);
   // support of a body: its parent's, then its own dof (parents come first in preorder)
   m.support.resize(m.nb());
   m.support[0] = {0, 1, 2};

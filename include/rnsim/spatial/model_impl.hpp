@@ -148,22 +148,6 @@ inline Model withWheels(const Model& model, const std::vector<Wheel>& wheels) {
 
 namespace detail {
 
-// Depth-first preorder of the specs (children in the order they were added), iterative.
-inline std::vector<int> preorder(const std::vector<BodySpec>& specs) {
-  std::map<std::string, int> index;
-  for (int i = 0; i < static_cast<int>(specs.size()); ++i) index[specs[i].name] = i;
-  std::vector<std::vector<int>> children(specs.size());
-  for (int i = 1; i < static_cast<int>(specs.size()); ++i) children[index.at(specs[i].parent)].push_back(i);
-  std::vector<int> order, stack{0};
-  while (!stack.empty()) {
-    const int s = stack.back();
-    stack.pop_back();
-    order.push_back(s);
-    for (auto it = children[s].rbegin(); it != children[s].rend(); ++it) stack.push_back(*it);
-  }
-  return order;
-}
-
 // A moving joint must be able to accelerate: the body it moves has inertia about (or mass
 // along) its axis, else the articulated inertia S^T I S of a leaf is 0.
 inline void checkJointInertia(const std::string& model, const Body& b) {
@@ -185,7 +169,7 @@ inline Model ModelBuilder::build() const {
   if (specs_.size() > static_cast<size_t>(kMaxBodies))
     throw ModelError("model '" + name_ + "': " + std::to_string(specs_.size()) + " bodies, more than " +
                      std::to_string(kMaxBodies));
-  const std::vector<int> order = detail::preorder(specs_);
+  const std::vector<int> order = rnsim::detail::preorder(specs_);
   std::map<std::string, int> new_index;
   for (int i = 0; i < static_cast<int>(order.size()); ++i) new_index[specs_[order[i]].name] = i;
   Model m;
@@ -211,11 +195,7 @@ inline Model ModelBuilder::build() const {
     }
     m.bodies.push_back(b);
   }
-  for (int i = 0; i < m.nb(); ++i) m.bodies[i].last_descendant = i;
-  for (int i = m.nb() - 1; i > 0; --i) {
-    Body& p = m.bodies[m.bodies[i].parent];
-    p.last_descendant = std::max(p.last_descendant, m.bodies[i].last_descendant);
-  }
+  rnsim::detail::setSubtreeRanges(m.bodies);
   for (const FrameSpec& f : frames_) m.frames.push_back({f.name, m.bodyIndex(f.body), f.rotation, f.origin});
   if (ee_frame_.empty()) {
     m.frames.push_back({"end_effector", m.nb() - 1, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero()});

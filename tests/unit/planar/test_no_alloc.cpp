@@ -101,3 +101,64 @@ TEST(NoAlloc, SimulatorPhasesAllocateNothing) {
     }
   }
 }
+
+// The spatial backend: every algorithm and the spatial simulator's right-hand side, once
+// Data (and the simulator) are built, on the 7-DOF satellite with wheels and random trees.
+TEST(NoAlloc, SpatialAlgorithmsAndSimulatorRhs) {
+  namespace sp = rnsim::spatial;
+  for (int n : {7, 24}) {
+    sp::Model m = n == 7 ? sp::loadUrdf(RNSIM_MODELS_DIR "/sat7.urdf") : sp::spatialChain(n);
+    sp::Wheel w;
+    w.name = "rw";
+    w.inertia = 0.05;
+    m = sp::withWheels(m, {w});
+    sp::Data d(m);
+    std::mt19937 rng(3);
+    Eigen::VectorXd q = rnsim_test::randomVector(rng, m.nq(), -1, 1);
+    q.segment<4>(3).normalize();
+    const Eigen::VectorXd v = rnsim_test::randomVector(rng, m.nv(), -1, 1), tau = rnsim_test::randomVector(rng, m.nv(), -1, 1);
+    const Eigen::VectorXd s = q.tail(4 + m.nj()), rd = v.tail(m.nr()), tau_r = tau.tail(m.nr());
+    const Eigen::VectorXd h = Eigen::VectorXd::Ones(1), tw = Eigen::VectorXd::Zero(1);
+    const Eigen::Vector3d g(0.1, 0.2, 0.3);
+    Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, m.nv()), Jr(6, m.nr());
+    sp::SimOptions opt;
+    sp::Simulator sim(m, opt);
+    sp::TorquePhase ph;
+    ph.name = "pd";
+    ph.duration = 1;
+    ph.law = sp::TorquePhase::Law::JointPd;
+    ph.goal = Eigen::VectorXd::Zero(m.nj());
+    ph.kp = ph.kd = Eigen::VectorXd::Ones(m.nj());
+    ph.ramp_time = 0.5;
+    ph.wheel_torque = Eigen::VectorXd::Ones(1);
+    sp::InitialState in;
+    in.theta = s.tail(m.nj());
+    const Eigen::VectorXd y0 = sim.initialState(in);
+    Eigen::VectorXd yd(y0.size());
+    sim.rhs(ph, y0, 0.1, y0, yd);  // first call records the phase
+    const long count = allocationsIn([&] {
+      Eigen::internal::set_is_malloc_allowed(false);
+      for (int rep = 0; rep < 3; ++rep) {
+        sp::massMatrix(m, d, q);
+        sp::inverseDynamics(m, d, q, v, tau);
+        sp::nonlinearEffects(m, d, q, v);
+        sp::forwardDynamicsAba(m, d, q, v, tau);
+        sp::forwardDynamics(m, d, q, v, tau);
+        sp::frameJacobian(m, d, m.ee_frame, J);
+        sp::comJacobian(m, d);
+        sp::centroidalMomentum(m, d, h);
+        (void)sp::kineticEnergy(m, d);
+        (void)sp::wheelBaseMoment(m, v.segment<3>(3), h, tw);
+        sp::reducedDynamics(m, d, s, rd, g);
+        sp::reducedFrameJacobian(m, d, m.ee_frame, Jr);
+        sp::reducedForwardDynamics(m, d, s, rd, g, tau_r);
+        sp::reducedForwardDynamicsAba(m, d, s, rd, g, tau_r);
+        sp::massMatrix(m, d, q);
+        sp::generalizedJacobian(m, d, m.ee_frame);
+        sim.rhs(ph, y0, 0.2, y0, yd);
+      }
+      Eigen::internal::set_is_malloc_allowed(true);
+    });
+    EXPECT_EQ(count, 0) << "n " << n;
+  }
+}

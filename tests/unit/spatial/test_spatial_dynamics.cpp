@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "random_tree.hpp"
+#include "rnsim/math/dual.hpp"
 
 using namespace rnsim::spatial;
 using rnsim_test::randomState;
@@ -267,6 +268,38 @@ TEST(SpatialRotation, ConversionsRoundTrip) {
   const Quat4Tpl<double> qz = matrixToQuaternion<double>(rpyToMatrix<double>(0, 0, M_PI / 2));
   EXPECT_NEAR(qz(2), std::sqrt(0.5), 1e-15);
   EXPECT_NEAR(qz(3), std::sqrt(0.5), 1e-15);
+}
+
+}  // namespace
+
+namespace {
+
+// The algorithms are templates on Scalar: with Dual<double> they carry the exact
+// derivative along a direction, which must match central differences of the double
+// results (forward-mode AD through ABA, the reduced model and the momentum).
+TEST(SpatialDual, DerivativesMatchFiniteDifferences) {
+  using DualD = rnsim::Dual<double>;
+  const Model m = randomTree(7, 99, 3);
+  const ModelTpl<DualD> dm = m.cast<DualD>();
+  Data d(m);
+  DataTpl<DualD> dd(dm);
+  Eigen::VectorXd q, v;
+  randomState(m, 21, q, v);
+  const Eigen::VectorXd s = q.tail(4 + m.nj()), rd = v.tail(m.nr());
+  const Eigen::VectorXd dir = Eigen::VectorXd::LinSpaced(s.size(), -1, 1);  // along s
+  const Eigen::VectorXd tau = Eigen::VectorXd::LinSpaced(m.nr(), 1, -1);
+  const Eigen::Vector3d g(0.3, 0.1, -0.2);
+  Eigen::Matrix<DualD, Eigen::Dynamic, 1> sd(s.size());
+  for (int i = 0; i < s.size(); ++i) sd(i) = DualD(s(i), dir(i));
+  const Eigen::Matrix<DualD, Eigen::Dynamic, 1> rdd =
+      reducedForwardDynamicsAba(dm, dd, sd, rd.cast<DualD>().eval(), g.cast<DualD>().eval(), tau.cast<DualD>().eval());
+  const double h = 1e-6;
+  const Eigen::VectorXd fp = reducedForwardDynamicsAba(m, d, (s + h * dir).eval(), rd, g, tau);
+  const Eigen::VectorXd fm = reducedForwardDynamicsAba(m, d, (s - h * dir).eval(), rd, g, tau);
+  const Eigen::VectorXd fd = (fp - fm) / (2 * h);
+  for (int i = 0; i < m.nr(); ++i) EXPECT_NEAR(rdd(i).d, fd(i), 1e-6 * (1 + fd.cwiseAbs().maxCoeff())) << i;
+  const Eigen::VectorXd f0 = reducedForwardDynamicsAba(m, d, s, rd, g, tau);
+  for (int i = 0; i < m.nr(); ++i) EXPECT_NEAR(rdd(i).v, f0(i), 1e-12 * (1 + f0.cwiseAbs().maxCoeff()));
 }
 
 }  // namespace
