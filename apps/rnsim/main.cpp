@@ -22,10 +22,11 @@ int main(int argc, char** argv) {
       "rnsim " RNSIM_VERSION_STRING
       ": reactionless control of a free-floating space robot.\n"
       "Simulates a phase plan (YAML) on a planar robot (URDF) and writes the trajectory CSV\n"
-      "and a per-phase report.\n\n"
+      "and a per-phase report. Spatial robots (6-DOF base; a URDF that leaves the xy plane, or\n"
+      "model.backend: spatial) run torque-driven plans (docs/spatial.md).\n\n"
       "  rnsim PLAN.yaml [options]     same as: rnsim run PLAN.yaml [options]\n"
       "  rnsim check PLAN.yaml         validate a plan without simulating\n"
-      "  rnsim model ROBOT.urdf        print the parsed robot\n"
+      "  rnsim model ROBOT.urdf        print the parsed robot (planar or spatial)\n"
       "  rnsim sweep SWEEP.yaml        many PTP cases in parallel (accessible-area sweeps)\n"
       "  rnsim sweep-merge -o OUT SHARDS...   join sweep shards\n"
       "  rnsim controllers             the controllers a plan can use, with their keys\n\n"

@@ -37,16 +37,34 @@ Vector6Tpl<Scalar> crossForce(const Vector6Tpl<Scalar>& m, const Vector6Tpl<Scal
 }
 
 /// Spatial inertia about a point O of a body with mass @p m, CoM @p c (relative to O) and
-/// rotational inertia @p Ic about the CoM (all in the same axes):
-/// [[Ic - m [c]x^2, m [c]x], [-m [c]x, m 1]].
+/// rotational inertia @p Ic about the CoM (all in the same axes), written into @p M:
+/// [[Ic - m [c]x^2, m [c]x], [-m [c]x, m 1]]. In place, entry by entry: this runs for every
+/// body in every kinematics pass.
+template <typename Scalar>
+void setSpatialInertia(Matrix6Tpl<Scalar>& M, const Scalar& m, const Vector3Tpl<Scalar>& c, const Matrix3Tpl<Scalar>& Ic) {
+  // -m [c]x^2 = m (|c|^2 1 - c c^T)
+  const Scalar h0 = m * c(0), h1 = m * c(1), h2 = m * c(2);
+  const Scalar mc2 = h0 * c(0) + h1 * c(1) + h2 * c(2);
+  M(0, 0) = Ic(0, 0) + mc2 - h0 * c(0);
+  M(1, 1) = Ic(1, 1) + mc2 - h1 * c(1);
+  M(2, 2) = Ic(2, 2) + mc2 - h2 * c(2);
+  M(0, 1) = M(1, 0) = Ic(0, 1) - h0 * c(1);
+  M(0, 2) = M(2, 0) = Ic(0, 2) - h0 * c(2);
+  M(1, 2) = M(2, 1) = Ic(1, 2) - h1 * c(2);
+  const Scalar z(0);
+  M(0, 3) = z, M(0, 4) = -h2, M(0, 5) = h1;  // m [c]x
+  M(1, 3) = h2, M(1, 4) = z, M(1, 5) = -h0;
+  M(2, 3) = -h1, M(2, 4) = h0, M(2, 5) = z;
+  for (int r = 0; r < 3; ++r)
+    for (int k = 0; k < 3; ++k) M(3 + r, k) = M(k, 3 + r);  // -m [c]x = (m [c]x)^T
+  M.template bottomRightCorner<3, 3>() = m * Matrix3Tpl<Scalar>::Identity();
+}
+
+/// The spatial inertia of setSpatialInertia, returned.
 template <typename Scalar>
 Matrix6Tpl<Scalar> spatialInertia(const Scalar& m, const Vector3Tpl<Scalar>& c, const Matrix3Tpl<Scalar>& Ic) {
-  const Matrix3Tpl<Scalar> C = skew<Scalar>(c);
   Matrix6Tpl<Scalar> M;
-  M.template topLeftCorner<3, 3>() = Ic - m * C * C;
-  M.template topRightCorner<3, 3>() = m * C;
-  M.template bottomLeftCorner<3, 3>() = -m * C;
-  M.template bottomRightCorner<3, 3>() = m * Matrix3Tpl<Scalar>::Identity();
+  setSpatialInertia(M, m, c, Ic);
   return M;
 }
 

@@ -53,12 +53,11 @@ Vector3Tpl<Scalar> wheelBaseMoment(const ModelTpl<Scalar>& model, const Eigen::M
   return -(tv + w.cross(hv));
 }
 
-/// Mass matrix H(q) (nv x nv, symmetric positive definite) by the composite-rigid-body
-/// algorithm into data.H; returns it. Runs forwardKinematics.
-template <typename Scalar, typename DQ>
-const typename DataTpl<Scalar>::MatrixX& massMatrix(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
-                                                    const Eigen::MatrixBase<DQ>& q) {
-  forwardKinematics(model, data, q);
+namespace detail {
+
+// The composite-rigid-body passes into data.H; requires forwardKinematics.
+template <typename Scalar>
+void crbaPasses(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data) {
   for (int i = 0; i < model.nb(); ++i) data.Ic[i] = data.I[i];
   for (int i = model.nb() - 1; i > 0; --i) data.Ic[model.bodies[i].parent] += data.Ic[i];
   auto& H = data.H;
@@ -67,7 +66,7 @@ const typename DataTpl<Scalar>::MatrixX& massMatrix(const ModelTpl<Scalar>& mode
   for (int i = model.nb() - 1; i > 0; --i) {
     const int k = model.bodies[i].dof;
     if (k < 0) continue;
-    const Vector6Tpl<Scalar> F = data.Ic[i] * data.S[i];
+    const Vector6Tpl<Scalar> F = data.Ic[i].lazyProduct(data.S[i]);
     H(6 + k, 6 + k) = data.S[i].dot(F);
     for (int j = model.bodies[i].parent; j > 0; j = model.bodies[j].parent) {
       const int kj = model.bodies[j].dof;
@@ -82,7 +81,76 @@ const typename DataTpl<Scalar>::MatrixX& massMatrix(const ModelTpl<Scalar>& mode
   T.template topRightCorner<3, 3>() = R;
   T.template bottomLeftCorner<3, 3>() = R;
   H.template topLeftCorner<6, 6>() = T.transpose() * data.Ic[0] * T;
-  return H;
+}
+
+// The Newton-Euler passes for accelerations @p a into data.tau; requires forwardKinematics
+// and forwardVelocities.
+template <typename Scalar, typename DA>
+void rneaPasses(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const Eigen::MatrixBase<DA>& a) {
+  data.a[0] = detail::baseLocalToSpatial<Scalar>(data.R[0], a);
+  data.f[0] = data.I[0].lazyProduct(data.a[0]) + crossForce<Scalar>(data.v[0], data.I[0].lazyProduct(data.v[0]));
+  for (int i = 1; i < model.nb(); ++i) {
+    const BodyTpl<Scalar>& b = model.bodies[i];
+    data.a[i] = data.a[b.parent] + data.c[i];
+    if (b.dof >= 0) data.a[i] += data.S[i] * a(6 + b.dof);
+    data.f[i] = data.I[i].lazyProduct(data.a[i]) + crossForce<Scalar>(data.v[i], data.I[i].lazyProduct(data.v[i]));
+  }
+  for (int i = model.nb() - 1; i > 0; --i) {
+    const BodyTpl<Scalar>& b = model.bodies[i];
+    if (b.dof >= 0) data.tau(6 + b.dof) = data.S[i].dot(data.f[i]);
+    data.f[b.parent] += data.f[i];
+  }
+  data.tau.template head<6>() = detail::baseForceToLocal<Scalar>(data.R[0], data.f[0]);
+}
+
+// The articulated-body passes for generalized forces @p tau into data.ddq; requires
+// forwardKinematics and forwardVelocities. (6 x 6 times 6 products as lazyProduct: unrolled
+// coefficient by coefficient, faster at this size than Eigen's general product kernel.)
+template <typename Scalar, typename DT>
+void abaPasses(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const Eigen::MatrixBase<DT>& tau) {
+  for (int i = 0; i < model.nb(); ++i) {
+    data.Ic[i] = data.I[i];
+    data.f[i] = crossForce<Scalar>(data.v[i], data.I[i].lazyProduct(data.v[i]));
+  }
+  data.f[0] -= detail::baseLocalToSpatial<Scalar>(data.R[0], tau);  // the base's applied wrench
+  for (int i = model.nb() - 1; i > 0; --i) {
+    const BodyTpl<Scalar>& b = model.bodies[i];
+    if (b.dof < 0) {  // rigidly attached: its inertia and bias force pass to the parent
+      data.Ic[b.parent] += data.Ic[i];
+      data.f[b.parent] += data.f[i];
+      continue;
+    }
+    data.U[i] = data.Ic[i].lazyProduct(data.S[i]);
+    data.Dinv(i) = Scalar(1) / data.S[i].dot(data.U[i]);
+    data.u(i) = tau(6 + b.dof) - data.S[i].dot(data.f[i]);
+    data.Ic[i].noalias() -= (data.Dinv(i) * data.U[i]) * data.U[i].transpose();
+    data.f[i].noalias() += data.Ic[i].lazyProduct(data.c[i]) + (data.u(i) * data.Dinv(i)) * data.U[i];
+    data.Ic[b.parent] += data.Ic[i];
+    data.f[b.parent] += data.f[i];
+  }
+  data.llt_base.compute(data.Ic[0]);
+  data.a[0] = -data.llt_base.solve(data.f[0]);
+  for (int i = 1; i < model.nb(); ++i) {
+    const BodyTpl<Scalar>& b = model.bodies[i];
+    data.a[i] = data.a[b.parent] + data.c[i];
+    if (b.dof < 0) continue;
+    const Scalar qdd = (data.u(i) - data.U[i].dot(data.a[i])) * data.Dinv(i);
+    data.ddq(6 + b.dof) = qdd;
+    data.a[i] += data.S[i] * qdd;
+  }
+  data.ddq.template head<6>() = detail::baseForceToLocal<Scalar>(data.R[0], data.a[0]);  // T^T = T^-1
+}
+
+}  // namespace detail
+
+/// Mass matrix H(q) (nv x nv, symmetric positive definite) by the composite-rigid-body
+/// algorithm into data.H; returns it. Runs forwardKinematics.
+template <typename Scalar, typename DQ>
+const typename DataTpl<Scalar>::MatrixX& massMatrix(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
+                                                    const Eigen::MatrixBase<DQ>& q) {
+  forwardKinematics(model, data, q);
+  detail::crbaPasses(model, data);
+  return data.H;
 }
 
 /// Inverse dynamics by the recursive Newton-Euler algorithm: tau = H(q) a + c(q, v)
@@ -94,20 +162,7 @@ const typename DataTpl<Scalar>::VectorX& inverseDynamics(const ModelTpl<Scalar>&
   RNSIM_CHECK_ARGUMENT_SIZE("spatial::inverseDynamics", "a", a.size(), model.nv());
   forwardKinematics(model, data, q);
   forwardVelocities(model, data, v);
-  data.a[0] = detail::baseLocalToSpatial<Scalar>(data.R[0], a);
-  data.f[0] = data.I[0] * data.a[0] + crossForce<Scalar>(data.v[0], data.I[0] * data.v[0]);
-  for (int i = 1; i < model.nb(); ++i) {
-    const BodyTpl<Scalar>& b = model.bodies[i];
-    data.a[i] = data.a[b.parent] + data.c[i];
-    if (b.dof >= 0) data.a[i] += data.S[i] * a(6 + b.dof);
-    data.f[i] = data.I[i] * data.a[i] + crossForce<Scalar>(data.v[i], data.I[i] * data.v[i]);
-  }
-  for (int i = model.nb() - 1; i > 0; --i) {
-    const BodyTpl<Scalar>& b = model.bodies[i];
-    if (b.dof >= 0) data.tau(6 + b.dof) = data.S[i].dot(data.f[i]);
-    data.f[b.parent] += data.f[i];
-  }
-  data.tau.template head<6>() = detail::baseForceToLocal<Scalar>(data.R[0], data.f[0]);
+  detail::rneaPasses(model, data, a);
   return data.tau;
 }
 
@@ -130,37 +185,7 @@ const typename DataTpl<Scalar>::VectorX& forwardDynamicsAba(const ModelTpl<Scala
   RNSIM_CHECK_ARGUMENT_SIZE("spatial::forwardDynamicsAba", "tau", tau.size(), model.nv());
   forwardKinematics(model, data, q);
   forwardVelocities(model, data, v);
-  for (int i = 0; i < model.nb(); ++i) {
-    data.Ic[i] = data.I[i];
-    data.f[i] = crossForce<Scalar>(data.v[i], data.I[i] * data.v[i]);
-  }
-  data.f[0] -= detail::baseLocalToSpatial<Scalar>(data.R[0], tau);  // the base's applied wrench
-  for (int i = model.nb() - 1; i > 0; --i) {
-    const BodyTpl<Scalar>& b = model.bodies[i];
-    if (b.dof < 0) {  // rigidly attached: its inertia and bias force pass to the parent
-      data.Ic[b.parent] += data.Ic[i];
-      data.f[b.parent] += data.f[i];
-      continue;
-    }
-    data.U[i] = data.Ic[i] * data.S[i];
-    data.Dinv(i) = Scalar(1) / data.S[i].dot(data.U[i]);
-    data.u(i) = tau(6 + b.dof) - data.S[i].dot(data.f[i]);
-    data.Ic[i].noalias() -= (data.Dinv(i) * data.U[i]) * data.U[i].transpose();
-    data.f[i].noalias() += data.Ic[i] * data.c[i] + (data.u(i) * data.Dinv(i)) * data.U[i];
-    data.Ic[b.parent] += data.Ic[i];
-    data.f[b.parent] += data.f[i];
-  }
-  data.llt_base.compute(data.Ic[0]);
-  data.a[0] = -data.llt_base.solve(data.f[0]);
-  for (int i = 1; i < model.nb(); ++i) {
-    const BodyTpl<Scalar>& b = model.bodies[i];
-    data.a[i] = data.a[b.parent] + data.c[i];
-    if (b.dof < 0) continue;
-    const Scalar qdd = (data.u(i) - data.U[i].dot(data.a[i])) * data.Dinv(i);
-    data.ddq(6 + b.dof) = qdd;
-    data.a[i] += data.S[i] * qdd;
-  }
-  data.ddq.template head<6>() = detail::baseForceToLocal<Scalar>(data.R[0], data.a[0]);  // T^T = T^-1
+  detail::abaPasses(model, data, tau);
   return data.ddq;
 }
 

@@ -38,11 +38,12 @@ void forwardKinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, con
     const BodyTpl<Scalar>& b = model.bodies[i];
     if (i > 0) {
       const int pa = b.parent;
-      const Matrix3Tpl<Scalar> Rj = data.R[pa] * b.joint_rotation;
+      // 3 x 3 products written out (mul3): several times faster here than Eigen's kernels
+      const Matrix3Tpl<Scalar> Rj = mul3<Scalar>(data.R[pa], b.joint_rotation);
       const Vector3Tpl<Scalar> pj = data.p[pa] + data.R[pa] * b.joint_origin;
       const Vector3Tpl<Scalar> a = Rj * b.axis;
       if (b.joint == JointType::Revolute) {
-        data.R[i] = Rj * axisRotation<Scalar>(b.axis, q(7 + b.dof));
+        data.R[i] = mul3<Scalar>(Rj, axisRotation<Scalar>(b.axis, q(7 + b.dof)));
         data.p[i] = pj;
         data.S[i] << a, pj.cross(a);
       } else if (b.joint == JointType::Prismatic) {
@@ -56,7 +57,8 @@ void forwardKinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, con
       }
     }
     data.com[i] = data.p[i] + data.R[i] * b.com;
-    data.I[i] = spatialInertia<Scalar>(b.mass, data.com[i], data.R[i] * b.inertia * data.R[i].transpose());
+    setSpatialInertia<Scalar>(data.I[i], b.mass, data.com[i],
+                              mul3<Scalar>(mul3<Scalar>(data.R[i], b.inertia), data.R[i].transpose()));
     data.mass += b.mass;
   }
 }

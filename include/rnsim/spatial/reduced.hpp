@@ -45,8 +45,14 @@ const typename DataTpl<Scalar>::VectorX& baseVelocityFromMomentum(const ModelTpl
   data.vfull.template head<3>().setZero();
   data.vfull.tail(model.nr()) = rd;
   forwardVelocities(model, data, data.vfull);
-  data.vfull.template head<3>() = -(data.R[0].transpose() * linearMomentum(model, data)) / data.mass;
-  forwardVelocities(model, data, data.vfull);
+  // a base translation at v_w (inertial axes) adds v_w to every body's v_O: P = P' + M v_w
+  const Vector3Tpl<Scalar> vw = -linearMomentum(model, data) / data.mass;
+  data.vfull.template head<3>() = data.R[0].transpose() * vw;
+  for (int i = 0; i < model.nb(); ++i) {
+    data.v[i].template tail<3>() += vw;
+    const int k = model.bodies[i].dof;
+    if (k >= 0) data.c[i] = crossMotion<Scalar>(data.v[i], (data.S[i] * data.vfull(6 + k)).eval());
+  }
   return data.vfull;
 }
 
@@ -68,10 +74,11 @@ template <typename Scalar, typename DS, typename DR, typename DG>
 const typename DataTpl<Scalar>::MatrixX& reducedDynamics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
                                                          const Eigen::MatrixBase<DS>& s, const Eigen::MatrixBase<DR>& rd,
                                                          const Eigen::MatrixBase<DG>& g) {
-  placeBaseAtCom(model, data, s, g);
+  placeBaseAtCom(model, data, s, g);  // the one forward-kinematics pass
   baseVelocityFromMomentum(model, data, rd);
-  nonlinearEffects(model, data, data.q, data.vfull);
-  massMatrix(model, data, data.q);
+  detail::rneaPasses(model, data, DataTpl<Scalar>::VectorX::Zero(model.nv()));  // a nullary expression: no allocation
+  data.nle = data.tau;
+  detail::crbaPasses(model, data);
   reducedInertia(model, data);
   const int nr = model.nr();
   const Vector3Tpl<Scalar> cv = data.nle.template head<3>() / data.mass;
@@ -96,7 +103,8 @@ const typename DataTpl<Scalar>::VectorX& reducedForwardDynamics(const ModelTpl<S
 }
 
 /// Reduced forward dynamics by the articulated-body algorithm (O(n), no H~): the base
-/// placed by the CoM, v_b from P = 0, then forwardDynamicsAba with the base force zero.
+/// placed by the CoM, v_b from P = 0, then the articulated-body passes with the base force
+/// zero (one kinematics and one velocity pass in all).
 /// r_ddot into data.rdd (dim nr); returns it. Also leaves data.q, data.vfull, data.ddq.
 template <typename Scalar, typename DS, typename DR, typename DG, typename DT>
 const typename DataTpl<Scalar>::VectorX& reducedForwardDynamicsAba(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
@@ -109,7 +117,7 @@ const typename DataTpl<Scalar>::VectorX& reducedForwardDynamicsAba(const ModelTp
   baseVelocityFromMomentum(model, data, rd);
   data.tau.template head<3>().setZero();
   data.tau.tail(model.nr()) = tau_r;
-  forwardDynamicsAba(model, data, data.q, data.vfull, data.tau);
+  detail::abaPasses(model, data, data.tau);
   data.rdd = data.ddq.tail(model.nr());
   return data.rdd;
 }

@@ -26,6 +26,23 @@ Matrix3Tpl<Scalar> skew(const Eigen::MatrixBase<D>& v) {
   return S;
 }
 
+/// The product A B of two 3 x 3 matrices, written out (the kinematics pass does several per
+/// body; Eigen's product kernels are not inlined at this size under -O2).
+template <typename Scalar, typename DA, typename DB>
+inline Matrix3Tpl<Scalar> mul3(const Eigen::MatrixBase<DA>& A, const Eigen::MatrixBase<DB>& B) {
+  Matrix3Tpl<Scalar> C;
+  C(0, 0) = A(0, 0) * B(0, 0) + A(0, 1) * B(1, 0) + A(0, 2) * B(2, 0);
+  C(0, 1) = A(0, 0) * B(0, 1) + A(0, 1) * B(1, 1) + A(0, 2) * B(2, 1);
+  C(0, 2) = A(0, 0) * B(0, 2) + A(0, 1) * B(1, 2) + A(0, 2) * B(2, 2);
+  C(1, 0) = A(1, 0) * B(0, 0) + A(1, 1) * B(1, 0) + A(1, 2) * B(2, 0);
+  C(1, 1) = A(1, 0) * B(0, 1) + A(1, 1) * B(1, 1) + A(1, 2) * B(2, 1);
+  C(1, 2) = A(1, 0) * B(0, 2) + A(1, 1) * B(1, 2) + A(1, 2) * B(2, 2);
+  C(2, 0) = A(2, 0) * B(0, 0) + A(2, 1) * B(1, 0) + A(2, 2) * B(2, 0);
+  C(2, 1) = A(2, 0) * B(0, 1) + A(2, 1) * B(1, 1) + A(2, 2) * B(2, 1);
+  C(2, 2) = A(2, 0) * B(0, 2) + A(2, 1) * B(1, 2) + A(2, 2) * B(2, 2);
+  return C;
+}
+
 /// Rotation matrix of the quaternion @p q = (x, y, z, w), normalised first (so a
 /// quaternion off the unit sphere by integration error still gives a rotation).
 template <typename Scalar, typename D>
