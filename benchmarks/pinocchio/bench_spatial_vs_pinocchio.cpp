@@ -149,11 +149,7 @@ void Spatial_reducedDynamics(benchmark::State& st) {
 void Spatial_centroidalMomentum(benchmark::State& st) {
   Pair p(static_cast<int>(st.range(0)));
   const Eigen::VectorXd h = Eigen::VectorXd::Zero(0);
-  for (auto _ : st) {
-    sp::forwardKinematics(p.m, *p.d, p.q);
-    sp::forwardVelocities(p.m, *p.d, p.v);
-    benchmark::DoNotOptimize(sp::centroidalMomentum(p.m, *p.d, h).data());
-  }
+  for (auto _ : st) benchmark::DoNotOptimize(sp::centroidalMomentum(p.m, *p.d, p.q, p.v, h).data());
 }
 
 }  // namespace

@@ -178,8 +178,9 @@ void bindMomentum(py::module_& m) {
         py::arg("model"), py::arg("data"), py::arg("q"), "d CoM / d v (3 x nv).");
   m.def("centroidal_momentum",
         [](const sp::Model& mo, sp::Data& d, RefV q, RefV v, const std::optional<Vec>& h) {
-          fkv(mo, d, q, v, "centroidal_momentum");
-          return Vec(sp::centroidalMomentum(mo, d, wheelsOr(mo, h, "centroidal_momentum")));
+          checkSize("centroidal_momentum", "q", q.size(), mo.nq());
+          checkSize("centroidal_momentum", "v", v.size(), mo.nv());
+          return Vec(sp::centroidalMomentum(mo, d, q, v, wheelsOr(mo, h, "centroidal_momentum")));
         },
         py::arg("model"), py::arg("data"), py::arg("q"), py::arg("v"), py::arg("h") = py::none(),
         "[P; L] (6): linear momentum and angular momentum about the CoM, inertial axes, wheel momenta h (nw) included.");

@@ -22,11 +22,12 @@ Matrix3Tpl<Scalar> axisRotation(const Vector3Tpl<Scalar>& a, const Scalar& t) {
   return R;
 }
 
-/// Placement of every body at @p q (dim nq): data.base_position, data.R, data.p, data.com,
-/// the joint motion subspaces data.S and the spatial inertias data.I (inertial axes,
-/// about the base origin), data.mass. The quaternion is normalised before use.
+namespace detail {
+
+// Body placements at q (data.base_position, R, p, com, S, mass) and, if @p inertias, the
+// spatial inertias data.I (the most expensive part; momentum and Jacobians do without).
 template <typename Scalar, typename DQ>
-void forwardKinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const Eigen::MatrixBase<DQ>& q) {
+void bodyPlacements(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const Eigen::MatrixBase<DQ>& q, bool inertias) {
   RNSIM_CHECK_SPATIAL_DATA("spatial::forwardKinematics", model, data);
   RNSIM_CHECK_ARGUMENT_SIZE("spatial::forwardKinematics", "q", q.size(), model.nq());
   data.base_position = q.template head<3>();
@@ -57,10 +58,21 @@ void forwardKinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, con
       }
     }
     data.com[i] = data.p[i] + data.R[i] * b.com;
-    setSpatialInertia<Scalar>(data.I[i], b.mass, data.com[i],
-                              mul3<Scalar>(mul3<Scalar>(data.R[i], b.inertia), data.R[i].transpose()));
+    if (inertias)
+      setSpatialInertia<Scalar>(data.I[i], b.mass, data.com[i],
+                                mul3<Scalar>(mul3<Scalar>(data.R[i], b.inertia), data.R[i].transpose()));
     data.mass += b.mass;
   }
+}
+
+}  // namespace detail
+
+/// Placement of every body at @p q (dim nq): data.base_position, data.R, data.p, data.com,
+/// the joint motion subspaces data.S and the spatial inertias data.I (inertial axes,
+/// about the base origin), data.mass. The quaternion is normalised before use.
+template <typename Scalar, typename DQ>
+void forwardKinematics(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const Eigen::MatrixBase<DQ>& q) {
+  detail::bodyPlacements(model, data, q, true);
 }
 
 /// The base's spatial velocity (inertial axes, about the base origin) from v's first six

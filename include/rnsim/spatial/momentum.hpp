@@ -44,6 +44,19 @@ const Vector6Tpl<Scalar>& centroidalMomentum(const ModelTpl<Scalar>& model, Data
   return data.hg;
 }
 
+/// Centroidal momentum at (@p q, @p v) with wheel momenta @p h, as
+/// centroidalMomentum(model, data, h) after forwardKinematics and forwardVelocities, but
+/// without the spatial inertias the momentum does not need (Pinocchio's
+/// computeCentroidalMomentum(model, data, q, v)). Returns data.hg.
+template <typename Scalar, typename DQ, typename DV, typename DH>
+const Vector6Tpl<Scalar>& centroidalMomentum(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
+                                             const Eigen::MatrixBase<DQ>& q, const Eigen::MatrixBase<DV>& v,
+                                             const Eigen::MatrixBase<DH>& h) {
+  detail::bodyPlacements(model, data, q, false);
+  forwardVelocities(model, data, v);
+  return centroidalMomentum(model, data, h);
+}
+
 /// Kinetic energy of the bodies sum_i (m_i |cdot_i|^2 + w_i^T I_i w_i) / 2 [J] (the
 /// wheels' axial energy h_k^2 / (2 J_k) is wheelEnergy()). Requires forwardKinematics
 /// and forwardVelocities.

@@ -303,3 +303,22 @@ TEST(SpatialDual, DerivativesMatchFiniteDifferences) {
 }
 
 }  // namespace
+
+namespace {
+
+// The (q, v) form of centroidalMomentum (placements without spatial inertias) gives what
+// the kinematics + velocities + momentum sequence gives.
+TEST(SpatialMomentum, QvFormEqualsTheStepByStepForm) {
+  const Model m = randomTree(12, 5, 2);
+  Data d(m);
+  Eigen::VectorXd q, v;
+  randomState(m, 8, q, v);
+  const Eigen::Vector2d h(0.3, -1.2);
+  forwardKinematics(m, d, q);
+  forwardVelocities(m, d, v);
+  const Vector6Tpl<double> a = centroidalMomentum(m, d, h);
+  const Vector6Tpl<double> b = centroidalMomentum(m, d, q, v, h);
+  EXPECT_LT((a - b).norm(), 1e-13 * a.norm());
+}
+
+}  // namespace
