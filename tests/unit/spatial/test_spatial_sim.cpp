@@ -6,6 +6,8 @@
 
 #include "random_tree.hpp"
 #include "rnsim/io/urdf.hpp"
+#include "rnsim/control/servo.hpp"
+#include "rnsim/io/plan.hpp"
 #include "rnsim/sim/simulator.hpp"
 #include "rnsim/sim/spatial_simulator.hpp"
 
@@ -213,6 +215,156 @@ TEST(SpatialSimulation, PlanarRobotMatchesThePlanarBackendUnderTorques) {
     const double phi = 2 * std::atan2(ss[k].quaternion(2), ss[k].quaternion(3));
     worst = std::max({worst, std::abs(phi - ps[k].phi_b), (ss[k].theta - ps[k].theta).cwiseAbs().maxCoeff()});
     EXPECT_LT((ss[k].base_position.head<2>() - ps[k].base).norm(), 1e-10) << "t " << ps[k].t;
+  }
+  EXPECT_LT(worst, 1e-10);
+  RecordProperty("worst_rad", rnsim_test::sci(worst));
+}
+
+}  // namespace
+
+namespace {
+
+// The capture plan's Phase I (joint PD + quintic on joints 2, 3, joint 1 from the
+// reactionless split, eq. 7) in kinematic mode, driven by the same law object in both
+// backends: the planar Simulator, and here the spatial backend's terms (H~_w, H~_wm from
+// spatial::reducedDynamics, the end-effector and its reduced Jacobian) with the base rate
+// from zero angular momentum in 3D, w_b = -H~_w^-1 H~_wm theta_dot, integrated by CVODE.
+// (Dynamic mode needs the spatial servo: with the spatial laws.)
+TEST(SpatialSimulation, CapturePhaseOneKinematicModeMatchesThePlanarBackend) {
+  rnsim::Plan plan = rnsim::loadPlan(RNSIM_MODELS_DIR "/plans/capture.yaml");
+  plan.options.mode = rnsim::SimMode::Kinematic;
+  const rnsim::Phase& ph = plan.phases[0];
+  std::vector<rnsim::Sample> ps;
+  rnsim::Simulator(plan.model, plan.options).run(plan.theta0, plan.dtheta0, {ph}, [&](const rnsim::Sample& s) { ps.push_back(s); });
+
+  const sp::Model m = sp::loadUrdf(RNSIM_MODELS_DIR "/paper_3r.urdf");
+  sp::Data d(m);
+  const int n = m.nj();
+  rnsim::PlanarTerms terms(n);
+  rnsim::LawWorkspace ws(n);
+  Eigen::Matrix<double, 6, Eigen::Dynamic> Jr(6, m.nr());
+  const Eigen::Vector3d g = Eigen::Vector3d::Zero();
+  auto fill = [&](const Eigen::Ref<const Eigen::VectorXd>& y) {  // the planar terms from the spatial backend
+    sp::reducedDynamics(m, d, y, Eigen::VectorXd::Zero(m.nr()), g);
+    terms.theta = y.tail(n);
+    terms.Hw(0, 0) = d.Ht(2, 2);
+    terms.Hwm = d.Ht.block(2, 3, 1, n);
+    terms.frame = ph.law->taskFrame();
+    ASSERT_EQ(terms.frame, rnsim::TaskFrame::Inertial);
+    terms.x = sp::framePosition(m, d, m.ee_frame).head<2>();
+    sp::reducedFrameJacobian(m, d, m.ee_frame, Jr);
+    terms.J = Jr.block(0, 3, 2, n);
+  };
+  Eigen::VectorXd y(4 + n);
+  y << 0, 0, 0, 1, plan.theta0;
+  fill(y);
+  const rnsim::PhaseState state = ph.law->begin(terms);
+  Eigen::VectorXd thd(n);
+  rnsim::Integrator integ(
+      4 + n,
+      [&](double t, const Eigen::Ref<const Eigen::VectorXd>& yy, Eigen::Ref<Eigen::VectorXd> yd) {
+        fill(yy);
+        ph.law->rates(terms, state, t, ws, thd);
+        const Eigen::Vector3d wb = -d.Ht.topLeftCorner<3, 3>().llt().solve(d.Ht.topRightCorner(3, n) * thd);
+        yd.head<4>() = sp::quaternionRate<double>(yy.head<4>(), wb, 1.0);
+        yd.tail(n) = thd;
+      },
+      plan.options.integrator);
+  integ.reset(0, y);
+  double worst = 0;
+  for (const rnsim::Sample& s : ps) {
+    if (s.t > 0) integ.advance(s.t, y);
+    const double phi = 2 * std::atan2(y(2), y(3));
+    worst = std::max({worst, std::abs(phi - s.phi_b), (y.tail(n) - s.theta).cwiseAbs().maxCoeff()});
+    EXPECT_LT(y.head<2>().norm(), 1e-12) << "t " << s.t;  // no roll or pitch
+  }
+  EXPECT_LT(worst, 1e-10);
+  EXPECT_NEAR(ps.back().theta(0) * 180 / M_PI, -50.7, 0.1);  // CONVENTIONS.md: theta_1 at the end of Phase I
+  RecordProperty("worst_rad", rnsim_test::sci(worst));
+}
+
+}  // namespace
+
+namespace {
+
+// Phase I in dynamic mode (CONVENTIONS.md's servo: joint accelerations d/dt(dtheta_ref) +
+// (dtheta_ref - dtheta) / T_s with the exact feed-forward from a Dual pass of the law), the
+// base from the angular rows of the spatial reduced equations:
+// H~_w dw_b = -(H~_wm a + c~_w), with H~ and c~ from spatial::reducedDynamics (RNEA and
+// CRBA, independent of the planar backend's Lagrangian row).
+TEST(SpatialSimulation, CapturePhaseOneDynamicModeMatchesThePlanarBackend) {
+  using rnsim::DualD;
+  rnsim::Plan plan = rnsim::loadPlan(RNSIM_MODELS_DIR "/plans/capture.yaml");
+  ASSERT_EQ(plan.options.mode, rnsim::SimMode::Dynamic);
+  const rnsim::Phase& ph = plan.phases[0];
+  std::vector<rnsim::Sample> ps;
+  rnsim::Simulator(plan.model, plan.options).run(plan.theta0, plan.dtheta0, {ph}, [&](const rnsim::Sample& s) { ps.push_back(s); });
+
+  const sp::Model m = sp::loadUrdf(RNSIM_MODELS_DIR "/paper_3r.urdf");
+  const sp::ModelTpl<DualD> dm = m.cast<DualD>();
+  sp::Data d(m);
+  sp::DataTpl<DualD> dd(dm);
+  const int n = m.nj();
+  rnsim::PlanarTermsTpl<DualD> dterms(n);
+  rnsim::LawWorkspaceTpl<DualD> dws(n);
+  rnsim::VectorXdual dcmd(n);
+  Eigen::Matrix<DualD, 6, Eigen::Dynamic> Jr(6, m.nr());
+  const Eigen::Matrix<DualD, 3, 1> g = Eigen::Matrix<DualD, 3, 1>::Zero();
+  Eigen::Matrix<DualD, Eigen::Dynamic, 1> sd(4 + n), rd0 = Eigen::Matrix<DualD, Eigen::Dynamic, 1>::Zero(m.nr());
+  // the planar terms in Dual from the spatial backend, positions seeded with their rates
+  auto fill = [&](const Eigen::Ref<const Eigen::VectorXd>& y, bool seeded) {
+    const Eigen::Vector4d qdot = sp::quaternionRate<double>(y.head<4>(), y.segment<3>(4 + n), 0.0);
+    for (int i = 0; i < 4; ++i) sd(i) = DualD(y(i), seeded ? qdot(i) : 0.0);
+    for (int k = 0; k < n; ++k) sd(4 + k) = DualD(y(4 + k), seeded ? y(7 + n + k) : 0.0);
+    sp::reducedDynamics(dm, dd, sd, rd0, g);
+    dterms.theta = sd.tail(n);
+    dterms.Hw(0, 0) = dd.Ht(2, 2);
+    dterms.Hwm = dd.Ht.block(2, 3, 1, n);
+    dterms.x = sp::framePosition(dm, dd, dm.ee_frame).head<2>();
+    sp::reducedFrameJacobian(dm, dd, dm.ee_frame, Jr);
+    dterms.J = Jr.block(0, 3, 2, n);
+  };
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(7 + 2 * n);
+  y.head<4>() << 0, 0, 0, 1;
+  y.segment(4, n) = plan.theta0;
+  fill(y, false);
+  rnsim::PlanarTerms terms(n);
+  terms.theta = plan.theta0;
+  terms.Hw(0, 0) = dterms.Hw(0, 0).v;
+  for (int k = 0; k < n; ++k) {
+    terms.Hwm(0, k) = dterms.Hwm(0, k).v;
+    for (int r = 0; r < 2; ++r) terms.J(r, k) = dterms.J(r, k).v;
+  }
+  terms.x << dterms.x(0).v, dterms.x(1).v;
+  const rnsim::PhaseState state = ph.law->begin(terms);
+  Eigen::VectorXd cmd(n), ff(n), a(n), rd(m.nr());
+  rnsim::Integrator integ(
+      7 + 2 * n,
+      [&](double t, const Eigen::Ref<const Eigen::VectorXd>& yy, Eigen::Ref<Eigen::VectorXd> yd) {
+        fill(yy, true);
+        ph.law->rates(dterms, state, DualD(t, 1.0), dws, dcmd);
+        for (int k = 0; k < n; ++k) {
+          cmd(k) = dcmd(k).v;
+          ff(k) = dcmd(k).d;
+        }
+        const auto thd = yy.segment(7 + n, n);
+        rnsim::servoAcceleration(cmd, ff, thd, plan.options.servo_time_constant, a);
+        rd << yy.segment<3>(4 + n), thd;
+        sp::reducedDynamics(m, d, yy.head(4 + n), rd, Eigen::Vector3d::Zero());
+        const Eigen::Vector3d dwb =
+            -d.Ht.topLeftCorner<3, 3>().llt().solve(d.Ht.topRightCorner(3, n) * a + d.ct.head<3>());
+        yd.head<4>() = sp::quaternionRate<double>(yy.head<4>(), yy.segment<3>(4 + n), 1.0);
+        yd.segment(4, n) = thd;
+        yd.segment<3>(4 + n) = dwb;
+        yd.tail(n) = a;
+      },
+      plan.options.integrator);
+  integ.reset(0, y);
+  double worst = 0;
+  for (const rnsim::Sample& s : ps) {
+    if (s.t > 0) integ.advance(s.t, y);
+    const double phi = 2 * std::atan2(y(2), y(3));
+    worst = std::max({worst, std::abs(phi - s.phi_b), (y.segment(4, n) - s.theta).cwiseAbs().maxCoeff()});
   }
   EXPECT_LT(worst, 1e-10);
   RecordProperty("worst_rad", rnsim_test::sci(worst));
