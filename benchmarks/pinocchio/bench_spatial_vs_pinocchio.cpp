@@ -146,6 +146,10 @@ void Spatial_reducedDynamics(benchmark::State& st) {
   Pair p(static_cast<int>(st.range(0)));
   for (auto _ : st) benchmark::DoNotOptimize(sp::reducedDynamics(p.m, *p.d, p.s, p.rd, p.g).data());
 }
+void Spatial_reducedAngularTerms(benchmark::State& st) {
+  Pair p(static_cast<int>(st.range(0)));
+  for (auto _ : st) benchmark::DoNotOptimize(sp::reducedAngularTerms(p.m, *p.d, p.s, p.g).data());
+}
 void Spatial_centroidalMomentum(benchmark::State& st) {
   Pair p(static_cast<int>(st.range(0)));
   const Eigen::VectorXd h = Eigen::VectorXd::Zero(0);
@@ -163,5 +167,6 @@ BENCHMARK(PinFF_aba)->SPATIAL_SIZES;
 BENCHMARK(Spatial_forwardDynamicsAba)->SPATIAL_SIZES;
 BENCHMARK(Spatial_reducedForwardDynamicsAba)->SPATIAL_SIZES;
 BENCHMARK(Spatial_reducedDynamics)->SPATIAL_SIZES;
+BENCHMARK(Spatial_reducedAngularTerms)->SPATIAL_SIZES;
 BENCHMARK(PinFF_centroidalMomentum)->SPATIAL_SIZES;
 BENCHMARK(Spatial_centroidalMomentum)->SPATIAL_SIZES;

@@ -44,6 +44,7 @@ from ._rnsim.spatial import (  # noqa: F401  (the public API)
     matrix_to_rpy,
     nonlinear_effects,
     quaternion_to_matrix,
+    reduced_angular_terms,
     reduced_dynamics,
     reduced_forward_dynamics,
     reduced_forward_dynamics_aba,
@@ -60,7 +61,7 @@ __all__ = [
     "rotation_vector_to_matrix", "matrix_to_rotation_vector", "integrate_quaternion",
     "forward_kinematics", "mass_matrix", "nonlinear_effects", "inverse_dynamics", "forward_dynamics",
     "forward_dynamics_aba", "wheel_base_moment", "com", "com_jacobian", "centroidal_momentum",
-    "kinetic_energy", "frame_placement", "frame_jacobian", "reduced_dynamics", "reduced_forward_dynamics",
+    "kinetic_energy", "frame_placement", "frame_jacobian", "reduced_angular_terms", "reduced_dynamics", "reduced_forward_dynamics",
     "reduced_forward_dynamics_aba", "generalized_jacobian",
     "Plan", "Phase", "load_plan", "plan_from_dict", "run",
 ]

@@ -221,6 +221,15 @@ void bindReduced(py::module_& m) {
         py::arg("model"), py::arg("data"), py::arg("s"), py::arg("rd"), py::arg("com"),
         "(H~, c~) of the base translation eliminated by zero linear momentum: s = [quaternion, theta] (4 + n), "
         "rd = [w_b, theta_dot] (3 + n), the system CoM fixed at com. H~[:3, :3] is H~_w, H~[:3, 3:] is H~_wm.");
+  m.def("reduced_angular_terms",
+        [](const sp::Model& mo, sp::Data& d, RefV s, const Eigen::Vector3d& g) {
+          checkSize("reduced_angular_terms", "s", s.size(), 4 + mo.nj());
+          sp::reducedAngularTerms(mo, d, s, g);
+          return py::make_tuple(Eigen::Matrix3d(d.Ht.topLeftCorner(3, 3)), Eigen::MatrixXd(d.Ht.topRightCorner(3, mo.nj())));
+        },
+        py::arg("model"), py::arg("data"), py::arg("s"), py::arg("com"),
+        "(H~_w (3 x 3), H~_wm (3 x n)) at s = [quaternion, theta] in O(n): the angular rows of H~, what the "
+        "reactionless laws read (L_b = H~_w w_b + H~_wm theta_dot).");
   auto rfd = [check](bool aba) {
     return [check, aba](const sp::Model& mo, sp::Data& d, RefV s, RefV rd, const Eigen::Vector3d& g, RefV tau_r) {
       const char* fn = aba ? "reduced_forward_dynamics_aba" : "reduced_forward_dynamics";

@@ -94,6 +94,8 @@ def test_reduced_model_zero_momentum():
     P = sp.centroidal_momentum(m, d, d.q, d.v)[:3]
     assert np.abs(P).max() < 1e-12
     assert np.allclose(sp.com(m, d, d.q), [1, 2, 3])
+    Hw, Hwm = sp.reduced_angular_terms(m, d, s, [1.0, 2.0, 3.0])
+    assert np.allclose(Hw, Ht[:3, :3], rtol=1e-12) and np.allclose(Hwm, Ht[:3, 3:], rtol=1e-12, atol=1e-12)
     tau = np.linspace(-1, 1, m.nr)
     assert np.allclose(sp.reduced_forward_dynamics(m, d, s, rd, [1, 2, 3], tau),
                        sp.reduced_forward_dynamics_aba(m, d, s, rd, [1, 2, 3], tau), rtol=1e-10, atol=1e-12)

@@ -55,20 +55,22 @@ Vector3Tpl<Scalar> wheelBaseMoment(const ModelTpl<Scalar>& model, const Eigen::M
 
 namespace detail {
 
-// The composite-rigid-body passes into data.H; requires forwardKinematics.
+// The composite-rigid-body passes into data.H; requires forwardKinematics. With
+// @p joint_block false only the base rows and columns (0-5) are written, in O(n); the
+// rest of data.H is left as it was.
 template <typename Scalar>
-void crbaPasses(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data) {
+void crbaPasses(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, bool joint_block = true) {
   for (int i = 0; i < model.nb(); ++i) data.Ic[i] = data.I[i];
   for (int i = model.nb() - 1; i > 0; --i) data.Ic[model.bodies[i].parent] += data.Ic[i];
   auto& H = data.H;
-  H.setZero();
+  if (joint_block) H.setZero();
   const Matrix3Tpl<Scalar>& R = data.R[0];
   for (int i = model.nb() - 1; i > 0; --i) {
     const int k = model.bodies[i].dof;
     if (k < 0) continue;
     const Vector6Tpl<Scalar> F = data.Ic[i].lazyProduct(data.S[i]);
-    H(6 + k, 6 + k) = data.S[i].dot(F);
-    for (int j = model.bodies[i].parent; j > 0; j = model.bodies[j].parent) {
+    if (joint_block) H(6 + k, 6 + k) = data.S[i].dot(F);
+    for (int j = model.bodies[i].parent; joint_block && j > 0; j = model.bodies[j].parent) {
       const int kj = model.bodies[j].dof;
       if (kj < 0) continue;
       H(6 + kj, 6 + k) = H(6 + k, 6 + kj) = data.S[j].dot(F);
@@ -151,6 +153,15 @@ const typename DataTpl<Scalar>::MatrixX& massMatrix(const ModelTpl<Scalar>& mode
   forwardKinematics(model, data, q);
   detail::crbaPasses(model, data);
   return data.H;
+}
+
+/// The base rows and columns of H(q) (0-5: the base against every coordinate) into
+/// data.H, in O(n); the other entries of data.H are left as they were. Enough for the
+/// angular rows of H~ and the reduced Jacobians (what the laws need). Runs forwardKinematics.
+template <typename Scalar, typename DQ>
+void massMatrixBaseRows(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const Eigen::MatrixBase<DQ>& q) {
+  forwardKinematics(model, data, q);
+  detail::crbaPasses(model, data, false);
 }
 
 /// Inverse dynamics by the recursive Newton-Euler algorithm: tau = H(q) a + c(q, v)

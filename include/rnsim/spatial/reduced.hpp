@@ -67,6 +67,30 @@ const typename DataTpl<Scalar>::MatrixX& reducedInertia(const ModelTpl<Scalar>& 
   return data.Ht;
 }
 
+/// The angular rows of H~ (rows and columns 0-2 of data.Ht: H~_w and H~_wm, the terms the
+/// reactionless laws read) from the base rows of data.H, O(n); the rest of data.Ht is
+/// left as it was. Requires massMatrixBaseRows or massMatrix.
+template <typename Scalar>
+void reducedInertiaAngularRow(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data) {
+  const int nr = model.nr();
+  const auto Hv = data.H.block(0, 3, 3, nr);  // H_vr (linear base rows against r)
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < nr; ++j)
+      data.Ht(i, j) = data.Ht(j, i) = data.H(3 + i, 3 + j) - Hv.col(i).dot(Hv.col(j)) / data.mass;
+}
+
+/// H~_w and H~_wm at positions @p s with the system CoM at @p g: placeBaseAtCom,
+/// massMatrixBaseRows' passes, reducedInertiaAngularRow; O(n). data.Ht rows 0-2 (and
+/// columns 0-2) are set, data.H's base rows, data.q and the kinematics. Returns data.Ht.
+template <typename Scalar, typename DS, typename DG>
+const typename DataTpl<Scalar>::MatrixX& reducedAngularTerms(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
+                                                             const Eigen::MatrixBase<DS>& s, const Eigen::MatrixBase<DG>& g) {
+  placeBaseAtCom(model, data, s, g);
+  detail::crbaPasses(model, data, false);
+  reducedInertiaAngularRow(model, data);
+  return data.Ht;
+}
+
 /// Every term of the reduced equations at (s, r_dot) with the system CoM at @p g:
 /// data.Ht (H~), data.ct (c~), data.q and data.vfull (the full state), data.H, data.nle.
 /// Returns data.Ht.

@@ -322,3 +322,23 @@ TEST(SpatialMomentum, QvFormEqualsTheStepByStepForm) {
 }
 
 }  // namespace
+
+namespace {
+
+// The O(n) angular rows of H~ (base rows of H only) equal those of the full H~.
+TEST(SpatialReduced, AngularRowsFromTheBaseRowsEqualTheFullReducedInertia) {
+  for (int n : {1, 7, 30}) {
+    const Model m = randomTree(n, 41 * n);
+    Data d(m), e(m);
+    Eigen::VectorXd q, v;
+    randomState(m, n + 2, q, v);
+    const Eigen::VectorXd s = q.tail(4 + m.nj());
+    const Eigen::Vector3d g(0.5, -0.5, 1);
+    const Eigen::MatrixXd Ht = reducedDynamics(m, d, s, v.tail(m.nr()), g);
+    reducedAngularTerms(m, e, s, g);
+    EXPECT_LT(rel(e.Ht.topRows(3), Ht.topRows(3)), 1e-13) << "n " << n;
+    EXPECT_LT(rel(e.Ht.leftCols(3), Ht.leftCols(3)), 1e-13) << "n " << n;
+  }
+}
+
+}  // namespace
