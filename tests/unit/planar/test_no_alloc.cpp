@@ -150,6 +150,8 @@ TEST(NoAlloc, SpatialAlgorithmsAndSimulatorRhs) {
         (void)sp::kineticEnergy(m, d);
         (void)sp::wheelBaseMoment(m, v.segment<3>(3), h, tw);
         sp::reducedDynamics(m, d, s, rd, g);
+        sp::reducedAngularTerms(m, d, s, g);
+        (void)sp::centroidalMomentum(m, d, q, v, h);
         sp::reducedFrameJacobian(m, d, m.ee_frame, Jr);
         sp::reducedForwardDynamics(m, d, s, rd, g, tau_r);
         sp::reducedForwardDynamicsAba(m, d, s, rd, g, tau_r);
