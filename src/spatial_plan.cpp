@@ -3,6 +3,7 @@
 #include "rnsim/io/spatial_plan.hpp"
 
 #include <filesystem>
+#include <set>
 
 #include "rnsim/control/registry.hpp"
 #include "rnsim/io/urdf.hpp"
@@ -218,10 +219,11 @@ Plan loadPlanString(const std::string& yaml, const std::string& path) {
   const Field phs = top["phases"];
   if (!phs.node().IsSequence() || phs.size() == 0) phs.fail("expected a non-empty list of phases, got " + phs.shown());
   double total = 0;
+  std::set<std::string> names;
   for (size_t i = 0; i < phs.size(); ++i) {
     plan.phases.push_back(parsePhase(phs.at(i), i, plan.model));
-    for (size_t j = 0; j + 1 < plan.phases.size(); ++j)
-      if (plan.phases[j].name == plan.phases.back().name) phs.at(i)["name"].fail("duplicate phase name '" + plan.phases.back().name + "'");
+    if (!names.insert(plan.phases.back().name).second)
+      phs.at(i)["name"].fail("duplicate phase name '" + plan.phases.back().name + "'");
     total += plan.phases.back().duration;
   }
   // 20 bytes per value is generous for "%.10g," fields

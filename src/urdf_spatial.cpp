@@ -111,14 +111,13 @@ void SpatialBuilder::addLink(const urdf::Link& link, spatial::ModelBuilder& b) {
   if (!link.inertial) {
     if (s.joint != JointType::Fixed)
       fail("link", link.name, "missing <inertial> on a moving joint ('" + j.name + "'): a moving body needs mass");
-    if (link.child_links.empty() && !frames_.count(s.parent)) {  // a tool frame
+    if (link.child_links.empty()) {  // a tool frame (a frame has no children, so no frame is a parent)
       frames_[link.name] = ToolFrame{s.parent, s.joint_rotation, s.joint_origin};
       return;
     }
   } else {
     inertialOf(link, s.mass, s.com, s.inertia);
   }
-  if (frames_.count(s.parent)) fail("link", link.name, "its parent '" + s.parent + "' is a massless tool frame");
   try {
     b.addBody(s);
     if (s.joint != JointType::Fixed) {  // the builder checks this at build(); here the error gets its line

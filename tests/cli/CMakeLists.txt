@@ -43,6 +43,7 @@ bad_plan(sp_missing_wheels 3 "sp_missing_wheels.yaml:1:.*model\\.wheels: .*no_su
 bad_plan(sp_bad_payload 3 "sp_bad_payload.yaml:8:47: phases\\[0\\]\\.payload\\.inertia: .*triangle inequality")
 bad_plan(sp_unknown_frame 3 "sp_unknown_frame.yaml:4:.*payload\\.frame: model 'sat7': no frame named 'gripper' \\(frames: tool\\)")
 bad_plan(sp_planar_controller 3 "sp_planar_controller.yaml:4:42: phases\\[0\\]\\.controller: 'split_ptp' is a planar controller")
+bad_plan(sp_dup_phase 3 "sp_dup_phase.yaml:5:12: phases\\[1\\]\\.name: duplicate phase name 'a'")
 bad_plan(sp_huge_output 3 "sp_huge_output.yaml:3:25: simulation\\.output_dt: the trajectory CSV would be about")
 cli_case(sp_mode_usage 2 "--mode is for planar robots" ${RNSIM} ${PLANS}/sat7_slew.yaml --mode kinematic -o out.csv)
 cli_case(model_sat7 0 "every joint at 0\\.5 rad .*: dimension 4 \\(n = 7, rank H~_wm = 3\\)" ${RNSIM} model ${PROJECT_SOURCE_DIR}/models/sat7.urdf)
