@@ -15,6 +15,7 @@
 #include <set>
 #include <mutex>
 #include <sstream>
+#include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Geometry>
@@ -243,103 +244,13 @@ Model build(const urdf::ModelInterface& u, const std::string& src, const UrdfOpt
 
 namespace {
 
-// The elements of an XML text in order, comments skipped: fn(name, tag, at) with the
-// element's name, the text between its name and '>' (attributes, and a '/' if it closes
-// itself; the rest of the text if there is no '>') and the offset of its '<'. End tags
-// come as "/name".
-template <class Fn>
-void forEachElement(const std::string& xml, Fn fn) {
-  // Node by node as TinyXML reads them: comments to "-->", CDATA to "]]>", declarations and
-  // other "<!...", "<?..." or "<" + non-name nodes ("unknown") to the first '>', elements
-  // to the '>' outside quoted attribute values. A name starts with a letter, '_' or a byte
-  // >= 127 and goes on with those, digits, '-', '.', ':'.
-  auto nameStart = [](char c) {
-    const auto u = static_cast<unsigned char>(c);
-    return u >= 127 || std::isalpha(u) || c == '_';
-  };
-  auto nameChar = [&](char c) { return nameStart(c) || std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '.' || c == ':'; };
-  auto skipTo = [&](size_t from, const char* end) {
-    const size_t at = xml.find(end, from);
-    return at == std::string::npos ? std::string::npos : at + std::strlen(end);
-  };
-  for (size_t pos = 0, lt; (lt = xml.find('<', pos)) != std::string::npos;) {
-    if (xml.compare(lt, 4, "<!--") == 0) {
-      pos = skipTo(lt + 4, "-->");
-    } else if (xml.compare(lt, 9, "<![CDATA[") == 0) {
-      pos = skipTo(lt + 9, "]]>");
-    } else if (lt + 1 < xml.size() && (nameStart(xml[lt + 1]) || (xml[lt + 1] == '/' && lt + 2 < xml.size() && nameStart(xml[lt + 2])))) {
-      size_t e = lt + (xml[lt + 1] == '/' ? 2 : 1);
-      while (e < xml.size() && nameChar(xml[e])) ++e;
-      size_t gt = e;  // the '>' that ends the tag: not one inside a quoted attribute value
-      for (char quote = 0; gt < xml.size() && (quote || xml[gt] != '>'); ++gt)
-        if (xml[gt] == '"' || xml[gt] == '\'') quote = quote == xml[gt] ? 0 : quote ? quote : xml[gt];
-      fn(xml.substr(lt + 1, e - lt - 1), xml.substr(e, gt - e), lt);
-      pos = gt == xml.size() ? std::string::npos : gt + 1;
-    } else {
-      pos = skipTo(lt + 1, ">");
-    }
-    if (pos == std::string::npos) break;
+// Every element below @p node, depth first (checkText bounds the nesting).
+template <typename Fn>
+void forEachElement(const TiXmlNode& node, Fn&& fn) {
+  for (const TiXmlElement* e = node.FirstChildElement(); e; e = e->NextSiblingElement()) {
+    fn(*e);
+    forEachElement(*e, fn);
   }
-}
-
-// @p text with character references decoded as TinyXML decodes them for urdfdom: &amp;
-// &lt; &gt; &quot; &apos;, &#N; and &#xH; (as UTF-8); any other '&' is dropped (TinyXML
-// 2.6: "l1&" reads as "l1").
-std::string decodeEntities(const std::string& text) {
-  if (text.find('&') == std::string::npos) return text;
-  static const std::pair<const char*, char> named[] = {{"&amp;", '&'}, {"&lt;", '<'}, {"&gt;", '>'}, {"&quot;", '"'}, {"&apos;", '\''}};
-  std::string out;
-  for (size_t i = 0; i < text.size(); ++i) {
-    if (text[i] != '&') {
-      out += text[i];
-      continue;
-    }
-    const size_t semi = text.find(';', i);
-    if (i + 2 < text.size() && text[i + 1] == '#' && semi != std::string::npos) {
-      const bool hex = text[i + 2] == 'x';
-      unsigned long code = std::strtoul(text.c_str() + i + (hex ? 3 : 2), nullptr, hex ? 16 : 10);
-      int n = code < 0x80 ? 1 : code < 0x800 ? 2 : code < 0x10000 ? 3 : code < 0x200000 ? 4 : 0;
-      static const unsigned char first[] = {0, 0, 0xc0, 0xe0, 0xf0};
-      std::string utf8(static_cast<size_t>(n), '\0');
-      for (int k = n - 1; k > 0; --k, code >>= 6) utf8[static_cast<size_t>(k)] = static_cast<char>(0x80 | (code & 0x3f));
-      if (n > 0) utf8[0] = static_cast<char>(first[n] | code);
-      out += utf8;
-      i = semi;
-      continue;
-    }
-    for (const auto& [entity, c] : named)
-      if (text.compare(i, std::strlen(entity), entity) == 0) {
-        out += c;
-        i += std::strlen(entity) - 1;
-        break;
-      }
-  }
-  return out;
-}
-
-// Every value of attribute @p attr in an element's tag text: attr="...", attr='...', or
-// unquoted up to a space, '/' or the end (TinyXML accepts that too).
-std::vector<std::string> attributeValues(const std::string& tag, const std::string& attr) {
-  std::vector<std::string> values;
-  for (size_t a = tag.find(attr); a != std::string::npos; a = tag.find(attr, a + 1)) {
-    if (a == 0 || !std::isspace(static_cast<unsigned char>(tag[a - 1]))) continue;
-    size_t q = a + attr.size();
-    while (q < tag.size() && std::isspace(static_cast<unsigned char>(tag[q]))) ++q;
-    if (q >= tag.size() || tag[q] != '=') continue;
-    ++q;
-    while (q < tag.size() && std::isspace(static_cast<unsigned char>(tag[q]))) ++q;
-    if (q >= tag.size()) continue;
-    if (tag[q] != '"' && tag[q] != '\'') {
-      size_t end = q;
-      while (end < tag.size() && !std::isspace(static_cast<unsigned char>(tag[end])) && tag[end] != '/') ++end;
-      values.push_back(tag.substr(q, end - q));
-      continue;
-    }
-    const size_t close = tag.find(tag[q], q + 1);
-    if (close == std::string::npos) continue;  // urdfdom reports the malformed XML
-    values.push_back(tag.substr(q + 1, close - q - 1));
-  }
-  return values;
 }
 
 long lineAt(const std::string& xml, size_t at) { return 1 + std::count(xml.begin(), xml.begin() + static_cast<long>(at), '\n'); }
@@ -348,7 +259,7 @@ long lineAt(const std::string& xml, size_t at) { return 1 + std::count(xml.begin
 // izz="nan"). Before parsing, every numeric attribute rnsim uses is read here from the
 // text: each whitespace-separated token must be a finite number. The message names the
 // file, line, element, attribute and the text found.
-void checkNumericAttributes(const std::string& xml, const std::string& src) {
+void checkNumericAttributes(const TiXmlDocument& doc, const std::string& src) {
   static const std::map<std::string, std::vector<std::string>> numeric = {
       {"mass", {"value"}},
       {"inertia", {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"}},
@@ -356,70 +267,57 @@ void checkNumericAttributes(const std::string& xml, const std::string& src) {
       {"axis", {"xyz"}},
       {"limit", {"lower", "upper", "effort", "velocity"}},
   };
-  forEachElement(xml, [&](const std::string& name, const std::string& tag, size_t lt) {
-    const auto it = numeric.find(name);
+  forEachElement(doc, [&](const TiXmlElement& e) {
+    const auto it = numeric.find(e.ValueStr());
     if (it == numeric.end()) return;
-    for (const std::string& attr : it->second)
-      for (const std::string& value : attributeValues(tag, attr)) {
-        std::istringstream tokens(value);
-        std::string tok;
-        bool ok = true;
-        while (tokens >> tok) {
-          double v = 0;
-          const auto r = std::from_chars(tok.data(), tok.data() + tok.size(), v);
-          ok = ok && r.ec == std::errc() && r.ptr == tok.data() + tok.size() && std::isfinite(v);
-        }
-        if (!ok)
-          throw ModelError(src + ":" + std::to_string(lineAt(xml, lt)) + ": <" + name + " " + attr + "=\"" + value +
-                           "\">: expected finite numbers");
+    for (const std::string& attr : it->second) {
+      const char* value = e.Attribute(attr.c_str());
+      if (!value) continue;
+      std::istringstream tokens(value);
+      std::string tok;
+      bool ok = true;
+      while (tokens >> tok) {
+        double v = 0;
+        const auto r = std::from_chars(tok.data(), tok.data() + tok.size(), v);
+        ok = ok && r.ec == std::errc() && r.ptr == tok.data() + tok.size() && std::isfinite(v);
       }
+      if (!ok)
+        throw ModelError(src + ":" + std::to_string(e.Row()) + ": <" + e.ValueStr() + " " + attr + "=\"" + value +
+                         "\">: expected finite numbers");
+    }
   });
 }
 
 // urdfdom leaks the whole model when the joints form a cycle (its links own their
-// children). Before parsing: every link is the child of at most one joint, and following
-// parents from any link ends at a root.
-void checkJointTree(const std::string& xml, const std::string& src) {
+// children). Before urdfdom sees the text: every link is the child of at most one joint,
+// and following parents from any link ends at a root. The joints are read with urdfdom's
+// own XML parser (TinyXML 2.6, a dependency of liburdfdom-dev) exactly as urdfdom reads
+// them: the <joint> children of the first <robot> element, each with the "link" attribute
+// of its first <parent> and first <child> element. (An emulation of TinyXML's reading,
+// which this replaced, kept diverging on the inputs the fuzzer made: entities, stray
+// nodes, unquoted values.)
+void checkJointTree(const TiXmlDocument& doc, const std::string& src) {
+  const TiXmlElement* robot = doc.FirstChildElement("robot");
+  if (!robot) return;
   struct Edge {
     std::string joint, parent;
-    size_t at = 0;  // offset of the <joint> (lines are counted only for a message)
+    int row = 0;
   };
   std::map<std::string, Edge> parent_of;  // child link -> its joint
-  // As urdfdom reads them: the <joint> children of the root element, each with the link
-  // of its first <parent> and first <child> child element, names with entities decoded.
-  std::string joint, parent, child;
-  size_t joint_at = 0;
-  int depth = 0;           // elements open before this tag
-  bool in_joint = false;   // inside a top-level <joint>
-  auto first = [](const std::string& tag, const char* attr, std::string& to) {
-    if (!to.empty()) return;
-    const auto v = attributeValues(tag, attr);
-    if (!v.empty()) to = decodeEntities(v[0]);
+  auto linkOf = [](const TiXmlElement* joint, const char* which) {
+    const TiXmlElement* e = joint->FirstChildElement(which);
+    const char* name = e ? e->Attribute("link") : nullptr;
+    return std::string(name ? name : "");
   };
-  forEachElement(xml, [&](const std::string& name, const std::string& tag, size_t lt) {
-    if (name[0] == '/') {
-      if (--depth == 1 && in_joint && name == "/joint") {
-        in_joint = false;
-        if (child.empty() || parent.empty()) return;
-        const auto [it, fresh] = parent_of.emplace(child, Edge{joint, parent, joint_at});
-        if (!fresh)
-          throw ModelError(src + ":" + std::to_string(lineAt(xml, joint_at)) + ": link '" + child +
-                           "' is the child of joints '" + it->second.joint + "' and '" + joint +
-                           "': a loop (a URDF is a tree)");
-      }
-      return;
-    }
-    const bool closes = !tag.empty() && tag.back() == '/';
-    if (depth == 1 && name == "joint" && !closes) {
-      in_joint = true;
-      joint = parent = child = "";
-      first(tag, "name", joint);
-      joint_at = lt;
-    } else if (depth == 2 && in_joint && (name == "parent" || name == "child")) {
-      first(tag, "link", name == "parent" ? parent : child);
-    }
-    if (!closes) ++depth;
-  });
+  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    const std::string parent = linkOf(j, "parent"), child = linkOf(j, "child");
+    if (parent.empty() || child.empty()) continue;  // urdfdom refuses the joint
+    const char* name = j->Attribute("name");
+    const auto [it, fresh] = parent_of.emplace(child, Edge{name ? name : "", parent, j->Row()});
+    if (!fresh)
+      throw ModelError(src + ":" + std::to_string(j->Row()) + ": link '" + child + "' is the child of joints '" +
+                       it->second.joint + "' and '" + (name ? name : "") + "': a loop (a URDF is a tree)");
+  }
   // follow parents from each link until a root or a link already known to reach one:
   // O(n log n) in all, each link walked once
   std::set<std::string> reaches_root;
@@ -432,7 +330,7 @@ void checkJointTree(const std::string& xml, const std::string& src) {
       if (!on_path.insert(at).second) {
         std::string loop = at;
         for (size_t i = path.size() - 1; i-- > 0 && path[i] != at;) loop = path[i] + " -> " + loop;
-        throw ModelError(src + ":" + std::to_string(lineAt(xml, parent_of.at(at).at)) + ": the joints form a loop (" + at +
+        throw ModelError(src + ":" + std::to_string(parent_of.at(at).row) + ": the joints form a loop (" + at +
                          " -> " + loop + "; a URDF is a tree)");
       }
     }
@@ -479,8 +377,16 @@ void checkText(const std::string& xml, const std::string& src) {
 
 urdf::ModelInterfaceSharedPtr parseUrdfChecked(const std::string& xml, const std::string& source_name) {
   checkText(xml, source_name);
-  checkNumericAttributes(xml, source_name);
-  checkJointTree(xml, source_name);
+  {
+    // rnsim's checks read the text with urdfdom's XML parser, as urdfdom will; a text it
+    // cannot parse is left to urdfdom to report
+    TiXmlDocument doc;
+    doc.Parse(xml.c_str());
+    if (!doc.Error()) {
+      checkNumericAttributes(doc, source_name);
+      checkJointTree(doc, source_name);
+    }
+  }
   urdf::ModelInterfaceSharedPtr u;
   std::string err;
   {
@@ -501,14 +407,15 @@ urdf::ModelInterfaceSharedPtr parseUrdfChecked(const std::string& xml, const std
 }
 
 std::string urdfLocation(const std::string& xml, const std::string& src, const char* element, const std::string& name) {
-  const std::string open = std::string("<") + element;
-  for (size_t lt = xml.find(open); lt != std::string::npos; lt = xml.find(open, lt + 1)) {
-    const size_t gt = xml.find('>', lt);
-    const std::string tag = xml.substr(lt, gt == std::string::npos ? std::string::npos : gt - lt);
-    for (const std::string& v : attributeValues(tag, "name"))
-      if (decodeEntities(v) == name) return src + ":" + std::to_string(lineAt(xml, lt));
-  }
-  return src;
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  int row = 0;
+  if (!doc.Error())
+    forEachElement(doc, [&](const TiXmlElement& e) {
+      const char* n = e.Attribute("name");
+      if (row == 0 && e.ValueStr() == element && n && name == n) row = e.Row();
+    });
+  return row > 0 ? src + ":" + std::to_string(row) : src;
 }
 
 // URDF: lower/upper bound revolute and prismatic joints (not continuous ones; both 0 means

@@ -115,6 +115,11 @@ TEST(Urdf, RejectsNonPlanarAndInvalidModels) {
                          "<joint name=\"j1\" type=\"revolute\"><parent link=a/><child link=a/><axis xyz=\"0 0 1\"/></joint>"
                          "</robot>"),
                  {"the joints form a loop (a -> a"});
+  // without an encoding declaration TinyXML keeps the low byte of a character reference
+  // ("&#353;" = U+0161 reads as "a"): the joints are read with TinyXML itself since
+  expectContains(errorOf("<robot name=\"r\">" + link("a") + link("b") + joint("j1", "revolute", "a", "b") +
+                         joint("j2", "revolute", "b", "&#353;") + "</robot>"),
+                 {"the joints form a loop (a -> b -> a"});
   expectContains(errorOf("<robot name=\"r\"><link name=\"base\">"), {"test.urdf", "not a valid URDF"});
   UrdfOptions o;
   o.end_effector_link = "nope";
