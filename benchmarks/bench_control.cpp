@@ -46,7 +46,7 @@ std::shared_ptr<const RateLaw> lawFor(int which) {
       l.joints = {1, 2};
       l.goal = Eigen::Vector2d(3.0, 0.0);
       l.duration = 5.0;
-      l.split_joint_index = 0;
+      l.attitude_joints = {0};
       return makeLaw(l);
     }
   }

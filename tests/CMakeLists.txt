@@ -31,4 +31,4 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt AND TARGET rnsim_cli)
 endif()
 add_subdirectory(package)
 rnsim_unit_test(test_spatial unit/spatial/test_spatial_dynamics.cpp unit/spatial/test_spatial_urdf.cpp
-                unit/spatial/test_spatial_sim.cpp)
+                unit/spatial/test_spatial_sim.cpp unit/spatial/test_spatial_laws.cpp)

@@ -50,3 +50,4 @@
 #include "rnsim/spatial/momentum.hpp"
 #include "rnsim/spatial/reduced.hpp"
 #include "rnsim/spatial/rotation.hpp"
+#include "rnsim/spatial/terms.hpp"

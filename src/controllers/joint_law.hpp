@@ -26,13 +26,14 @@ template <typename Law>
 BuiltController makeJointLaw(const ControllerParams& p, const Model& m) {
   Law law;
   law.gain = p.number("gain");
-  law.split_joint_index = p.joint("attitude_joint", -1);
+  const int attitude = p.joint("attitude_joint", -1);
+  law.attitude_joints = {attitude};
   if (p.joint_lists.count("joints")) law.joints = p.joint_lists.at("joints");
-  if (std::find(law.joints.begin(), law.joints.end(), law.split_joint_index) != law.joints.end())
+  if (attitude >= 0 && std::find(law.joints.begin(), law.joints.end(), attitude) != law.joints.end())
     throw ParamError("attitude_joint", "the attitude joint cannot also be in 'joints'");
   if (law.joints.empty())
     for (int k = 0; k < m.nj(); ++k)
-      if (k != law.split_joint_index) law.joints.push_back(k);
+      if (k != attitude) law.joints.push_back(k);
   law.goal = p.goalJointsSI(law.joints, m);
   law.duration = p.phase_duration;
   BuiltController b{nullptr, Eigen::VectorXd::Constant(m.nj(), std::numeric_limits<double>::quiet_NaN())};

@@ -17,32 +17,6 @@
 
 namespace rnsim::controllers_ {
 
-namespace {
-
-struct RnsJointPtpLaw {
-  static constexpr const char* kKind = "rns_joint_ptp";
-  Eigen::VectorXd goal;  ///< theta_des (dim n) [rad or m], NaN for free joints
-  double gain = 1.0;     ///< K [1/s]
-
-  TaskFrame taskFrame() const { return TaskFrame::Inertial; }
-  PhaseState begin(const PlanarTerms&) const { return {}; }
-  template <typename Scalar>
-  void rates(const PlanarTermsTpl<Scalar>& terms, const PhaseState&, const Scalar&, LawWorkspaceTpl<Scalar>& ws,
-             Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& dtheta) const {
-    const int n = terms.nj();
-    rnsProjector(terms.Hwm, ws.P);
-    for (int i = 0; i < n; ++i)
-      ws.p(i) = std::isnan(goal(i)) ? Scalar(0) : Scalar(gain) * (Scalar(goal(i)) - terms.theta(i));
-    dtheta.resize(n);
-    dtheta.noalias() = ws.P * ws.p;
-  }
-  const Eigen::Matrix2Xd& taskJacobian(const PlanarTerms& terms, LawWorkspace& ws) const {
-    return farTaskJacobian(terms, ws);
-  }
-};
-
-}  // namespace
-
 ControllerSpec spec_rns_joint_ptp() {
   ControllerSpec c;
   c.name = RnsJointPtpLaw::kKind;

@@ -22,7 +22,7 @@ ControllerSpec spec_split_ptp() {
     law.target = p.target;
     law.K_p = p.number("kp");
     law.ramp_time = p.number("ramp_time");
-    law.attitude_joint_index = p.joint("attitude_joint", 0);
+    law.attitude_joints = {p.joint("attitude_joint", 0)};
     return BuiltController{makeLaw(law), {}};
   };
   return c;

@@ -59,7 +59,7 @@ inline std::vector<std::shared_ptr<const rnsim::RateLaw>> oneLawOfEachKind() {
   q.joints = {1, 2};
   q.goal = Eigen::Vector2d(2.5, -0.4);
   q.duration = 10;
-  q.split_joint_index = 0;
+  q.attitude_joints = {0};
   laws.push_back(makeLaw(q));
   return laws;
 }

@@ -13,10 +13,18 @@
 ///    sigma_min and the stall test);
 ///  - a member `EndEffectorTarget target` if the law drives the end-effector to a point.
 /// Scratch lives in a LawWorkspaceTpl. No I/O, no integrator, no multibody algorithm:
-/// the backend (planar today, spatial next) fills the terms.
+/// the backend fills the terms.
+///
+/// Each law is a template on the task dimension D: D = 2 for planar robots (one attitude
+/// joint, rnsim::FarTransposeLaw, ...), D = 3 for spatial robots with a position task
+/// (three attitude joints, rnsim::spatial::FarTransposeLaw, ...): the same equations with
+/// H~_w (R x R) and H~_wm (R x n), R = 1 or 3.
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <vector>
 
 #include "rnsim/control/quintic.hpp"
@@ -31,70 +39,92 @@ namespace rnsim {
 /// (start posture of the controlled joints, start point of a path, or empty).
 using PhaseState = Eigen::VectorXd;
 
-/// An end-effector target, in the inertial frame or in frame {A} (which moves with the
-/// base: its origin is joint 1, its axes the base axes).
-struct EndEffectorTarget {
+/// An end-effector target of dimension D, in the inertial frame or in frame {A} (which
+/// moves with the base: its origin is joint 1, its axes the base axes).
+template <int D>
+struct EndEffectorTargetTpl {
   using Frame = TaskFrame;  ///< EndEffectorTarget::Frame::A reads as before
   TaskFrame frame = TaskFrame::Inertial;
-  Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< [m], in @c frame
+  Eigen::Matrix<double, D, 1> position = Eigen::Matrix<double, D, 1>::Zero();  ///< [m], in @c frame
 
   /// Error x_des - x_e in the target's own frame, from terms filled in that frame.
   template <typename Scalar>
-  Eigen::Matrix<Scalar, 2, 1> error(const PlanarTermsTpl<Scalar>& terms) const {
+  Eigen::Matrix<Scalar, D, 1> error(const TaskTermsTpl<Scalar, D>& terms) const {
     if (terms.frame != frame)
       throw ControlError(std::string("end-effector target in frame ") + taskFrameName(frame) +
                          " evaluated with terms in frame " + taskFrameName(terms.frame));
     return position.template cast<Scalar>() - terms.x;
   }
 };
+using EndEffectorTarget = EndEffectorTargetTpl<2>;
+
+/// The workspace of a law of task dimension D.
+template <typename Scalar, int D>
+using TaskWorkspaceTpl = LawWorkspaceTpl<Scalar, D, rotDimOfTask<D>()>;
 
 /// J_FAR = J P_RNS (eq. 5) at @p terms, into ws.J_far (P_RNS into ws.P); returns it.
-template <typename Scalar>
-const Eigen::Matrix<Scalar, 2, Eigen::Dynamic>& farTaskJacobian(const PlanarTermsTpl<Scalar>& terms,
-                                                                LawWorkspaceTpl<Scalar>& ws) {
-  rnsProjector(terms.Hwm, ws.P);
+template <typename Scalar, int D>
+const Eigen::Matrix<Scalar, D, Eigen::Dynamic>& farTaskJacobian(const TaskTermsTpl<Scalar, D>& terms,
+                                                                TaskWorkspaceTpl<Scalar, D>& ws) {
+  rnsProjector(terms.Hwm, ws.P, ws.U);
   farJacobian(terms.J, ws.P, ws.J_far);
   return ws.J_far;
 }
 
+/// The attitude joints of a law (0-based); entry 0 is -1 for "none" where a law allows it.
+template <int D>
+using AttitudeJoints = std::array<int, rotDimOfTask<D>()>;
+
 /// Zero joint rates (the arm holds its posture).
-struct HoldLaw {
+template <int D>
+struct HoldLawTpl {
   static constexpr const char* kKind = "hold";
+  static constexpr int kTaskDim = D;
   TaskFrame taskFrame() const { return TaskFrame::Inertial; }
-  PhaseState begin(const PlanarTerms&) const { return {}; }
+  PhaseState begin(const TaskTermsTpl<double, D>&) const { return {}; }
   template <typename Scalar>
-  void rates(const PlanarTermsTpl<Scalar>& terms, const PhaseState&, const Scalar&, LawWorkspaceTpl<Scalar>&,
+  void rates(const TaskTermsTpl<Scalar, D>& terms, const PhaseState&, const Scalar&, TaskWorkspaceTpl<Scalar, D>&,
              Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& dtheta) const {
     dtheta.setZero(terms.nj());
   }
-  const Eigen::Matrix2Xd& taskJacobian(const PlanarTerms& terms, LawWorkspace& ws) const {
+  const Eigen::Matrix<double, D, Eigen::Dynamic>& taskJacobian(const TaskTermsTpl<double, D>& terms,
+                                                               TaskWorkspaceTpl<double, D>& ws) const {
     return farTaskJacobian(terms, ws);
   }
 };
 
 /// Joint PD with quintic interpolation, eq. (11): for the joints in @c joints,
 /// dtheta_ref = dtheta_des(t) + K (theta_des(t) - theta), theta_des from the phase-start
-/// posture to @c goal over @c duration; joints not listed hold still, except
-/// @c split_joint_index (if >= 0), which takes the reactionless rate of eq. (7) with
-/// w_b = 0 (Phase I of the paper). Indices are 0-based (joint k is theta(k)).
-struct JointQuinticLaw {
+/// posture to @c goal over @c duration; joints not listed hold still, except the
+/// @c attitude_joints (if attitude_joints[0] >= 0), which take the reactionless rates of
+/// eq. (7) with w_b = 0 (Phase I of the paper). Indices are 0-based (joint k is theta(k)).
+template <int D>
+struct JointQuinticLawTpl {
   static constexpr const char* kKind = "joint_pd_quintic";
+  static constexpr int kTaskDim = D;
+  static constexpr int kRotDim = rotDimOfTask<D>();
   std::vector<int> joints;     ///< controlled joint indices (0-based)
   Eigen::VectorXd goal;        ///< final positions of the controlled joints [rad or m]
   double duration = 1.0;       ///< interpolation time [s]
   double gain = 3.0;           ///< K_ptheta [1/s]
-  int split_joint_index = -1;  ///< attitude joint for eq. (7) (0-based), -1 for none
+  AttitudeJoints<D> attitude_joints = noAttitudeJoints();  ///< for eq. (7) (0-based); [0] = -1: none
 
+  static AttitudeJoints<D> noAttitudeJoints() {
+    AttitudeJoints<D> a;
+    a.fill(-1);
+    return a;
+  }
+  bool hasAttitudeJoints() const { return attitude_joints[0] >= 0; }
   TaskFrame taskFrame() const { return TaskFrame::Inertial; }
   /// The trajectory starts from the current posture of the controlled joints.
-  PhaseState begin(const PlanarTerms& terms) const {
+  PhaseState begin(const TaskTermsTpl<double, D>& terms) const {
     PhaseState x0(static_cast<Eigen::Index>(joints.size()));
     for (size_t i = 0; i < joints.size(); ++i) x0(static_cast<Eigen::Index>(i)) = terms.theta(joints[i]);
     return x0;
   }
   template <typename Scalar>
-  void rates(const PlanarTermsTpl<Scalar>& terms, const PhaseState& x0, const Scalar& t, LawWorkspaceTpl<Scalar>& ws,
-             Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& dtheta) const {
+  void rates(const TaskTermsTpl<Scalar, D>& terms, const PhaseState& x0, const Scalar& t,
+             TaskWorkspaceTpl<Scalar, D>& ws, Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& dtheta) const {
     const int n = terms.nj();
     const int k = static_cast<int>(joints.size());
     RNSIM_CHECK_ARGUMENT_SIZE("JointQuinticLaw::rates", "phase state", x0.size(), k);
@@ -102,43 +132,50 @@ struct JointQuinticLaw {
     quinticTrajectory(x0, goal, duration, t, p, v, a);
     dtheta.setZero(n);
     for (int i = 0; i < k; ++i) dtheta(joints[i]) = v(i) + Scalar(gain) * (p(i) - terms.theta(joints[i]));
-    if (split_joint_index >= 0) {
-      auto free = ws.free.head(n - 1);
+    if (hasAttitudeJoints()) {
+      auto free = ws.free.head(n - kRotDim);
       for (int j = 0, c = 0; j < n; ++j)
-        if (j != split_joint_index) free(c++) = dtheta(j);
-      splitJointRates(terms.Hw(0, 0), terms.Hwm, split_joint_index, free, Scalar(0), dtheta);
+        if (std::find(attitude_joints.begin(), attitude_joints.end(), j) == attitude_joints.end()) free(c++) = dtheta(j);
+      splitJointRates<kRotDim>(terms.Hw, terms.Hwm, attitude_joints, free,
+                               Eigen::Matrix<Scalar, kRotDim, 1>::Zero(), dtheta);
     }
   }
-  const Eigen::Matrix2Xd& taskJacobian(const PlanarTerms& terms, LawWorkspace& ws) const {
+  const Eigen::Matrix<double, D, Eigen::Dynamic>& taskJacobian(const TaskTermsTpl<double, D>& terms,
+                                                               TaskWorkspaceTpl<double, D>& ws) const {
     return farTaskJacobian(terms, ws);
   }
 };
 
-/// The joint PD + quintic law of Phase II, with the reaction wheel holding the base
-/// attitude (the plan's rw_attitude controller; the wheel is a property of the phase).
-struct RwAttitudeLaw : JointQuinticLaw {
+/// The joint PD + quintic law of Phase II, with the reaction wheel(s) holding the base
+/// attitude (the plan's rw_attitude controller; the wheels are a property of the phase).
+template <int D>
+struct RwAttitudeLawTpl : JointQuinticLawTpl<D> {
   static constexpr const char* kKind = "rw_attitude";
 };
 
 /// Transposed-FAR PTP law, eq. (6): dtheta_ref = alpha(t) J_FAR^T K_v dx_e, with J and
 /// dx_e in the target's frame (inertial, or {A} with the Jacobian of ^A x_e).
-struct FarTransposeLaw {
+template <int D>
+struct FarTransposeLawTpl {
   static constexpr const char* kKind = "far_transpose";
-  EndEffectorTarget target;
-  Eigen::Matrix2d K_v = Eigen::Matrix2d::Identity() * 10.0;  ///< [m^-2 s^-1]
-  double ramp_time = 0;                                       ///< alpha ramp [s], 0 = none
+  static constexpr int kTaskDim = D;
+  using Gain = Eigen::Matrix<double, D, D>;
+  EndEffectorTargetTpl<D> target;
+  Gain K_v = Gain::Identity() * 10.0;  ///< [m^-2 s^-1]
+  double ramp_time = 0;                ///< alpha ramp [s], 0 = none
 
   TaskFrame taskFrame() const { return target.frame; }
-  PhaseState begin(const PlanarTerms&) const { return {}; }
+  PhaseState begin(const TaskTermsTpl<double, D>&) const { return {}; }
   template <typename Scalar>
-  void rates(const PlanarTermsTpl<Scalar>& terms, const PhaseState&, const Scalar& t, LawWorkspaceTpl<Scalar>& ws,
+  void rates(const TaskTermsTpl<Scalar, D>& terms, const PhaseState&, const Scalar& t, TaskWorkspaceTpl<Scalar, D>& ws,
              Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& dtheta) const {
     const auto& J = farTaskJacobian(terms, ws);
-    const Eigen::Matrix<Scalar, 2, 1> dx = target.error(terms) * quinticRamp(t, ramp_time);
+    const Eigen::Matrix<Scalar, D, 1> dx = target.error(terms) * quinticRamp(t, ramp_time);
     dtheta.resize(terms.nj());
-    farTransposeRates(J, K_v.cast<Scalar>(), dx, dtheta);
+    farTransposeRates(J, K_v.template cast<Scalar>(), dx, dtheta);
   }
-  const Eigen::Matrix2Xd& taskJacobian(const PlanarTerms& terms, LawWorkspace& ws) const {
+  const Eigen::Matrix<double, D, Eigen::Dynamic>& taskJacobian(const TaskTermsTpl<double, D>& terms,
+                                                               TaskWorkspaceTpl<double, D>& ws) const {
     return farTaskJacobian(terms, ws);
   }
 };
@@ -147,63 +184,134 @@ struct FarTransposeLaw {
 /// line from its position at the phase start (the phase state) to the target with
 /// quintic timing over @c path_time, dtheta = pinv_lambda(J_FAR) (v_path + K (x_path - x_e)).
 /// Inertial targets only.
-struct RnsPinvLaw {
+template <int D>
+struct RnsPinvLawTpl {
   static constexpr const char* kKind = "rns_pinv";
-  EndEffectorTarget target;  ///< end of the path (inertial frame)
-  double path_time = 1.0;     ///< [s]
-  double gain = 5.0;          ///< position feedback [1/s]
-  double damping = 0.0;       ///< damped least-squares lambda [m]
+  static constexpr int kTaskDim = D;
+  EndEffectorTargetTpl<D> target;  ///< end of the path (inertial frame)
+  double path_time = 1.0;          ///< [s]
+  double gain = 5.0;               ///< position feedback [1/s]
+  double damping = 0.0;            ///< damped least-squares lambda [m]
 
   TaskFrame taskFrame() const { return TaskFrame::Inertial; }
   /// The path starts at the current end-effector position.
-  PhaseState begin(const PlanarTerms& terms) const {
+  PhaseState begin(const TaskTermsTpl<double, D>& terms) const {
     if (target.frame != TaskFrame::Inertial) throw ControlError("rns_pinv takes inertial targets only");
     return terms.x;
   }
   template <typename Scalar>
-  void rates(const PlanarTermsTpl<Scalar>& terms, const PhaseState& start, const Scalar& t, LawWorkspaceTpl<Scalar>& ws,
-             Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& dtheta) const {
-    if (start.size() != 2) throw ControlError("rns_pinv law evaluated without the phase state begin() returns");
+  void rates(const TaskTermsTpl<Scalar, D>& terms, const PhaseState& start, const Scalar& t,
+             TaskWorkspaceTpl<Scalar, D>& ws, Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& dtheta) const {
+    if (start.size() != D) throw ControlError("rns_pinv law evaluated without the phase state begin() returns");
     const auto& J = farTaskJacobian(terms, ws);
-    Eigen::Matrix<Scalar, 2, 1> p, v, a;
+    Eigen::Matrix<Scalar, D, 1> p, v, a;
     quinticTrajectory(start, target.position, path_time, t, p, v, a);
-    const Eigen::Matrix<Scalar, 2, 1> ve = v + Scalar(gain) * (p - terms.x);
+    const Eigen::Matrix<Scalar, D, 1> ve = v + Scalar(gain) * (p - terms.x);
     dtheta.resize(terms.nj());
     rnsPinvRates(J, ve, Scalar(damping), dtheta);
   }
-  const Eigen::Matrix2Xd& taskJacobian(const PlanarTerms& terms, LawWorkspace& ws) const {
+  const Eigen::Matrix<double, D, Eigen::Dynamic>& taskJacobian(const TaskTermsTpl<double, D>& terms,
+                                                               TaskWorkspaceTpl<double, D>& ws) const {
     return farTaskJacobian(terms, ws);
   }
 };
 
-/// Split-joint PTP law, eq. (8): dtheta_free = alpha(t) K_p J^^T dx_e, the attitude joint
-/// from eq. (7) with w_b = 0; J^ = J G with J and dx_e in the target's frame.
-struct SplitPtpLaw {
+/// Split-joint PTP law, eq. (8): dtheta_free = alpha(t) K_p J^^T dx_e, the attitude
+/// joints from eq. (7) with w_b = 0; J^ = J G with J and dx_e in the target's frame.
+template <int D>
+struct SplitPtpLawTpl {
   static constexpr const char* kKind = "split_ptp";
-  EndEffectorTarget target;
-  int attitude_joint_index = 0;  ///< joint that absorbs the reaction (0-based: joint 1 is 0)
-  double K_p = 10.0;             ///< [m^-2 s^-1]
-  double ramp_time = 2.0;        ///< alpha ramp [s], 0 = none
+  static constexpr int kTaskDim = D;
+  static constexpr int kRotDim = rotDimOfTask<D>();
+  EndEffectorTargetTpl<D> target;
+  AttitudeJoints<D> attitude_joints = firstJoints();  ///< joints that absorb the reaction (0-based)
+  double K_p = 10.0;                                   ///< [m^-2 s^-1]
+  double ramp_time = 2.0;                              ///< alpha ramp [s], 0 = none
 
+  static AttitudeJoints<D> firstJoints() {
+    AttitudeJoints<D> a;
+    for (int k = 0; k < kRotDim; ++k) a[k] = k;
+    return a;
+  }
   TaskFrame taskFrame() const { return target.frame; }
-  PhaseState begin(const PlanarTerms&) const { return {}; }
+  PhaseState begin(const TaskTermsTpl<double, D>&) const { return {}; }
 
-  /// G of eq. (7) into ws.G (g_w into ws.gw) and J^ (2 x (n-1)) into ws.J_split; returns J^.
+  /// G of eq. (7) into ws.G (g_w into ws.gw) and J^ (D x (n-R)) into ws.J_split; returns J^.
   template <typename Scalar>
-  const Eigen::Matrix<Scalar, 2, Eigen::Dynamic>& maps(const PlanarTermsTpl<Scalar>& terms,
-                                                       LawWorkspaceTpl<Scalar>& ws) const {
-    splitJointMap(terms.Hw(0, 0), terms.Hwm, attitude_joint_index, ws.G, ws.gw);
+  const Eigen::Matrix<Scalar, D, Eigen::Dynamic>& maps(const TaskTermsTpl<Scalar, D>& terms,
+                                                       TaskWorkspaceTpl<Scalar, D>& ws) const {
+    splitJointMap<kRotDim>(terms.Hw, terms.Hwm, attitude_joints, ws.G, ws.gw);
     splitJacobian(terms.J, ws.G, ws.J_split);
     return ws.J_split;
   }
   template <typename Scalar>
-  void rates(const PlanarTermsTpl<Scalar>& terms, const PhaseState&, const Scalar& t, LawWorkspaceTpl<Scalar>& ws,
+  void rates(const TaskTermsTpl<Scalar, D>& terms, const PhaseState&, const Scalar& t, TaskWorkspaceTpl<Scalar, D>& ws,
              Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& dtheta) const {
     maps(terms, ws);
     dtheta.resize(terms.nj());
     splitPtpRates(ws.J_split, ws.G, Scalar(K_p), quinticRamp(t, ramp_time), target.error(terms), dtheta);
   }
-  const Eigen::Matrix2Xd& taskJacobian(const PlanarTerms& terms, LawWorkspace& ws) const { return maps(terms, ws); }
+  const Eigen::Matrix<double, D, Eigen::Dynamic>& taskJacobian(const TaskTermsTpl<double, D>& terms,
+                                                               TaskWorkspaceTpl<double, D>& ws) const {
+    return maps(terms, ws);
+  }
 };
+
+/// Reactionless joint-space PTP: dtheta = P_RNS K e, e = theta_des - theta on the
+/// controlled joints (goal not NaN) and 0 on the others. P_RNS projects onto the null
+/// space of H~_wm (eq. 3), so H~_wm dtheta = 0. With V = |e|^2 / 2 and K > 0,
+/// dV/dt = -K e^T P e <= 0 (P symmetric and idempotent): the posture error never grows;
+/// it stops decreasing only where P e = 0, i.e. where e lies in the row space of H~_wm.
+template <int D>
+struct RnsJointPtpLawTpl {
+  static constexpr const char* kKind = "rns_joint_ptp";
+  static constexpr int kTaskDim = D;
+  Eigen::VectorXd goal;  ///< theta_des (dim n) [rad or m], NaN for free joints
+  double gain = 1.0;     ///< K [1/s]
+
+  TaskFrame taskFrame() const { return TaskFrame::Inertial; }
+  PhaseState begin(const TaskTermsTpl<double, D>&) const { return {}; }
+  template <typename Scalar>
+  void rates(const TaskTermsTpl<Scalar, D>& terms, const PhaseState&, const Scalar&, TaskWorkspaceTpl<Scalar, D>& ws,
+             Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& dtheta) const {
+    const int n = terms.nj();
+    rnsProjector(terms.Hwm, ws.P, ws.U);
+    for (int i = 0; i < n; ++i)
+      ws.p(i) = std::isnan(goal(i)) ? Scalar(0) : Scalar(gain) * (Scalar(goal(i)) - terms.theta(i));
+    dtheta.resize(n);
+    dtheta.noalias() = ws.P * ws.p;
+  }
+  const Eigen::Matrix<double, D, Eigen::Dynamic>& taskJacobian(const TaskTermsTpl<double, D>& terms,
+                                                               TaskWorkspaceTpl<double, D>& ws) const {
+    return farTaskJacobian(terms, ws);
+  }
+};
+
+/// The planar laws (task dimension 2, one attitude joint).
+using HoldLaw = HoldLawTpl<2>;
+using JointQuinticLaw = JointQuinticLawTpl<2>;
+using RwAttitudeLaw = RwAttitudeLawTpl<2>;
+using FarTransposeLaw = FarTransposeLawTpl<2>;
+using RnsPinvLaw = RnsPinvLawTpl<2>;
+using SplitPtpLaw = SplitPtpLawTpl<2>;
+using RnsJointPtpLaw = RnsJointPtpLawTpl<2>;
+
+namespace spatial {
+/// The spatial laws under the planar names: end-effector position tasks (task dimension
+/// 3), three attitude joints.
+using rnsim::SpatialTerms;
+using rnsim::SpatialTermsTpl;
+template <typename Scalar>
+using LawWorkspaceTpl = rnsim::LawWorkspaceTpl<Scalar, 3, 3>;
+using LawWorkspace = LawWorkspaceTpl<double>;
+using EndEffectorTarget = EndEffectorTargetTpl<3>;
+using HoldLaw = HoldLawTpl<3>;
+using JointQuinticLaw = JointQuinticLawTpl<3>;
+using RwAttitudeLaw = RwAttitudeLawTpl<3>;
+using FarTransposeLaw = FarTransposeLawTpl<3>;
+using RnsPinvLaw = RnsPinvLawTpl<3>;
+using SplitPtpLaw = SplitPtpLawTpl<3>;
+using RnsJointPtpLaw = RnsJointPtpLawTpl<3>;
+}  // namespace spatial
 
 }  // namespace rnsim

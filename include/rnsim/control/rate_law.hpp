@@ -1,7 +1,8 @@
 /// @file
 /// RateLaw: one phase law of control/laws.hpp behind a virtual interface, evaluated in
 /// double (the command) and in Dual<double> (its exact time derivative). The simulator,
-/// the sweeps and (later) Python hold laws as std::shared_ptr<const RateLaw>.
+/// the sweeps and Python hold laws as std::shared_ptr<const RateLaw> (planar) or
+/// std::shared_ptr<const spatial::RateLaw>.
 #pragma once
 
 #include <memory>
@@ -16,29 +17,45 @@ namespace rnsim {
 using DualD = Dual<double>;
 using VectorXdual = Eigen::Matrix<DualD, Eigen::Dynamic, 1>;
 
-/// A joint-rate law, type-erased. Pure: every method is const; what a phase needs to
-/// remember lives in the PhaseState that begin() returns.
-class RateLaw {
+/// A joint-rate law of task dimension D (2 planar, 3 spatial), type-erased. Pure: every
+/// method is const; what a phase needs to remember lives in the PhaseState that begin()
+/// returns.
+template <int D>
+class RateLawTpl {
  public:
-  virtual ~RateLaw() = default;
+  using Terms = TaskTermsTpl<double, D>;
+  using DualTerms = TaskTermsTpl<DualD, D>;
+  using Workspace = TaskWorkspaceTpl<double, D>;
+  using DualWorkspace = TaskWorkspaceTpl<DualD, D>;
+  using Target = EndEffectorTargetTpl<D>;
+  using TaskJacobian = Eigen::Matrix<double, D, Eigen::Dynamic>;
+
+  virtual ~RateLawTpl() = default;
   /// Controller name as in plans and the registry ("split_ptp", ...).
   virtual const std::string& kind() const = 0;
   /// Frame the law's task terms must be computed in.
   virtual TaskFrame taskFrame() const = 0;
   /// Phase start: what the law records, from the terms at the start state.
-  virtual PhaseState begin(const PlanarTerms& terms) const = 0;
+  virtual PhaseState begin(const Terms& terms) const = 0;
   /// dtheta_ref (dim n) in double at phase time @p t [s].
-  virtual void rates(const PlanarTerms& terms, const PhaseState& state, double t, LawWorkspace& ws,
+  virtual void rates(const Terms& terms, const PhaseState& state, double t, Workspace& ws,
                      Eigen::VectorXd& dtheta) const = 0;
   /// dtheta_ref in Dual<double> (value and directional derivative along the motion).
-  virtual void rates(const PlanarTermsTpl<DualD>& terms, const PhaseState& state, const DualD& t,
-                     LawWorkspaceTpl<DualD>& ws, VectorXdual& dtheta) const = 0;
+  virtual void rates(const DualTerms& terms, const PhaseState& state, const DualD& t, DualWorkspace& ws,
+                     VectorXdual& dtheta) const = 0;
   /// The law's task Jacobian at @p terms (J^ for split_ptp, J_FAR otherwise), computed
   /// into @p ws; returns a reference to it.
-  virtual const Eigen::Matrix2Xd& taskJacobian(const PlanarTerms& terms, LawWorkspace& ws) const = 0;
+  virtual const TaskJacobian& taskJacobian(const Terms& terms, Workspace& ws) const = 0;
   /// End-effector target, or nullptr for joint-space laws.
-  virtual const EndEffectorTarget* target() const = 0;
+  virtual const Target* target() const = 0;
 };
+
+/// The planar laws' interface.
+using RateLaw = RateLawTpl<2>;
+namespace spatial {
+/// The spatial laws' interface (position tasks).
+using RateLaw = RateLawTpl<3>;
+}  // namespace spatial
 
 namespace detail {
 template <typename Law, typename = void>
@@ -49,24 +66,27 @@ struct HasTarget<Law, std::void_t<decltype(std::declval<const Law&>().target)>> 
 
 /// Wraps one law struct of control/laws.hpp; its name is Law::kKind.
 template <typename Law>
-class LawAdapter final : public RateLaw {
+class LawAdapter final : public RateLawTpl<Law::kTaskDim> {
+  using Base = RateLawTpl<Law::kTaskDim>;
+
  public:
   explicit LawAdapter(Law law) : law(std::move(law)), kind_(Law::kKind) {}
   const std::string& kind() const override { return kind_; }
   TaskFrame taskFrame() const override { return law.taskFrame(); }
-  PhaseState begin(const PlanarTerms& terms) const override { return law.begin(terms); }
-  void rates(const PlanarTerms& terms, const PhaseState& state, double t, LawWorkspace& ws,
+  PhaseState begin(const typename Base::Terms& terms) const override { return law.begin(terms); }
+  void rates(const typename Base::Terms& terms, const PhaseState& state, double t, typename Base::Workspace& ws,
              Eigen::VectorXd& dtheta) const override {
     law.rates(terms, state, t, ws, dtheta);
   }
-  void rates(const PlanarTermsTpl<DualD>& terms, const PhaseState& state, const DualD& t, LawWorkspaceTpl<DualD>& ws,
-             VectorXdual& dtheta) const override {
+  void rates(const typename Base::DualTerms& terms, const PhaseState& state, const DualD& t,
+             typename Base::DualWorkspace& ws, VectorXdual& dtheta) const override {
     law.rates(terms, state, t, ws, dtheta);
   }
-  const Eigen::Matrix2Xd& taskJacobian(const PlanarTerms& terms, LawWorkspace& ws) const override {
+  const typename Base::TaskJacobian& taskJacobian(const typename Base::Terms& terms,
+                                                  typename Base::Workspace& ws) const override {
     return law.taskJacobian(terms, ws);
   }
-  const EndEffectorTarget* target() const override {
+  const typename Base::Target* target() const override {
     if constexpr (detail::HasTarget<Law>::value)
       return &law.target;
     else
@@ -80,7 +100,7 @@ class LawAdapter final : public RateLaw {
 
 /// A shared RateLaw from a law struct, named by the law's kind (Law::kKind).
 template <typename Law>
-std::shared_ptr<const RateLaw> makeLaw(Law law) {
+std::shared_ptr<const RateLawTpl<Law::kTaskDim>> makeLaw(Law law) {
   return std::make_shared<const LawAdapter<Law>>(std::move(law));
 }
 

@@ -5,34 +5,80 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 
 #include "rnsim/check.hpp"
 #include "rnsim/errors.hpp"
+#include "rnsim/math/dual.hpp"
 
 namespace rnsim {
 
-/// Reaction null-space projector of eq. (3): P_RNS = I - pinv(m~wm) m~wm, for the
-/// coupling inertia row @p mwm (1 x n). For a row vector pinv(m) = m^T / (m m^T), so
-/// P = I - m^T m / |m|^2 (symmetric, idempotent, P m^T = 0). Writes P (n x n).
-/// If m~wm = 0 every joint motion is reactionless and P = I.
-template <typename DM, typename DP>
-void rnsProjector(const Eigen::MatrixBase<DM>& mwm, const Eigen::MatrixBase<DP>& P_out) {
+/// Relative tolerance of the rank of H~_wm in rnsProjector: a row whose part outside the
+/// span of the rows taken before is at most this times the largest row norm adds no
+/// constraint (a planar robot's x and y rows in 3D are zero).
+constexpr double kRnsRankTolerance = 1e-10;
+
+/// Reaction null-space projector of eq. (3): P_RNS = I - pinv(H~_wm) H~_wm, for the
+/// coupling inertia @p mwm (R x n: R = 1 planar, 3 spatial). Writes P (n x n), symmetric
+/// and idempotent, with H~_wm P = 0; returns the rank r of H~_wm (the RNS has dimension
+/// n - r). One row (planar): pinv(m) = m^T / (m m^T), P = I - m^T m / |m|^2. Several
+/// rows: P = I - Q^T Q with Q an orthonormal basis of the row space, from Gram-Schmidt
+/// with pivoting (largest remaining row first; rows within kRnsRankTolerance of the span
+/// are dropped), in @p scratch (n x R, any contents). Closed form, so Dual-evaluable.
+/// If H~_wm = 0 every joint motion is reactionless and P = I.
+template <typename DM, typename DP, typename DS>
+int rnsProjector(const Eigen::MatrixBase<DM>& mwm, const Eigen::MatrixBase<DP>& P_out,
+                 const Eigen::MatrixBase<DS>& scratch) {
   using Scalar = typename DM::Scalar;
+  using std::sqrt;
   auto& P = const_cast<Eigen::MatrixBase<DP>&>(P_out);
-  const Eigen::Index n = mwm.size();
+  const Eigen::Index n = mwm.cols(), R = mwm.rows();
   RNSIM_CHECK_ARGUMENT_SIZE("rnsProjector", "P (rows)", P.rows(), n);
   RNSIM_CHECK_ARGUMENT_SIZE("rnsProjector", "P (cols)", P.cols(), n);
-  const Scalar m2 = mwm.squaredNorm();
   P.setIdentity();
-  if (m2 > Scalar(0))
+  if (R == 1) {
+    const Scalar m2 = mwm.squaredNorm();
+    if (!(m2 > Scalar(0))) return 0;
     for (Eigen::Index i = 0; i < n; ++i)
-      for (Eigen::Index j = 0; j < n; ++j) P(i, j) -= mwm(i) * mwm(j) / m2;
+      for (Eigen::Index j = 0; j < n; ++j) P(i, j) -= mwm(0, i) * mwm(0, j) / m2;
+    return 1;
+  }
+  auto& U = const_cast<Eigen::MatrixBase<DS>&>(scratch);
+  RNSIM_CHECK_ARGUMENT_SIZE("rnsProjector", "scratch (rows)", U.rows(), n);
+  RNSIM_CHECK_ARGUMENT_SIZE("rnsProjector", "scratch (cols)", U.cols(), R);
+  U = mwm.transpose();
+  double scale2 = 0;  // largest squared row norm
+  for (Eigen::Index i = 0; i < R; ++i) scale2 = std::max(scale2, static_cast<double>(value(U.col(i).squaredNorm())));
+  int rank = 0;
+  for (Eigen::Index step = 0; step < R; ++step) {
+    Eigen::Index best = step;  // pivot: the largest residual among the rows not yet taken
+    for (Eigen::Index i = step + 1; i < R; ++i)
+      if (value(U.col(i).squaredNorm()) > value(U.col(best).squaredNorm())) best = i;
+    const Scalar r2 = U.col(best).squaredNorm();
+    if (!(value(r2) > kRnsRankTolerance * kRnsRankTolerance * scale2)) break;
+    U.col(best).swap(U.col(step));
+    U.col(step) /= sqrt(r2);
+    for (Eigen::Index i = step + 1; i < R; ++i) U.col(i) -= U.col(step).dot(U.col(i)) * U.col(step);
+    ++rank;
+  }
+  for (int k = 0; k < rank; ++k)
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (Eigen::Index j = 0; j < n; ++j) P(i, j) -= U(i, k) * U(j, k);
+  return rank;
 }
 
-/// FAR (Fixed-Attitude-Restricted) Jacobian of eq. (5): J_FAR = J_v P_RNS (2 x n).
-/// @p Jv (2 x n) maps joint rates to end-effector velocity with the base attitude held
-/// and base translation eliminated (the theta columns of reducedEndEffectorJacobian).
+/// rnsProjector with its own scratch (allocates for R > 1; the laws pass a workspace's).
+template <typename DM, typename DP>
+int rnsProjector(const Eigen::MatrixBase<DM>& mwm, const Eigen::MatrixBase<DP>& P_out) {
+  Eigen::Matrix<typename DM::Scalar, Eigen::Dynamic, Eigen::Dynamic> U(mwm.rows() == 1 ? 0 : mwm.cols(), mwm.rows());
+  return rnsProjector(mwm, P_out, U);
+}
+
+/// FAR (Fixed-Attitude-Restricted) Jacobian of eq. (5): J_FAR = J_v P_RNS (D x n).
+/// @p Jv (D x n) maps joint rates to end-effector velocity with the base attitude held
+/// and base translation eliminated (the theta columns of reducedEndEffectorJacobian, or
+/// of the spatial reducedFrameJacobian's position rows).
 template <typename DJ, typename DP, typename DO>
 void farJacobian(const Eigen::MatrixBase<DJ>& Jv, const Eigen::MatrixBase<DP>& P,
                  const Eigen::MatrixBase<DO>& J_out) {
@@ -40,27 +86,45 @@ void farJacobian(const Eigen::MatrixBase<DJ>& Jv, const Eigen::MatrixBase<DP>& P
   const_cast<Eigen::MatrixBase<DO>&>(J_out).noalias() = Jv * P;
 }
 
-/// Damped least-squares inverse applied to a 2-vector: J^T (J J^T + lambda^2 I)^-1 v.
-/// With lambda = 0 and J of full row rank this is pinv(J) v. Throws ControlError if
+/// Damped least-squares inverse applied to a task vector (D = 2 or 3, fixed at compile
+/// time): J^T (J J^T + lambda^2 I)^-1 v. With lambda = 0 and J of full row rank this is
+/// pinv(J) v. Closed form (cofactors), so Dual-evaluable. Throws ControlError if
 /// J J^T + lambda^2 I is singular (lambda = 0 at a singular posture).
 template <typename DJ, typename DV, typename DO>
 void dampedPinvApply(const Eigen::MatrixBase<DJ>& J, const Eigen::MatrixBase<DV>& v,
                      typename DJ::Scalar lambda, const Eigen::MatrixBase<DO>& out_) {
   using Scalar = typename DJ::Scalar;
   using std::abs;
+  constexpr int D = DJ::RowsAtCompileTime;
+  static_assert(D == 2 || D == 3, "dampedPinvApply: the task dimension must be 2 or 3 at compile time");
   auto& out = const_cast<Eigen::MatrixBase<DO>&>(out_);
-  RNSIM_CHECK_ARGUMENT_SIZE("dampedPinvApply", "J (rows)", J.rows(), 2);
-  RNSIM_CHECK_ARGUMENT_SIZE("dampedPinvApply", "v", v.size(), 2);
-  Eigen::Matrix<Scalar, 2, 2> A = J * J.transpose();
-  A(0, 0) += lambda * lambda;
-  A(1, 1) += lambda * lambda;
-  const Scalar det = A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0);
-  const Scalar scale = A(0, 0) * A(1, 1) + A(0, 1) * A(1, 0) + Scalar(1e-300);
+  RNSIM_CHECK_ARGUMENT_SIZE("dampedPinvApply", "v", v.size(), D);
+  Eigen::Matrix<Scalar, D, D> A = J * J.transpose();
+  for (int i = 0; i < D; ++i) A(i, i) += lambda * lambda;
+  Eigen::Matrix<Scalar, D, D> adj;  // adjugate: A^-1 = adj / det
+  Scalar det, scale;
+  if constexpr (D == 2) {
+    det = A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0);
+    scale = A(0, 0) * A(1, 1) + A(0, 1) * A(1, 0) + Scalar(1e-300);
+    adj << A(1, 1), -A(0, 1), -A(1, 0), A(0, 0);
+  } else {
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        const int i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+        adj(j, i) = A(i1, j1) * A(i2, j2) - A(i1, j2) * A(i2, j1);
+      }
+    det = A(0, 0) * adj(0, 0) + A(0, 1) * adj(1, 0) + A(0, 2) * adj(2, 0);
+    scale = A(0, 0) * A(1, 1) * A(2, 2) + Scalar(1e-300);  // >= det for A >= 0 (Hadamard)
+  }
   if (!(abs(det) > Scalar(1e-14) * abs(scale)))
     throw ControlError("FAR Jacobian is singular (det(J J^T) = 0): use a damping factor or another law");
-  Eigen::Matrix<Scalar, 2, 1> w;
-  w(0) = (A(1, 1) * v(0) - A(0, 1) * v(1)) / det;
-  w(1) = (-A(1, 0) * v(0) + A(0, 0) * v(1)) / det;
+  Eigen::Matrix<Scalar, D, 1> w;
+  if constexpr (D == 2) {
+    w(0) = (A(1, 1) * v(0) - A(0, 1) * v(1)) / det;
+    w(1) = (-A(1, 0) * v(0) + A(0, 0) * v(1)) / det;
+  } else {
+    w = adj * v / det;
+  }
   out.noalias() = J.transpose() * w;
 }
 
@@ -73,7 +137,7 @@ void rnsPinvRates(const Eigen::MatrixBase<DJ>& J_far, const Eigen::MatrixBase<DV
   dampedPinvApply(J_far, v_e, lambda, dtheta);
 }
 
-/// Transposed-FAR PTP law of eq. (6): dtheta_ref = J_FAR^T K_v dx_e. @p K_v is a 2 x 2
+/// Transposed-FAR PTP law of eq. (6): dtheta_ref = J_FAR^T K_v dx_e. @p K_v is a D x D
 /// Cartesian gain (the paper's scalar K_v is K_v I). A joint-space gain matrix in front
 /// of J_FAR^T would leave the reaction null space unless it commutes with P_RNS, so the
 /// gain acts on the error instead.

@@ -15,7 +15,7 @@ namespace rnsim {
 ///  - Inertial: the inertial frame; the Jacobian eliminates the base translation
 ///    through zero linear momentum (J_v of eqs. 4-8).
 ///  - A: frame {A} of CONVENTIONS.md (origin at joint 1, axes parallel to the base
-///    frame). It moves with the base, so the Jacobian is that of ^A x_e itself: the
+///    frame; in 3D the base frame's axes at joint 1's origin). It moves with the base, so the Jacobian is that of ^A x_e itself: the
 ///    arm's own Jacobian with the base attitude held and no base-translation term.
 enum class TaskFrame { Inertial, A };
 
@@ -51,9 +51,26 @@ struct FloatingBaseTermsTpl {
   int nj() const { return static_cast<int>(theta.size()); }
 };
 
+/// Rotational dimension of the base for a task of dimension @p TaskDim (the laws are
+/// templated on the task dimension): 1 for planar (2), 3 for spatial position tasks (3).
+template <int TaskDim>
+constexpr int rotDimOfTask() {
+  static_assert(TaskDim == 2 || TaskDim == 3, "task dimension 2 (planar) or 3 (spatial position)");
+  return TaskDim == 2 ? 1 : 3;
+}
+
+/// The terms of a law with task dimension @p TaskDim.
+template <typename Scalar, int TaskDim>
+using TaskTermsTpl = FloatingBaseTermsTpl<Scalar, rotDimOfTask<TaskDim>(), TaskDim>;
+
 /// Planar terms (rotational dimension 1, task dimension 2).
 template <typename Scalar>
 using PlanarTermsTpl = FloatingBaseTermsTpl<Scalar, 1, 2>;
 using PlanarTerms = PlanarTermsTpl<double>;
+
+/// Spatial terms (rotational dimension 3, the end-effector position: task dimension 3).
+template <typename Scalar>
+using SpatialTermsTpl = FloatingBaseTermsTpl<Scalar, 3, 3>;
+using SpatialTerms = SpatialTermsTpl<double>;
 
 }  // namespace rnsim

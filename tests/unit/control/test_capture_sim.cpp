@@ -16,7 +16,7 @@ std::vector<Phase> capturePhases() {
   l1.joints = {1, 2};
   l1.goal = Eigen::Vector2d(170 * kDeg, 0);
   l1.duration = 5;
-  l1.split_joint_index = 0;
+  l1.attitude_joints = {0};
   ph[0].name = "I";
   ph[0].duration = 5;
   ph[0].law = makeLaw(l1);

@@ -114,7 +114,7 @@ TEST(FeedForward, DualDerivativeMatchesFiniteDifferences) {
   pd.joints = {1, 2};
   pd.goal = Eigen::Vector2d(3.0, 0.0);
   pd.duration = 5.0;
-  pd.split_joint_index = 0;
+  pd.attitude_joints = {0};
   checkFeedForward(makeLaw(pd), th, 1.5);
 }
 

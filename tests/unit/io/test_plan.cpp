@@ -33,7 +33,7 @@ TEST(PlanParser, CapturePlanValues) {
   EXPECT_EQ(p.options.mode, SimMode::Dynamic);
   const JointQuinticLaw& l1 = lawOf<JointQuinticLaw>(p.phases[0]);
   EXPECT_EQ(l1.joints, (std::vector<int>{1, 2}));
-  EXPECT_EQ(l1.split_joint_index, 0);  // plan: attitude_joint 1
+  EXPECT_EQ(l1.attitude_joints[0], 0);  // plan: attitude_joint 1
   EXPECT_LT((l1.goal - Eigen::Vector2d(170, 0) * kDeg).norm(), 1e-15);
   EXPECT_EQ(l1.duration, 5);
   EXPECT_TRUE(p.phases[1].wheel);
@@ -61,7 +61,7 @@ TEST(PlanParser, DefaultsComeFromTheRegistry) {
   const ControllerSpec& far = controller("far_transpose");
   EXPECT_EQ(lawOf<FarTransposeLaw>(p.phases[0]).K_v, Eigen::Matrix2d::Identity() * far.param("kv")->default_value);
   EXPECT_EQ(lawOf<FarTransposeLaw>(p.phases[0]).ramp_time, far.param("ramp_time")->default_value);
-  EXPECT_EQ(lawOf<SplitPtpLaw>(p.phases[1]).attitude_joint_index, 1);  // by name: joint2 is index 1
+  EXPECT_EQ(lawOf<SplitPtpLaw>(p.phases[1]).attitude_joints[0], 1);  // by name: joint2 is index 1
   EXPECT_EQ(p.phases[0].name, "phase1");
   EXPECT_EQ(p.phases[1].goal.tolerance, 1e-3);
 }

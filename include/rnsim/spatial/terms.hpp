@@ -1,0 +1,73 @@
+/// @file
+/// The spatial backend's fill of control/terms.hpp: the floating-base terms the
+/// reactionless laws read (H~_w, H~_wm, the end-effector position and its Jacobian), at a
+/// reduced state s = [quaternion, theta] with the system CoM fixed, in O(n). The planar
+/// backend's function of the same name is rnsim::computeFloatingBaseTerms (planar/terms.hpp).
+#pragma once
+
+#include "rnsim/control/terms.hpp"
+#include "rnsim/spatial/reduced.hpp"
+
+namespace rnsim::spatial {
+
+using rnsim::SpatialTerms;     // FloatingBaseTermsTpl<double, 3, 3>
+using rnsim::SpatialTermsTpl;
+
+/// The body whose joint origin is frame {A}'s origin for frame @p frame: the first moving
+/// joint on the path from the base to the frame's body (CONVENTIONS.md's joint 1). Throws
+/// ModelError if no moving joint carries the frame.
+template <typename Scalar>
+int frameABody(const ModelTpl<Scalar>& model, int frame) {
+  RNSIM_CHECK_INDEX("spatial::frameABody", "frame", frame, model.frames.size());
+  int first = -1;
+  for (int i = model.frames[static_cast<size_t>(frame)].body; i > 0; i = model.bodies[static_cast<size_t>(i)].parent)
+    if (model.bodies[static_cast<size_t>(i)].dof >= 0) first = i;
+  if (first < 0)
+    throw ModelError("model '" + model.name + "': frame '" + model.frames[static_cast<size_t>(frame)].name +
+                     "' is not moved by any joint, so it has no frame {A}");
+  return first;
+}
+
+/// Fills @p terms at positions @p s = [quaternion (x, y, z, w), theta] (dim 4 + n) with the
+/// system CoM at @p g [m] (inertial frame) and zero linear momentum:
+///  - H~_w (3 x 3) and H~_wm (3 x n): the angular rows of the reduced inertia, so that the
+///    angular momentum about the CoM in base axes is H~_w w_b + H~_wm theta_dot (wheels
+///    aside); a joint motion is reactionless exactly when H~_wm theta_dot = 0;
+///  - x and J for the end-effector frame (model.ee_frame) in @p frame:
+///    TaskFrame::Inertial: x = its origin [m], J = d x / d theta with the base attitude
+///    held and the base translation eliminated (the joint columns of the position rows of
+///    reducedFrameJacobian: the J_v of the laws);
+///    TaskFrame::A: x = ^A x_e = R_b^T (x_e - o_1) (o_1: the origin of frameABody's joint on
+///    its parent, fixed to the base), J =
+///    R_b^T times the joint columns of the frame Jacobian: the arm's own Jacobian (frame
+///    {A} moves with the base, so neither base translation nor attitude enter).
+/// Leaves in @p data what reducedAngularTerms computes and data.J (the frame Jacobian).
+/// Allocation-free.
+template <typename Scalar, typename DS, typename DG>
+void computeFloatingBaseTerms(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const Eigen::MatrixBase<DS>& s,
+                              const Eigen::MatrixBase<DG>& g, TaskFrame frame, SpatialTermsTpl<Scalar>& terms) {
+  const int n = model.nj();
+  RNSIM_CHECK_ARGUMENT_SIZE("spatial::computeFloatingBaseTerms", "terms (joints)", terms.nj(), n);
+  reducedAngularTerms(model, data, s, g);  // checks the sizes of s and g
+  terms.theta = s.tail(n);
+  terms.Hw = data.Ht.template topLeftCorner<3, 3>();
+  terms.Hwm = data.Ht.block(0, 3, 3, n);
+  terms.frame = frame;
+  const int ee = model.ee_frame;
+  frameJacobian(model, data, ee, data.J);
+  if (frame == TaskFrame::Inertial) {
+    terms.x = framePosition(model, data, ee);
+    const Matrix3Tpl<Scalar> Jb = data.J.template block<3, 3>(0, 0) / data.mass;  // base translation columns / M
+    terms.J = data.J.block(0, 6, 3, n);
+    terms.J.noalias() -= Jb * data.H.block(0, 6, 3, n);  // P = 0: v_b = -H_v,theta theta_dot / M
+  } else {
+    const BodyTpl<Scalar>& b = model.bodies[static_cast<size_t>(frameABody(model, ee))];
+    const Matrix3Tpl<Scalar>& R0 = data.R[0];
+    // joint 1's origin on its parent (fixed to the base; a prismatic joint 1 moves its body's origin)
+    const Vector3Tpl<Scalar> o1 = data.p[b.parent] + data.R[b.parent] * b.joint_origin;
+    terms.x.noalias() = R0.transpose() * (framePosition(model, data, ee) - data.base_position - o1);
+    terms.J.noalias() = R0.transpose() * data.J.block(0, 6, 3, n);
+  }
+}
+
+}  // namespace rnsim::spatial
