@@ -164,3 +164,70 @@ TEST(NoAlloc, SpatialAlgorithmsAndSimulatorRhs) {
     EXPECT_EQ(count, 0) << "n " << n;
   }
 }
+
+// The spatial reactionless laws (task dimension 3), in double and in Dual, with the
+// spatial terms they read, once the terms and the workspaces are built.
+TEST(NoAlloc, SpatialLawsInDoubleAndDual) {
+  namespace sp = rnsim::spatial;
+  const sp::Model m = sp::loadUrdf(RNSIM_MODELS_DIR "/sat7.urdf");
+  const sp::ModelTpl<DualD> dm = m.cast<DualD>();
+  sp::Data d(m);
+  sp::DataTpl<DualD> dd(dm);
+  const int n = m.nj();
+  std::mt19937 rng(5);
+  Eigen::VectorXd s = rnsim_test::randomVector(rng, 4 + n, -1, 1);
+  s.head<4>().normalize();
+  Eigen::Matrix<DualD, Eigen::Dynamic, 1> sd(4 + n);
+  for (int i = 0; i < 4 + n; ++i) sd(i) = DualD(s(i), 0.1 * i);
+  const Eigen::Vector3d g = Eigen::Vector3d::Zero();
+  const Eigen::Matrix<DualD, 3, 1> dg = Eigen::Matrix<DualD, 3, 1>::Zero();
+  sp::SpatialTerms ti(n), tA(n);
+  sp::SpatialTermsTpl<DualD> dti(n), dtA(n);
+  sp::computeFloatingBaseTerms(m, d, s, g, TaskFrame::Inertial, ti);
+  sp::computeFloatingBaseTerms(m, d, s, g, TaskFrame::A, tA);
+  const std::array<int, 3> att = bestAttitudeJoints<3>(ti.Hwm);
+  std::vector<std::shared_ptr<const sp::RateLaw>> laws;
+  sp::FarTransposeLaw far;
+  far.target = {TaskFrame::A, tA.x + Eigen::Vector3d(0.1, 0.1, 0.1)};
+  laws.push_back(makeLaw(far));
+  sp::RnsPinvLaw pinv;
+  pinv.target = {TaskFrame::Inertial, ti.x + Eigen::Vector3d(0.1, 0, 0)};
+  pinv.damping = 0.01;
+  laws.push_back(makeLaw(pinv));
+  sp::SplitPtpLaw split;
+  split.attitude_joints = att;
+  split.target = far.target;
+  laws.push_back(makeLaw(split));
+  sp::JointQuinticLaw pd;
+  pd.attitude_joints = att;
+  for (int k = 0; k < n; ++k)
+    if (std::find(att.begin(), att.end(), k) == att.end()) pd.joints.push_back(k);
+  pd.goal = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(pd.joints.size()));
+  laws.push_back(makeLaw(pd));
+  sp::RnsJointPtpLaw jp;
+  jp.goal = Eigen::VectorXd::Zero(n);
+  laws.push_back(makeLaw(jp));
+  std::vector<PhaseState> states;
+  for (const auto& l : laws) states.push_back(l->begin(l->taskFrame() == TaskFrame::A ? tA : ti));
+  sp::LawWorkspace ws(n);
+  sp::LawWorkspaceTpl<DualD> dws(n);
+  Eigen::VectorXd dth(n);
+  VectorXdual ddth(n);
+  const long count = allocationsIn([&] {
+    Eigen::internal::set_is_malloc_allowed(false);
+    for (int rep = 0; rep < 3; ++rep) {
+      sp::computeFloatingBaseTerms(m, d, s, g, TaskFrame::Inertial, ti);
+      sp::computeFloatingBaseTerms(m, d, s, g, TaskFrame::A, tA);
+      sp::computeFloatingBaseTerms(dm, dd, sd, dg, TaskFrame::Inertial, dti);
+      sp::computeFloatingBaseTerms(dm, dd, sd, dg, TaskFrame::A, dtA);
+      for (size_t i = 0; i < laws.size(); ++i) {
+        const bool A = laws[i]->taskFrame() == TaskFrame::A;
+        laws[i]->rates(A ? tA : ti, states[i], 0.3, ws, dth);
+        laws[i]->rates(A ? dtA : dti, states[i], DualD(0.3, 1.0), dws, ddth);
+        (void)laws[i]->taskJacobian(A ? tA : ti, ws);
+      }
+    }
+    Eigen::internal::set_is_malloc_allowed(true);
+  });
+  EXPECT_EQ(count, 0);
+}
