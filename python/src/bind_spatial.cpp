@@ -262,6 +262,7 @@ void bindSpatial(py::module_& parent) {
   bindMomentum(m);
   bindReduced(m);
   bindSpatialSim(m);
+  bindSpatialLaws(m);
 }
 
 }  // namespace rnsim_py

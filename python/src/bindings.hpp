@@ -22,6 +22,7 @@ void bindControl(py::module_& m);
 void bindSim(py::module_& m);
 void bindSpatial(py::module_& m);
 void bindSpatialSim(py::module_& m);
+void bindSpatialLaws(py::module_& m);
 
 /// What Python sees as rnsim.Law: a shared law (pybind11 holders cannot be of const types).
 struct LawHandle {

@@ -1,0 +1,73 @@
+"""rnsim.spatial's reactionless laws from Python: the terms, the projector and eq. (7)
+with three attitude joints, and laws whose rates leave the base's angular momentum
+untouched (H~_wm theta_dot = 0) on the 7-DOF satellite."""
+import os
+import pathlib
+
+import numpy as np
+import pytest
+
+import rnsim
+import rnsim.spatial as sp
+
+ROOT = pathlib.Path(os.environ.get("RNSIM_SOURCE_DIR", pathlib.Path(__file__).resolve().parents[2]))
+SAT7 = str(ROOT / "models/sat7.urdf")
+
+
+def posture(model, seed=1):
+    rng = np.random.default_rng(seed)
+    quat = rng.uniform(-1, 1, 4)
+    return np.r_[quat / np.linalg.norm(quat), rng.uniform(-1.5, 1.5, model.nj)]
+
+
+def test_terms_projector_and_split_map():
+    m = sp.load_urdf(SAT7)
+    d = sp.Data(m)
+    s = posture(m)
+    t = sp.floating_base_terms(m, d, s)
+    assert t.Hw.shape == (3, 3) and t.Hwm.shape == (3, 7) and t.J.shape == (3, 7) and t.frame == "inertial"
+    Hw, Hwm = sp.reduced_angular_terms(m, d, s, np.zeros(3))
+    np.testing.assert_allclose(t.Hwm, Hwm, rtol=0, atol=1e-12 * np.abs(Hwm).max())
+    P, rank = sp.rns_projector(t.Hwm)
+    assert rank == 3 and np.trace(P) == pytest.approx(4)
+    np.testing.assert_allclose(P @ P, P, atol=1e-12)
+    np.testing.assert_allclose(t.Hwm @ P, 0, atol=1e-12 * np.abs(t.Hwm).max())
+    joints, cond = sp.best_attitude_joints(t.Hwm)
+    assert len(joints) == 3 and 0 < cond <= 1 and all(1 <= j <= 7 for j in joints)
+    G, gw = sp.split_joint_map(t.Hw, t.Hwm, joints)
+    assert G.shape == (7, 4) and gw.shape == (7, 3)
+    wb, free = np.array([0.01, -0.02, 0.03]), np.array([0.1, -0.2, 0.3, 0.05])
+    np.testing.assert_allclose(t.Hw @ wb + t.Hwm @ (G @ free + gw @ wb), 0, atol=1e-10)
+    tA = sp.floating_base_terms(m, d, s, frame="A")
+    assert tA.frame == "A"
+    with pytest.raises(ValueError, match="frame must be"):
+        sp.floating_base_terms(m, d, s, frame="B")
+    with pytest.raises(ValueError, match="attitude_joints"):
+        sp.split_joint_map(t.Hw, t.Hwm, (0, 1, 2))
+
+
+def test_every_law_is_reactionless():
+    m = sp.load_urdf(SAT7)
+    d = sp.Data(m)
+    s = posture(m, 3)
+    t = sp.floating_base_terms(m, d, s)
+    tA = sp.floating_base_terms(m, d, s, frame="A")
+    joints, _ = sp.best_attitude_joints(t.Hwm)
+    laws = [
+        sp.far_transpose_law(t.x + [0.2, -0.1, 0.3]),
+        sp.far_transpose_law(tA.x + [0.2, -0.1, 0.3], frame="A", K_v=[1, 2, 3]),
+        sp.rns_pinv_law(t.x + [0.1, 0.1, 0], damping=0.01),
+        sp.split_ptp_law(tA.x + [0.1, 0.2, 0.1], frame="A", attitude_joints=joints, ramp_time=0),
+        sp.rns_joint_ptp_law(np.r_[np.zeros(6), np.nan]),
+    ]
+    for law in laws:
+        rates = law.rates(m, d, s, 0.5)
+        assert rates.shape == (7,) and np.linalg.norm(rates) > 0, law.kind
+        assert np.linalg.norm(t.Hwm @ rates) <= 1e-10 * np.linalg.norm(t.Hwm) * np.linalg.norm(rates), law.kind
+        terms = tA if law.task_frame == "A" else t
+        np.testing.assert_allclose(law.rates_from_terms(terms, law.begin(terms), 0.5), rates, rtol=1e-14, atol=0)
+        assert law.task_jacobian(terms).shape == ((3, 4) if law.kind == "split_ptp" else (3, 7))
+    assert repr(laws[0]) == "<rnsim.spatial.Law 'far_transpose'>"
+    # an attitude joint beyond the robot's joints: the law refuses it when it runs (a ControlError in C++)
+    with pytest.raises(rnsim.SimulationError, match="out of range"):
+        sp.split_ptp_law(t.x, attitude_joints=(1, 2, 9)).rates(m, d, s, 0.0)
