@@ -95,23 +95,31 @@ std::string formatReport(const Plan& plan, const SimResult& r) {
   o << "rnsim " << RNSIM_VERSION_STRING << ": plan '" << plan.name << "' (" << plan.model.name << ", spatial, "
     << formulationName(plan.options.formulation) << " formulation, " << methodName(io.method) << " rtol " << num(io.rtol)
     << " atol " << num(io.atol) << ")\n";
-  int wn = 8;
-  for (const PhaseReport& p : r.phases) wn = std::max(wn, static_cast<int>(p.name.size()));
+  int wn = 8, wc = 10;
+  for (const PhaseReport& p : r.phases) {
+    wn = std::max(wn, static_cast<int>(p.name.size()));
+    wc = std::max(wc, static_cast<int>(p.controller.size()));
+  }
   char line[1024];
-  std::snprintf(line, sizeof line, "%-*s %-9s %-11s %10s %10s %10s %10s %10s %10s %10s %8s %8s\n", wn, "phase", "controller",
-                "t [s]", "max turn", "P drift", "L drift", "L scale", "E drift", "joint err", "peak|tRW|", "steps", "wall");
+  std::snprintf(line, sizeof line, "%-*s %-*s %-11s %10s %10s %10s %10s %10s %10s %10s %10s %8s %8s\n", wn, "phase", wc,
+                "controller", "t [s]", "max turn", "P drift", "L drift", "L scale", "E drift", "joint err", "ee err",
+                "peak|tRW|", "steps", "wall");
   o << line;
-  std::snprintf(line, sizeof line, "%-*s %-9s %-11s %10s %10s %10s %10s %10s %10s %10s %8s %8s\n", wn, "", "", "", "[deg]",
-                "[N s]", "[N m s]", "[N m s]", "[J]", "[rad|m]", "[N m]", "", "[ms]");
+  std::snprintf(line, sizeof line, "%-*s %-*s %-11s %10s %10s %10s %10s %10s %10s %10s %10s %8s %8s\n", wn, "", wc, "", "",
+                "[deg]", "[N s]", "[N m s]", "[N m s]", "[J]", "[rad|m]", "[m]", "[N m]", "", "[ms]");
   o << line;
   auto opt = [](double v) { return std::isnan(v) ? std::string("-") : num(v, 3); };
   for (const PhaseReport& p : r.phases) {
-    std::snprintf(line, sizeof line, "%-*s %-9s %-11s %10.4g %10.3g %10.3g %10.4g %10s %10s %10.4g %8ld %8.2f\n", wn,
-                  p.name.c_str(), p.controller.c_str(), (num(p.t_start, 4) + "-" + num(p.t_end, 4)).c_str(),
+    std::snprintf(line, sizeof line, "%-*s %-*s %-11s %10.4g %10.3g %10.3g %10.4g %10s %10s %10s %10.4g %8ld %8.2f\n", wn,
+                  p.name.c_str(), wc, p.controller.c_str(), (num(p.t_start, 4) + "-" + num(p.t_end, 4)).c_str(),
                   p.max_attitude_change_deg, p.max_P_drift, p.max_L_drift, p.momentum_scale, opt(p.max_energy_drift).c_str(),
-                  opt(p.final_joint_error).c_str(), p.peak_wheel_torque, p.steps, p.wall_time * 1e3);
+                  opt(p.final_joint_error).c_str(), opt(p.final_ee_error).c_str(), p.peak_wheel_torque, p.steps,
+                  p.wall_time * 1e3);
     o << line;
   }
+  for (const PhaseReport& p : r.phases)
+    if (!p.goal_reached)
+      o << "goal: phase '" << p.name << "' ended " << num(p.final_ee_error, 4) << " m from its end-effector target\n";
   for (const PhaseReport& p : r.phases)
     if (p.wheel_momentum_exceeded)
       o << "wheel momentum: phase '" << p.name << "' reached |h| = " << num(p.peak_wheel_momentum, 4)
@@ -137,12 +145,13 @@ std::string reportJson(const Plan& plan, const SimResult& r, const std::string& 
       << ", \"momentum_scale_Nms\": " << n(p.momentum_scale) << ", \"max_com_drift_m\": " << n(p.max_com_drift)
       << ", \"max_energy_drift_J\": " << n(p.max_energy_drift) << ", \"max_quaternion_norm_error\": "
       << n(p.max_quaternion_norm_error) << ", \"final_joint_error\": " << n(p.final_joint_error)
+      << ", \"final_ee_error_m\": " << n(p.final_ee_error) << ", \"goal_reached\": " << (p.goal_reached ? "true" : "false")
       << ", \"peak_wheel_torque_Nm\": " << n(p.peak_wheel_torque) << ", \"peak_wheel_momentum_Nms\": " << n(p.peak_wheel_momentum)
       << ", \"wheel_momentum_exceeded\": " << (p.wheel_momentum_exceeded ? "true" : "false") << ", \"steps\": " << p.steps
       << ", \"rhs_evals\": " << p.rhs_evals << ", \"wall_time_s\": " << n(p.wall_time) << "}";
   }
   bool ok = true;
-  for (const PhaseReport& p : r.phases) ok = ok && !p.wheel_momentum_exceeded;
+  for (const PhaseReport& p : r.phases) ok = ok && !p.wheel_momentum_exceeded && p.goal_reached;
   o << "\n  ],\n  \"constraints_ok\": " << (ok ? "true" : "false") << ",\n  \"steps\": " << r.stats.steps << ",\n  \"rhs_evals\": " << r.stats.rhs_evals << ",\n  \"wall_time_s\": "
     << n(r.wall_time) << "\n}\n";
   return o.str();

@@ -8,6 +8,7 @@
 #include "rnsim/control/registry.hpp"
 #include "rnsim/io/urdf.hpp"
 #include "rnsim/spatial/rotation.hpp"
+#include "spatial_controllers.hpp"
 #include "yaml_field.hpp"
 
 namespace fs = std::filesystem;
@@ -131,11 +132,12 @@ void parseInitial(const Field& in, Plan& plan) {
 }
 
 void parseSimulation(const Field& s, Plan& plan) {
-  s.allowOnly({"formulation", "output_dt", "quaternion_gain", "max_output_gb"});
+  s.allowOnly({"formulation", "output_dt", "quaternion_gain", "servo_time_constant", "max_output_gb"});
   SimOptions& o = plan.options;
   if (s.has("formulation")) o.formulation = s["formulation"].choice({"reduced", "full"}) == "full" ? Formulation::Full : Formulation::Reduced;
   o.output_dt = positiveOr(s, "output_dt", o.output_dt);
   o.quaternion_gain = nonNegativeOr(s, "quaternion_gain", o.quaternion_gain);
+  o.servo_time_constant = positiveOr(s, "servo_time_constant", o.servo_time_constant);
   plan.max_output_gb = positiveOr(s, "max_output_gb", plan.max_output_gb);
 }
 
@@ -160,7 +162,8 @@ Payload parsePayload(const Field& f, const Model& m) {
   return p;
 }
 
-TorquePhase parsePhase(const Field& f, size_t i, const Model& m) {
+// @p theta_start: the posture at the phase start if known (the first phase), else empty.
+TorquePhase parsePhase(const Field& f, size_t i, const Model& m, const Eigen::VectorXd& theta_start) {
   f.requireMap();
   TorquePhase ph;
   ph.name = f.has("name") ? f["name"].text() : "phase" + std::to_string(i + 1);
@@ -182,6 +185,10 @@ TorquePhase parsePhase(const Field& f, size_t i, const Model& m) {
     ph.kp = gains(f["kp"], m.nj());
     ph.kd = gains(f["kd"], m.nj());
     ph.ramp_time = nonNegativeOr(f, "ramp_time", 0);
+  } else if (const auto& rate = rateControllerNames(); std::find(rate.begin(), rate.end(), c) != rate.end()) {
+    for (const std::string& k : rateControllerKeys(c)) keys.push_back(k);
+    f.allowOnly(keys);
+    parseRatePhase(f, c, m, theta_start, ph);
   } else {
     const std::vector<std::string> planar = rnsim::controllerNames();
     if (std::find(planar.begin(), planar.end(), c) != planar.end())
@@ -196,7 +203,11 @@ TorquePhase parsePhase(const Field& f, size_t i, const Model& m) {
 
 }  // namespace
 
-std::vector<std::string> controllerNames() { return {"torque", "joint_pd"}; }
+std::vector<std::string> controllerNames() {
+  std::vector<std::string> names = {"torque", "joint_pd"};
+  for (const std::string& r : rateControllerNames()) names.push_back(r);
+  return names;
+}
 
 std::string Plan::defaultCsvPath() const {
   fs::path p(path);
@@ -221,7 +232,10 @@ Plan loadPlanString(const std::string& yaml, const std::string& path) {
   double total = 0;
   std::set<std::string> names;
   for (size_t i = 0; i < phs.size(); ++i) {
-    plan.phases.push_back(parsePhase(phs.at(i), i, plan.model));
+    plan.phases.push_back(parsePhase(phs.at(i), i, plan.model, i == 0 ? plan.initial.theta : Eigen::VectorXd()));
+    if (plan.phases.back().law == TorquePhase::Law::Rate && plan.options.formulation == Formulation::Full)
+      phs.at(i)["controller"].fail("the rate law '" + plan.phases.back().controllerName() +
+                                   "' runs in the reduced formulation only (simulation.formulation: reduced)");
     if (!names.insert(plan.phases.back().name).second)
       phs.at(i)["name"].fail("duplicate phase name '" + plan.phases.back().name + "'");
     total += plan.phases.back().duration;

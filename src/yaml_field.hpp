@@ -222,7 +222,8 @@ inline double positiveOr(const Field& f, const std::string& k, double def) { ret
 inline double nonNegativeOr(const Field& f, const std::string& k, double def) { return f.has(k) ? f[k].nonNegative() : def; }
 
 /// A joint reference: 1-based number or joint name. Returns the 0-based index.
-inline int jointRef(const Field& f, const Model& m) {
+template <typename AnyModel>  // planar or spatial: nj() and jointName(k)
+int jointRef(const Field& f, const AnyModel& m) {
   const YAML::Node& n = f.node();
   if (!n.IsScalar()) f.fail("expected a joint number (1.." + std::to_string(m.nj()) + ") or name, got " + f.shown());
   int idx = -1;

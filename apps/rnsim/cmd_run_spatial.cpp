@@ -37,10 +37,14 @@ int runSpatialPlan(const RunOptions& opt) {
     if (csv) rep << "csv: " << csv_path << " (" << csv->rows() << " rows)\n";
     if (json_file) rep << "json: " << opt.json << "\n";
   }
-  bool failed = false;
-  for (const auto& p : res.phases) failed = failed || p.wheel_momentum_exceeded;
-  if (failed && opt.strict) {
-    std::cerr << "rnsim: task failed (--strict): a wheel exceeded its momentum limit\n";
+  bool wheel = false, goal = false;
+  for (const auto& p : res.phases) {
+    wheel = wheel || p.wheel_momentum_exceeded;
+    goal = goal || !p.goal_reached;
+  }
+  if ((wheel || goal) && opt.strict) {
+    std::cerr << "rnsim: task failed (--strict): "
+              << (wheel ? "a wheel exceeded its momentum limit" : "a phase ended outside its goal tolerance") << "\n";
     return kTaskFailed;
   }
   return kOk;

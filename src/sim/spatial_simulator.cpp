@@ -6,6 +6,7 @@
 #include "output_grid.hpp"
 #include "rnsim/control/quintic.hpp"
 #include "rnsim/io/format.hpp"
+#include "rnsim/control/laws.hpp"
 #include "rnsim/spatial.hpp"
 
 namespace rnsim::spatial {
@@ -37,25 +38,45 @@ struct Simulator::Impl {
   double t0 = 0;                                 // phase start
   Eigen::VectorXd theta_start;                   // PD reference start
   Eigen::VectorXd tau, tau_w, tau_full, tau_r, ref, ref_d, ref_dd;
+  Eigen::Vector3d nb = Eigen::Vector3d::Zero();  // the wheels' moment on the base (base frame)
+  // rate-law phases: the law's phase state, its command in Dual (value: the command; derivative:
+  // its time derivative along the motion), the servo's joint accelerations and the base's
+  std::unique_ptr<ModelTpl<DualD>> dmodel;
+  std::unique_ptr<DataTpl<DualD>> ddata;
+  SpatialTermsTpl<DualD> dterms;
+  LawWorkspaceTpl<DualD> dws;
+  VectorXdual dcmd, sd;
+  PhaseState law_state;
+  Eigen::VectorXd cmd, ff, acc, rd;
+  Eigen::Vector3d dwb = Eigen::Vector3d::Zero();
 
   Impl(Model m, SimOptions o) : model(std::move(m)), opt(std::move(o)) { setModel(model); }
 
   void setModel(Model m) {
     model = std::move(m);
     data = std::make_unique<Data>(model);
+    dmodel = std::make_unique<ModelTpl<DualD>>(model.cast<DualD>());
+    ddata = std::make_unique<DataTpl<DualD>>(*dmodel);
     L.n = model.nj();
     L.nw = model.nw();
     L.full = opt.formulation == Formulation::Full;
-    tau = ref = ref_d = ref_dd = Eigen::VectorXd::Zero(L.n);
+    tau = ref = ref_d = ref_dd = cmd = ff = acc = Eigen::VectorXd::Zero(L.n);
     tau_w = Eigen::VectorXd::Zero(L.nw);
     tau_full = Eigen::VectorXd::Zero(model.nv());
-    tau_r = Eigen::VectorXd::Zero(model.nr());
+    tau_r = rd = Eigen::VectorXd::Zero(model.nr());
+    dterms = SpatialTermsTpl<DualD>(L.n);
+    dws = LawWorkspaceTpl<DualD>(L.n);
+    dcmd = VectorXdual::Zero(L.n);
+    sd = VectorXdual::Zero(4 + L.n);
   }
 
   void checkPhase(const TorquePhase& ph) const;
   void begin(const TorquePhase& ph, double t, Eigen::VectorXd& y);
   void capture(const Payload& p, Eigen::VectorXd& y);
   void torques(double t, const Eigen::Ref<const Eigen::VectorXd>& y);
+  void rateServo(double t, const Eigen::Ref<const Eigen::VectorXd>& y);
+  void startLaw(const TorquePhase& ph, const Eigen::Ref<const Eigen::VectorXd>& y);
+  SpatialTerms terms(const Eigen::Ref<const Eigen::VectorXd>& y, TaskFrame frame);
   void evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> yd);
   void state(const Eigen::Ref<const Eigen::VectorXd>& y);  // data.q, data.vfull and the kinematics at y
   Sample sample(double t, const Eigen::Ref<const Eigen::VectorXd>& y);
@@ -69,10 +90,16 @@ void Simulator::Impl::checkPhase(const TorquePhase& ph) const {
     throw ModelError(at + "duration must be > 0 s, got " + formatNumber(ph.duration, 10));
   if (ph.law == TorquePhase::Law::OpenLoop) {
     RNSIM_CHECK_ARGUMENT_SIZE("spatial::Simulator", "torque", ph.torque.size(), L.n);
-  } else {
+  } else if (ph.law == TorquePhase::Law::JointPd) {
     RNSIM_CHECK_ARGUMENT_SIZE("spatial::Simulator", "goal", ph.goal.size(), L.n);
     RNSIM_CHECK_ARGUMENT_SIZE("spatial::Simulator", "kp", ph.kp.size(), L.n);
     RNSIM_CHECK_ARGUMENT_SIZE("spatial::Simulator", "kd", ph.kd.size(), L.n);
+  } else {
+    if (!ph.rate_law) throw ModelError(at + "a rate-law phase needs its law");
+    if (L.full)
+      throw ModelError(at + "the rate law '" + ph.rate_law->kind() +
+                       "' needs the reduced formulation (simulation.formulation: reduced)");
+    if (!(opt.servo_time_constant > 0)) throw ModelError(at + "servo_time_constant must be > 0 s");
   }
   if (ph.wheel_torque.size() != 0) RNSIM_CHECK_ARGUMENT_SIZE("spatial::Simulator", "wheel_torque", ph.wheel_torque.size(), L.nw);
 }
@@ -90,10 +117,50 @@ void Simulator::Impl::state(const Eigen::Ref<const Eigen::VectorXd>& y) {
   }
 }
 
-// Joint torques (tau) and wheel torques (tau_w) at time t and state y.
+// The terms at state y (reduced formulation) in @p frame.
+SpatialTerms Simulator::Impl::terms(const Eigen::Ref<const Eigen::VectorXd>& y, TaskFrame frame) {
+  SpatialTerms t(L.n);
+  computeFloatingBaseTerms(model, *data, y.head(4 + L.n), g, frame, t);
+  return t;
+}
+
+// A rate-law phase at (t, y): the command and its exact time derivative from one Dual pass
+// of the law (positions seeded with their rates), the servo's joint accelerations acc, and
+// from the angular rows of the reduced equations the base's dwb and the joint torques tau.
+// Needs nb (the wheels' moment).
+void Simulator::Impl::rateServo(double t, const Eigen::Ref<const Eigen::VectorXd>& y) {
+  const TorquePhase& ph = *phase;
+  const int n = L.n;
+  const auto wb = y.segment<3>(L.wb());
+  const auto thd = y.segment(L.thetaDot(), n);
+  const Eigen::Vector4d qd = quaternionRate<double>(y.segment<4>(L.quat()), wb, opt.quaternion_gain);
+  for (int i = 0; i < 4; ++i) sd(i) = DualD(y(L.quat() + i), qd(i));
+  for (int k = 0; k < n; ++k) sd(4 + k) = DualD(y(L.theta() + k), thd(k));
+  const Eigen::Matrix<DualD, 3, 1> gd(DualD(g(0)), DualD(g(1)), DualD(g(2)));
+  computeFloatingBaseTerms(*dmodel, *ddata, sd, gd, ph.rate_law->taskFrame(), dterms);
+  ph.rate_law->rates(dterms, law_state, DualD(t - t0, 1.0), dws, dcmd);
+  for (int k = 0; k < n; ++k) {
+    cmd(k) = dcmd(k).v;
+    ff(k) = dcmd(k).d;
+  }
+  servoAcceleration(cmd, ff, thd, opt.servo_time_constant, acc);
+  rd << wb, thd;
+  reducedDynamics(model, *data, y.head(4 + n), rd, g);
+  dwb = computedTorque(data->Ht, data->ct, nb, acc, tau);
+}
+
+// Wheel torques (tau_w), their moment on the base (nb) and the joint torques (tau) at time
+// t and state y; for a rate-law phase also the servo's accelerations (rateServo).
 void Simulator::Impl::torques(double t, const Eigen::Ref<const Eigen::VectorXd>& y) {
   const TorquePhase& ph = *phase;
-  if (ph.law == TorquePhase::Law::OpenLoop) {
+  for (int k = 0; k < L.nw; ++k) {
+    const double lim = model.wheels[k].max_torque, u = ph.wheel_torque.size() ? ph.wheel_torque(k) : 0.0;
+    tau_w(k) = std::max(-lim, std::min(lim, u));
+  }
+  nb = wheelBaseMoment(model, y.segment<3>(L.wb()), y.tail(L.nw), tau_w);
+  if (ph.law == TorquePhase::Law::Rate) {
+    rateServo(t, y);
+  } else if (ph.law == TorquePhase::Law::OpenLoop) {
     tau = ph.torque;
   } else {
     if (ph.ramp_time > 0) {
@@ -104,19 +171,17 @@ void Simulator::Impl::torques(double t, const Eigen::Ref<const Eigen::VectorXd>&
     }
     tau = ph.kp.cwiseProduct(ref - y.segment(L.theta(), L.n)) + ph.kd.cwiseProduct(ref_d - y.segment(L.thetaDot(), L.n));
   }
-  for (int k = 0; k < L.nw; ++k) {
-    const double lim = model.wheels[k].max_torque, u = ph.wheel_torque.size() ? ph.wheel_torque(k) : 0.0;
-    tau_w(k) = std::max(-lim, std::min(lim, u));
-  }
 }
 
 void Simulator::Impl::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> yd) {
   torques(t, y);
   const auto q4 = y.segment<4>(L.quat());
   const auto wb = y.segment<3>(L.wb());
-  const Eigen::Vector3d nb = wheelBaseMoment(model, wb, y.tail(L.nw), tau_w);
   Data& d = *data;
-  if (L.full) {
+  if (phase->law == TorquePhase::Law::Rate) {
+    yd.segment<3>(L.wb()) = dwb;
+    yd.segment(L.thetaDot(), L.n) = acc;
+  } else if (L.full) {
     tau_full << Eigen::Vector3d::Zero(), nb, tau;
     forwardDynamicsAba(model, d, y.head(model.nq()), y.segment(L.vel(), model.nv()), tau_full);
     yd.head<3>() = d.R[0] * y.segment<3>(L.vel());
@@ -188,7 +253,13 @@ void Simulator::Impl::begin(const TorquePhase& ph, double t, Eigen::VectorXd& y)
   phase = &ph;
   t0 = t;
   if (ph.payload.frame >= 0) capture(ph.payload, y);
+  startLaw(ph, y);
+}
+
+// What the phase's law records at its start: the PD reference's start, the rate law's state.
+void Simulator::Impl::startLaw(const TorquePhase& ph, const Eigen::Ref<const Eigen::VectorXd>& y) {
   theta_start = y.segment(L.theta(), L.n);
+  if (ph.law == TorquePhase::Law::Rate) law_state = ph.rate_law->begin(terms(y, ph.rate_law->taskFrame()));
 }
 
 PhaseReport Simulator::Impl::runPhase(const TorquePhase& ph, int index, Integrator& integ, double& t, long& k,
@@ -228,11 +299,20 @@ PhaseReport Simulator::Impl::runPhase(const TorquePhase& ph, int index, Integrat
       r.peak_wheel_momentum = std::max(r.peak_wheel_momentum, std::abs(s.h(j)));
       r.wheel_momentum_exceeded = r.wheel_momentum_exceeded || std::abs(s.h(j)) > model.wheels[j].max_momentum;
     }
-    if (ph.law == TorquePhase::Law::JointPd) r.final_joint_error = (ph.goal - s.theta).cwiseAbs().maxCoeff();
+    if (ph.law != TorquePhase::Law::OpenLoop && ph.goal.size() == L.n) {  // NaN: a joint the law does not drive
+      r.final_joint_error = 0;
+      for (int j = 0; j < L.n; ++j)
+        if (!std::isnan(ph.goal(j))) r.final_joint_error = std::max(r.final_joint_error, std::abs(ph.goal(j) - s.theta(j)));
+    }
     if (on_sample) on_sample(s);
   };
   sim::integrateOnGrid(integ, t, t + ph.duration, k, opt.output_dt, y, record, [] { return false; });
   r.t_end = t;
+  if (ph.law == TorquePhase::Law::Rate && ph.rate_law->target()) {
+    const auto* target = ph.rate_law->target();
+    r.final_ee_error = target->error(terms(y, target->frame)).norm();
+    r.goal_reached = r.final_ee_error <= ph.goal_tolerance;
+  }
   const IntegratorStats st1 = integ.stats();
   r.steps = st1.steps - st0.steps;
   r.rhs_evals = st1.rhs_evals - st0.rhs_evals;
@@ -278,7 +358,7 @@ void Simulator::rhs(const TorquePhase& phase, const Eigen::VectorXd& y0, double 
     s.checkPhase(phase);
     s.phase = &phase;
     s.t0 = 0;
-    s.theta_start = y0.segment(s.L.theta(), s.L.n);
+    s.startLaw(phase, y0);
   }
   s.evaluate(t, y, ydot);
 }
@@ -302,6 +382,8 @@ SimResult Simulator::run(const InitialState& initial, const std::vector<TorquePh
       s.opt.integrator);
   if (phases.empty()) return {};
   s.phase = &phases[0];
+  s.t0 = 0;
+  s.startLaw(phases[0], y);
   const Sample first = s.sample(0.0, y);
   SimResult res;
   double t = 0;

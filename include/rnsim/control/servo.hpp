@@ -3,6 +3,7 @@
 /// torque on the reduced dynamics of eq. (1), tracking a joint-rate command.
 #pragma once
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include "rnsim/math/dual.hpp"
@@ -32,6 +33,25 @@ typename DH::Scalar computedTorque(const Eigen::MatrixBase<DH>& Ht, const Eigen:
   const Scalar dwb = (tau_rw - ct(0) - Ht.row(0).tail(n).dot(a)) / Ht(0, 0);
   auto& t = const_cast<Eigen::MatrixBase<DT>&>(tau_m);
   t.noalias() = Ht.col(0).tail(n) * dwb + Ht.bottomRightCorner(n, n) * a;
+  t += ct.tail(n);
+  return dwb;
+}
+
+/// Spatial form of computedTorque: the base's angular rows of the reduced equations with
+/// base moment @p n_b (3, base frame: the wheels' reaction): dw_b = H~_w^-1 (n_b - c~_w -
+/// H~_wm a), tau_m = H~_mw dw_b + H~_mm a + c~_m. @p Ht (3 + n square), @p ct (3 + n) from
+/// spatial::reducedDynamics. Writes tau_m (n); returns dw_b (base frame) [rad/s^2].
+template <typename DH, typename DC, typename DN, typename DA, typename DT>
+Eigen::Matrix<typename DH::Scalar, 3, 1> computedTorque(const Eigen::MatrixBase<DH>& Ht, const Eigen::MatrixBase<DC>& ct,
+                                                        const Eigen::MatrixBase<DN>& n_b, const Eigen::MatrixBase<DA>& a,
+                                                        const Eigen::MatrixBase<DT>& tau_m) {
+  using Scalar = typename DH::Scalar;
+  const Eigen::Index n = a.size();
+  const Eigen::Matrix<Scalar, 3, 3> Hw = Ht.template topLeftCorner<3, 3>();
+  const Eigen::Matrix<Scalar, 3, 1> rhs = n_b - ct.template head<3>() - Ht.topRightCorner(3, n) * a;
+  const Eigen::Matrix<Scalar, 3, 1> dwb = Hw.ldlt().solve(rhs);
+  auto& t = const_cast<Eigen::MatrixBase<DT>&>(tau_m);
+  t.noalias() = Ht.bottomLeftCorner(n, 3) * dwb + Ht.bottomRightCorner(n, n) * a;
   t += ct.tail(n);
   return dwb;
 }

@@ -1,8 +1,8 @@
 /// @file
-/// Torque-driven simulation of a spatial free-floating robot, integrated by CVODE:
-/// joint torques from an open-loop or a joint-PD law, reaction-wheel motor torques, a
-/// payload captured at a phase start. (The reactionless rate laws for spatial robots
-/// are the next step; see docs/spatial.md.)
+/// Simulation of a spatial free-floating robot, integrated by CVODE: joint torques from
+/// an open-loop or a joint-PD law or the servo of a reactionless rate law (the spatial
+/// laws of control/laws.hpp), reaction-wheel motor torques, a payload captured at a phase
+/// start.
 ///
 /// Two formulations of the same equations:
 ///  - Reduced (default): the base translation eliminated by zero linear momentum (the
@@ -20,6 +20,8 @@
 #include <string>
 #include <vector>
 
+#include "rnsim/control/rate_law.hpp"
+#include "rnsim/control/servo.hpp"
 #include "rnsim/sim/integrator.hpp"
 #include "rnsim/spatial/model.hpp"
 
@@ -39,20 +41,30 @@ struct Payload {
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();   ///< about its CoM, frame axes [kg m^2]
 };
 
-/// One phase: a joint torque law and the wheels' motor torques.
+/// One phase: a joint torque law (open loop, joint PD, or the servo of a reactionless rate
+/// law) and the wheels' motor torques.
 struct TorquePhase {
-  enum class Law { OpenLoop, JointPd };
+  /// OpenLoop: tau = torque. JointPd: PD on a quintic reference. Rate: the joints follow
+  /// the rate law's command through the servo of CONVENTIONS.md (joint accelerations
+  /// d/dt(cmd) + (cmd - theta_dot) / T_s, the feed-forward exact from a Dual evaluation of
+  /// the law; the joint torques are the computed torques that realise them). Rate phases
+  /// need the reduced formulation.
+  enum class Law { OpenLoop, JointPd, Rate };
   std::string name;
   double duration = 0;                ///< [s], > 0
   Law law = Law::OpenLoop;
   Eigen::VectorXd torque;             ///< OpenLoop: joint torques/forces (dim n) [N m or N]
-  Eigen::VectorXd goal;               ///< JointPd: goal positions (dim n) [rad or m]
+  Eigen::VectorXd goal;               ///< JointPd, Rate with joint goals: goal positions (dim n) [rad or m]; NaN: not driven
   Eigen::VectorXd kp, kd;             ///< JointPd: tau = kp (ref - theta) + kd (ref_dot - theta_dot), per joint
   double ramp_time = 0;               ///< JointPd: quintic reference from the start posture over this [s]; 0: a step
   Eigen::VectorXd wheel_torque;       ///< motor torque of each wheel (dim nw) [N m]; clipped at the wheel's limit
   Payload payload;                    ///< attached at the phase start (frame -1: none)
-  /// Controller name for reports ("torque" or "joint_pd").
-  const char* controllerName() const { return law == Law::OpenLoop ? "torque" : "joint_pd"; }
+  std::shared_ptr<const RateLaw> rate_law;  ///< Rate: the law (control/laws.hpp, task dimension 3)
+  double goal_tolerance = 1e-3;       ///< Rate with an end-effector target: reached within this [m]
+  /// Controller name for reports ("torque", "joint_pd" or the rate law's kind).
+  std::string controllerName() const {
+    return law == Law::OpenLoop ? "torque" : law == Law::JointPd ? "joint_pd" : rate_law ? rate_law->kind() : "rate";
+  }
 };
 
 /// Simulation settings.
@@ -61,6 +73,7 @@ struct SimOptions {
   IntegratorOptions integrator;
   double output_dt = 0.01;        ///< sample period [s]
   double quaternion_gain = 1.0;   ///< gamma of the quaternion's norm-restoring term [1/s]
+  double servo_time_constant = kDefaultServoTimeConstant;  ///< T_s of rate-law phases' servo [s]
 };
 
 /// The state at t = 0.
@@ -102,7 +115,9 @@ struct PhaseReport {
   double max_energy_drift = std::numeric_limits<double>::quiet_NaN();  ///< torque-free phases: max |E - E(phase start)| [J]
   double momentum_scale = 0;           ///< max Sample::momentum_scale [N m s]
   double max_quaternion_norm_error = 0;  ///< max ||q| - 1|
-  double final_joint_error = std::numeric_limits<double>::quiet_NaN();  ///< JointPd: max |goal - theta| at the end
+  double final_joint_error = std::numeric_limits<double>::quiet_NaN();  ///< joint goals: max |goal - theta| at the end
+  double final_ee_error = std::numeric_limits<double>::quiet_NaN();     ///< Rate with a target: |x_des - x_e| at the end [m]
+  bool goal_reached = true;            ///< Rate with a target: final_ee_error <= goal_tolerance
   double peak_wheel_torque = 0;        ///< max |tau_k| [N m]
   double peak_wheel_momentum = 0;      ///< max |h_k| [N m s]
   bool wheel_momentum_exceeded = false;  ///< some |h_k| beyond its max_momentum
