@@ -54,8 +54,11 @@ cli_case(model_sat7 0 "every joint at 0\\.5 rad .*: dimension 4 \\(n = 7, rank H
 cli_case(model_ets_vii 0 "robot 'ets_vii' \\(spatial\\): 7 bodies, 6 moving joints" ${RNSIM} model ${PROJECT_SOURCE_DIR}/models/ets_vii.urdf)
 cli_case(check_sat7 0 "ok: plan 'sat7_slew', spatial robot 'sat7' \\(7 joints, 4 wheels\\), 3 phases, 50 s" ${RNSIM} check ${PLANS}/sat7_slew.yaml)
 add_test(NAME cli.spatial_run COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_spatial.py ${RNSIM} ${PLANS}/sat7_slew.yaml)
-add_test(NAME cli.capture3d COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_capture3d.py ${RNSIM} ${PLANS}/capture3d.yaml)
-set_tests_properties(cli.spatial_run cli.capture3d PROPERTIES LABELS cli)
+add_test(NAME cli.capture3d COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_reactionless3d.py ${RNSIM}
+         ${PLANS}/capture3d.yaml joint_pd_quintic rns_pinv split_ptp)
+add_test(NAME cli.ets7_zero_reaction COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_reactionless3d.py ${RNSIM}
+         ${PLANS}/ets7_zero_reaction.yaml rns_pinv rns_pinv)
+set_tests_properties(cli.spatial_run cli.capture3d cli.ets7_zero_reaction PROPERTIES LABELS cli)
 cli_case(check_bad 3 "unknown_key.yaml:10:5: .*unknown key 'kpp'" ${RNSIM} check ${CASES}/unknown_key.yaml)
 # exit 4: CVODE gives up (absurd max step)
 bad_plan(cvode_failure 4 "integration failed: phase 'ptp' .*CV_TOO_MUCH_WORK")
