@@ -136,6 +136,15 @@ TEST(NoAlloc, SpatialAlgorithmsAndSimulatorRhs) {
     const Eigen::VectorXd y0 = sim.initialState(in);
     Eigen::VectorXd yd(y0.size());
     sim.rhs(ph, y0, 0.1, y0, yd);  // first call records the phase
+    sp::Simulator rate_sim(m, opt);  // a rate-law phase: the servo of the transposed-FAR law
+    sp::TorquePhase rph;
+    rph.name = "far";
+    rph.duration = 1;
+    rph.law = sp::TorquePhase::Law::Rate;
+    sp::FarTransposeLaw far;
+    far.ramp_time = 0.5;
+    rph.rate_law = makeLaw(far);
+    rate_sim.rhs(rph, y0, 0.1, y0, yd);
     const long count = allocationsIn([&] {
       Eigen::internal::set_is_malloc_allowed(false);
       for (int rep = 0; rep < 3; ++rep) {
@@ -158,6 +167,7 @@ TEST(NoAlloc, SpatialAlgorithmsAndSimulatorRhs) {
         sp::massMatrix(m, d, q);
         sp::generalizedJacobian(m, d, m.ee_frame);
         sim.rhs(ph, y0, 0.2, y0, yd);
+        rate_sim.rhs(rph, y0, 0.2, y0, yd);
       }
       Eigen::internal::set_is_malloc_allowed(true);
     });

@@ -10,6 +10,7 @@
 #include "rnsim/io/plan.hpp"
 #include "rnsim/sim/simulator.hpp"
 #include "rnsim/sim/spatial_simulator.hpp"
+#include "rnsim/spatial/terms.hpp"
 
 namespace sp = rnsim::spatial;
 
@@ -368,6 +369,134 @@ TEST(SpatialSimulation, CapturePhaseOneDynamicModeMatchesThePlanarBackend) {
   }
   EXPECT_LT(worst, 1e-10);
   RecordProperty("worst_rad", rnsim_test::sci(worst));
+}
+
+}  // namespace
+
+namespace {
+
+// A random tree whose tool a joint moves, with at least 6 moving joints.
+sp::Model movingTree(unsigned seed) {
+  for (unsigned s = seed;; s += 1000) {
+    sp::Model m = rnsim_test::randomTree(8, s);
+    if (m.nj() < 6) continue;
+    try {
+      sp::frameABody(m, m.ee_frame);
+      return m;
+    } catch (const rnsim::ModelError&) {
+    }
+  }
+}
+
+// A rate-law phase's right-hand side: the computed torques it reports, fed to the
+// articulated-body algorithm (an independent formulation), give back its accelerations.
+TEST(SpatialSimulation, RatePhaseComputedTorquesRealiseTheServoAccelerations) {
+  double worst = 0;
+  for (unsigned r = 0; r < 5; ++r) {
+    const sp::Model m = movingTree(r);
+    const int n = m.nj();
+    std::mt19937 g(r);
+    std::uniform_real_distribution<double> u(-1, 1);
+    sp::InitialState in;
+    in.theta = Eigen::VectorXd::NullaryExpr(n, [&] { return u(g); });
+    in.dtheta = Eigen::VectorXd::NullaryExpr(n, [&] { return 0.2 * u(g); });
+    in.w_b = Eigen::Vector3d(u(g), u(g), u(g)) * 0.01;
+    sp::Simulator sim(m, sp::SimOptions{});
+    const Eigen::VectorXd y0 = sim.initialState(in);
+    sp::Data d(m);
+    sp::SpatialTerms t(n);
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(m.nq());
+    q.segment(3, 4 + n) = y0.head(4 + n);
+    sp::forwardKinematics(m, d, q);
+    const Eigen::Vector3d com = sp::centerOfMass(m, d);
+    sp::computeFloatingBaseTerms(m, d, y0.head(4 + n), com, rnsim::TaskFrame::Inertial, t);
+    sp::FarTransposeLaw law;
+    law.target = {rnsim::TaskFrame::Inertial, t.x + Eigen::Vector3d(0.1, -0.2, 0.1)};
+    law.ramp_time = 1;
+    sp::TorquePhase ph;
+    ph.name = "ptp";
+    ph.duration = 1;
+    ph.law = sp::TorquePhase::Law::Rate;
+    ph.rate_law = rnsim::makeLaw(law);
+    Eigen::VectorXd yd(y0.size());
+    sim.rhs(ph, y0, 0.4, y0, yd);
+    const sp::Sample s = sim.sample(ph, 0.4, y0);
+    Eigen::VectorXd tau_r(m.nr()), rd(m.nr());
+    tau_r << Eigen::Vector3d::Zero(), s.tau;
+    rd << y0.segment<3>(4 + n), y0.segment(7 + n, n);
+    const Eigen::VectorXd rdd = sp::reducedForwardDynamicsAba(m, d, y0.head(4 + n), rd, com, tau_r);
+    worst = std::max(worst, (rdd - yd.segment(4 + n, m.nr())).norm() / (1 + rdd.norm()));
+  }
+  EXPECT_LT(worst, 1e-10);
+  RecordProperty("worst", rnsim_test::sci(worst));
+}
+
+// Rate phases on random trees: with ramped commands starting at rest the base stays still
+// (the servo follows the exact feed-forward) and the angular momentum stays zero.
+TEST(SpatialSimulation, RatePhasesOnRandomTreesKeepTheBaseStill) {
+  double worst_turn = 0, worst_L = 0;
+  for (unsigned r = 0; r < 4; ++r) {
+    const sp::Model m = movingTree(10 + r);
+    const int n = m.nj();
+    std::mt19937 g(r);
+    std::uniform_real_distribution<double> u(-1, 1);
+    sp::InitialState in;
+    in.theta = Eigen::VectorXd::NullaryExpr(n, [&] { return u(g); });
+    sp::Data d(m);
+    sp::SpatialTerms tA(n);
+    Eigen::VectorXd s0(4 + n);
+    s0 << 0, 0, 0, 1, in.theta;
+    sp::computeFloatingBaseTerms(m, d, s0, Eigen::Vector3d::Zero(), rnsim::TaskFrame::A, tA);
+    sp::FarTransposeLaw far;
+    far.target = {rnsim::TaskFrame::A, tA.x + Eigen::Vector3d(0.05, 0.05, -0.05)};
+    far.ramp_time = 1;
+    sp::SplitPtpLaw split;
+    split.attitude_joints = rnsim::bestAttitudeJoints<3>(tA.Hwm);
+    split.target = {rnsim::TaskFrame::A, tA.x + Eigen::Vector3d(-0.05, 0.02, 0.03)};
+    split.ramp_time = 1;
+    std::vector<sp::TorquePhase> phases(2);
+    phases[0].name = "far";
+    phases[0].rate_law = rnsim::makeLaw(far);
+    phases[1].name = "split";
+    phases[1].rate_law = rnsim::makeLaw(split);
+    for (auto& ph : phases) {
+      ph.duration = 2;
+      ph.law = sp::TorquePhase::Law::Rate;
+    }
+    sp::SimOptions opt;
+    opt.integrator.rtol = 1e-10;
+    opt.integrator.atol = 1e-12;
+    opt.output_dt = 0.1;
+    const sp::SimResult res = sp::Simulator(m, opt).run(in, phases);
+    for (const sp::PhaseReport& p : res.phases) {
+      worst_turn = std::max(worst_turn, p.max_attitude_change_deg);
+      worst_L = std::max(worst_L, p.max_L_drift / p.momentum_scale);
+      EXPECT_LT(p.final_ee_error, 0.1) << p.name;
+    }
+  }
+  EXPECT_LT(worst_turn, 1e-6);
+  EXPECT_LT(worst_L, 1e-7);
+  RecordProperty("worst_turn_deg", rnsim_test::sci(worst_turn));
+}
+
+// A rate law is refused in the full formulation (its servo uses the reduced equations).
+TEST(SpatialSimulation, RatePhaseNeedsTheReducedFormulation) {
+  const sp::Model m = movingTree(3);
+  sp::SimOptions opt;
+  opt.formulation = sp::Formulation::Full;
+  sp::TorquePhase ph;
+  ph.name = "ptp";
+  ph.duration = 1;
+  ph.law = sp::TorquePhase::Law::Rate;
+  ph.rate_law = rnsim::makeLaw(sp::HoldLaw{});
+  sp::InitialState in;
+  in.theta = Eigen::VectorXd::Zero(m.nj());
+  try {
+    sp::Simulator(m, opt).run(in, {ph});
+    ADD_FAILURE() << "no error";
+  } catch (const rnsim::ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("needs the reduced formulation"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
