@@ -93,7 +93,8 @@ std::string formatReport(const Plan& plan, const SimResult& r) {
   std::ostringstream o;
   const auto& io = plan.options.integrator;
   o << "rnsim " << RNSIM_VERSION_STRING << ": plan '" << plan.name << "' (" << plan.model.name << ", spatial, "
-    << formulationName(plan.options.formulation) << " formulation, " << methodName(io.method) << " rtol " << num(io.rtol)
+    << formulationName(plan.options.formulation) << " formulation, " << simModeName(plan.options.mode) << " mode, "
+    << methodName(io.method) << " rtol " << num(io.rtol)
     << " atol " << num(io.atol) << ")\n";
   int wn = 8, wc = 10;
   for (const PhaseReport& p : r.phases) {
@@ -135,7 +136,8 @@ std::string reportJson(const Plan& plan, const SimResult& r, const std::string& 
   auto n = [](double v) { return jsonNum(v); };
   std::ostringstream o;
   o << "{\n  \"rnsim_version\": " << q(RNSIM_VERSION_STRING) << ",\n  \"plan\": " << q(plan.name) << ",\n  \"backend\": \"spatial\""
-    << ",\n  \"formulation\": " << q(formulationName(plan.options.formulation)) << ",\n  \"csv\": " << (csv_path.empty() ? "null" : q(csv_path))
+    << ",\n  \"formulation\": " << q(formulationName(plan.options.formulation)) << ",\n  \"mode\": "
+    << q(simModeName(plan.options.mode)) << ",\n  \"csv\": " << (csv_path.empty() ? "null" : q(csv_path))
     << ",\n  \"phases\": [";
   for (size_t i = 0; i < r.phases.size(); ++i) {
     const PhaseReport& p = r.phases[i];

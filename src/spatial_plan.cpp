@@ -132,12 +132,15 @@ void parseInitial(const Field& in, Plan& plan) {
 }
 
 void parseSimulation(const Field& s, Plan& plan) {
-  s.allowOnly({"formulation", "output_dt", "quaternion_gain", "servo_time_constant", "max_output_gb"});
+  s.allowOnly({"mode", "formulation", "output_dt", "quaternion_gain", "servo_time_constant", "max_output_gb"});
   SimOptions& o = plan.options;
   if (s.has("formulation")) o.formulation = s["formulation"].choice({"reduced", "full"}) == "full" ? Formulation::Full : Formulation::Reduced;
   o.output_dt = positiveOr(s, "output_dt", o.output_dt);
   o.quaternion_gain = nonNegativeOr(s, "quaternion_gain", o.quaternion_gain);
   o.servo_time_constant = positiveOr(s, "servo_time_constant", o.servo_time_constant);
+  if (s.has("mode")) o.mode = s["mode"].choice({"dynamic", "kinematic"}) == "kinematic" ? SimMode::Kinematic : SimMode::Dynamic;
+  if (o.mode == SimMode::Kinematic && o.formulation == Formulation::Full)
+    s["mode"].fail("the kinematic mode runs in the reduced formulation only (formulation: reduced)");
   plan.max_output_gb = positiveOr(s, "max_output_gb", plan.max_output_gb);
 }
 
@@ -233,6 +236,9 @@ Plan loadPlanString(const std::string& yaml, const std::string& path) {
   std::set<std::string> names;
   for (size_t i = 0; i < phs.size(); ++i) {
     plan.phases.push_back(parsePhase(phs.at(i), i, plan.model, i == 0 ? plan.initial.theta : Eigen::VectorXd()));
+    if (plan.phases.back().law != TorquePhase::Law::Rate && plan.options.mode == SimMode::Kinematic)
+      phs.at(i)["controller"].fail("'" + plan.phases.back().controllerName() +
+                                   "' is torque-driven: it needs simulation.mode: dynamic (the kinematic mode takes rate laws only)");
     if (plan.phases.back().law == TorquePhase::Law::Rate && plan.options.formulation == Formulation::Full)
       phs.at(i)["controller"].fail("the rate law '" + plan.phases.back().controllerName() +
                                    "' runs in the reduced formulation only (simulation.formulation: reduced)");

@@ -37,6 +37,7 @@
 #include "rnsim/planar/reduced.hpp"
 #include "rnsim/planar/terms.hpp"
 #include "rnsim/sim/integrator.hpp"
+#include "rnsim/sim/mode.hpp"
 #include "rnsim/sim/simulator.hpp"
 #include "rnsim/sim/spatial_simulator.hpp"
 #include "rnsim/sim/sweep.hpp"

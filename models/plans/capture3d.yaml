@@ -8,7 +8,8 @@
 #   return:   a 40 kg payload, at rest, is captured at the tool; eq. (8), split-joint PTP
 #             (joints 1-3 absorb the reaction) back to a point of frame {A} (joint 1's
 #             origin, base axes)
-# The servo of CONVENTIONS.md drives the joints (dynamic simulation, exact feed-forward).
+# The servo of CONVENTIONS.md drives the joints (dynamic simulation, exact feed-forward);
+# `mode: kinematic` under simulation makes the joint rates the command exactly.
 # Not here yet: the paper's wheel-held phase (3-axis reaction-wheel attitude control is
 # the next step, docs/spatial.md).
 # Run: rnsim models/plans/capture3d.yaml   (schema: docs/spatial.md)
@@ -19,6 +20,7 @@ initial:
   joints_deg: [0, 30, 0, -60, 0, 40, 0]
 simulation:
   output_dt: 0.05
+  mode: dynamic                    # the servo; kinematic: ideal joint rates
   servo_time_constant: 0.02        # T_s [s]
 integrator:
   rtol: 1.0e-10

@@ -49,6 +49,11 @@ struct Simulator::Impl {
   PhaseState law_state;
   Eigen::VectorXd cmd, ff, acc, rd;
   Eigen::Vector3d dwb = Eigen::Vector3d::Zero();
+  // kinematic mode: the command in double, the base rate from the conserved momentum L0
+  SpatialTerms kterms;
+  LawWorkspace kws;
+  Eigen::Vector3d L0 = Eigen::Vector3d::Zero(), wb_kin = Eigen::Vector3d::Zero();
+  bool kinematic() const { return opt.mode == SimMode::Kinematic; }
 
   Impl(Model m, SimOptions o) : model(std::move(m)), opt(std::move(o)) { setModel(model); }
 
@@ -68,6 +73,8 @@ struct Simulator::Impl {
     dws = LawWorkspaceTpl<DualD>(L.n);
     dcmd = VectorXdual::Zero(L.n);
     sd = VectorXdual::Zero(4 + L.n);
+    kterms = SpatialTerms(L.n);
+    kws = LawWorkspace(L.n);
   }
 
   void checkPhase(const TorquePhase& ph) const;
@@ -75,6 +82,8 @@ struct Simulator::Impl {
   void capture(const Payload& p, Eigen::VectorXd& y);
   void torques(double t, const Eigen::Ref<const Eigen::VectorXd>& y);
   void rateServo(double t, const Eigen::Ref<const Eigen::VectorXd>& y);
+  void kinematicRates(double t, const Eigen::Ref<const Eigen::VectorXd>& y);
+  void setKinematicVelocities(double t, Eigen::VectorXd& y);
   void startLaw(const TorquePhase& ph, const Eigen::Ref<const Eigen::VectorXd>& y);
   SpatialTerms terms(const Eigen::Ref<const Eigen::VectorXd>& y, TaskFrame frame);
   void evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> yd);
@@ -101,6 +110,9 @@ void Simulator::Impl::checkPhase(const TorquePhase& ph) const {
                        "' needs the reduced formulation (simulation.formulation: reduced)");
     if (!(opt.servo_time_constant > 0)) throw ModelError(at + "servo_time_constant must be > 0 s");
   }
+  if (kinematic() && ph.law != TorquePhase::Law::Rate)
+    throw ModelError(at + "the controller '" + ph.controllerName() + "' is torque-driven: it needs simulation.mode: dynamic");
+  if (kinematic() && L.full) throw ModelError(at + "the kinematic mode needs the reduced formulation");
   if (ph.wheel_torque.size() != 0) RNSIM_CHECK_ARGUMENT_SIZE("spatial::Simulator", "wheel_torque", ph.wheel_torque.size(), L.nw);
 }
 
@@ -149,6 +161,28 @@ void Simulator::Impl::rateServo(double t, const Eigen::Ref<const Eigen::VectorXd
   dwb = computedTorque(data->Ht, data->ct, nb, acc, tau);
 }
 
+// Kinematic mode, a rate-law phase at (t, y): the command kterms -> kcmd (in cmd) exactly as
+// the joint rates, and the base rate that keeps the angular momentum at L0:
+// H~_w w_b = R_b^T L0 - H~_wm theta_dot - sum_k h_k a_k (base axes).
+void Simulator::Impl::kinematicRates(double t, const Eigen::Ref<const Eigen::VectorXd>& y) {
+  const TorquePhase& ph = *phase;
+  computeFloatingBaseTerms(model, *data, y.head(4 + L.n), g, ph.rate_law->taskFrame(), kterms);
+  ph.rate_law->rates(kterms, law_state, t - t0, kws, cmd);
+  Eigen::Vector3d rhs = data->R[0].transpose() * L0;
+  rhs.noalias() -= kterms.Hwm * cmd;
+  for (int k = 0; k < L.nw; ++k) rhs -= y(L.wheels() + k) * model.wheels[k].axis;
+  wb_kin = kterms.Hw.ldlt().solve(rhs);
+  tau.setZero();
+}
+
+// Kinematic mode: the state's velocity entries from its positions (the sample, the next
+// phase and a capture read them).
+void Simulator::Impl::setKinematicVelocities(double t, Eigen::VectorXd& y) {
+  kinematicRates(t, y);
+  y.segment<3>(L.wb()) = wb_kin;
+  y.segment(L.thetaDot(), L.n) = cmd;
+}
+
 // Wheel torques (tau_w), their moment on the base (nb) and the joint torques (tau) at time
 // t and state y; for a rate-law phase also the servo's accelerations (rateServo).
 void Simulator::Impl::torques(double t, const Eigen::Ref<const Eigen::VectorXd>& y) {
@@ -159,7 +193,10 @@ void Simulator::Impl::torques(double t, const Eigen::Ref<const Eigen::VectorXd>&
   }
   nb = wheelBaseMoment(model, y.segment<3>(L.wb()), y.tail(L.nw), tau_w);
   if (ph.law == TorquePhase::Law::Rate) {
-    rateServo(t, y);
+    if (kinematic())
+      kinematicRates(t, y);
+    else
+      rateServo(t, y);
   } else if (ph.law == TorquePhase::Law::OpenLoop) {
     tau = ph.torque;
   } else {
@@ -178,6 +215,14 @@ void Simulator::Impl::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>
   const auto q4 = y.segment<4>(L.quat());
   const auto wb = y.segment<3>(L.wb());
   Data& d = *data;
+  if (phase->law == TorquePhase::Law::Rate && kinematic()) {
+    yd.segment<4>(L.quat()) = quaternionRate<double>(q4, wb_kin, opt.quaternion_gain);
+    yd.segment(L.theta(), L.n) = cmd;
+    yd.segment<3>(L.wb()).setZero();  // the velocity entries are set from the positions (setKinematicVelocities)
+    yd.segment(L.thetaDot(), L.n).setZero();
+    yd.tail(L.nw) = tau_w;
+    return;
+  }
   if (phase->law == TorquePhase::Law::Rate) {
     yd.segment<3>(L.wb()) = dwb;
     yd.segment(L.thetaDot(), L.n) = acc;
@@ -196,7 +241,9 @@ void Simulator::Impl::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>
   yd.tail(L.nw) = tau_w;
 }
 
-Sample Simulator::Impl::sample(double t, const Eigen::Ref<const Eigen::VectorXd>& y) {
+Sample Simulator::Impl::sample(double t, const Eigen::Ref<const Eigen::VectorXd>& y_in) {
+  Eigen::VectorXd y = y_in;
+  if (kinematic()) setKinematicVelocities(t, y);
   torques(t, y);
   state(y);
   Data& d = *data;
@@ -254,6 +301,7 @@ void Simulator::Impl::begin(const TorquePhase& ph, double t, Eigen::VectorXd& y)
   t0 = t;
   if (ph.payload.frame >= 0) capture(ph.payload, y);
   startLaw(ph, y);
+  if (kinematic()) setKinematicVelocities(t, y);
 }
 
 // What the phase's law records at its start: the PD reference's start, the rate law's state.
@@ -308,6 +356,7 @@ PhaseReport Simulator::Impl::runPhase(const TorquePhase& ph, int index, Integrat
   };
   sim::integrateOnGrid(integ, t, t + ph.duration, k, opt.output_dt, y, record, [] { return false; });
   r.t_end = t;
+  if (kinematic()) setKinematicVelocities(t, y);  // what the next phase (and a capture) starts from
   if (ph.law == TorquePhase::Law::Rate && ph.rate_law->target()) {
     const auto* target = ph.rate_law->target();
     r.final_ee_error = target->error(terms(y, target->frame)).norm();
@@ -383,7 +432,10 @@ SimResult Simulator::run(const InitialState& initial, const std::vector<TorquePh
   if (phases.empty()) return {};
   s.phase = &phases[0];
   s.t0 = 0;
+  s.state(y);  // the angular momentum the kinematic mode keeps: that of the initial state
+  s.L0 = centroidalMomentum(s.model, *s.data, y.tail(s.L.nw)).tail<3>();
   s.startLaw(phases[0], y);
+  if (s.kinematic()) s.setKinematicVelocities(0.0, y);
   const Sample first = s.sample(0.0, y);
   SimResult res;
   double t = 0;

@@ -44,6 +44,7 @@ bad_plan(sp_bad_payload 3 "sp_bad_payload.yaml:8:47: phases\\[0\\]\\.payload\\.i
 bad_plan(sp_unknown_frame 3 "sp_unknown_frame.yaml:4:.*payload\\.frame: model 'sat7': no frame named 'gripper' \\(frames: tool\\)")
 bad_plan(sp_planar_controller 3 "sp_planar_controller.yaml:4:43: phases\\[0\\]\\.controller: 'rw_attitude' is a planar controller")
 bad_plan(sp_rate_full 3 "sp_rate_full.yaml:5:.*phases\\[0\\]\\.controller: the rate law 'far_transpose' runs in the reduced formulation only")
+bad_plan(sp_kinematic_torque 3 "sp_kinematic_torque.yaml:5:.*phases\\[0\\]\\.controller: 'torque' is torque-driven: it needs simulation.mode: dynamic")
 bad_plan(sp_goal_2d 3 "sp_goal_2d.yaml:4:.*phases\\[0\\]\\.goal\\.ee: a spatial robot's end-effector goal has 3 coordinates")
 bad_plan(sp_singular_attitude 3 "sp_singular_attitude.yaml:7:70: phases\\[0\\]\\.attitude_joints: the attitude joints' block of H~_wm is singular at the start posture .*best-conditioned joints there are \\[joint1, joint2, joint4\\]")
 bad_plan(sp_rank_deficient 3 "sp_rank_deficient.yaml:6:5: phases\\[0\\]: H~_wm has rank < 3 at the start posture")
@@ -56,9 +57,14 @@ cli_case(check_sat7 0 "ok: plan 'sat7_slew', spatial robot 'sat7' \\(7 joints, 4
 add_test(NAME cli.spatial_run COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_spatial.py ${RNSIM} ${PLANS}/sat7_slew.yaml)
 add_test(NAME cli.capture3d COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_reactionless3d.py ${RNSIM}
          ${PLANS}/capture3d.yaml joint_pd_quintic rns_pinv split_ptp)
+add_test(NAME cli.capture3d_kinematic COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_reactionless3d.py ${RNSIM}
+         ${PLANS}/capture3d.yaml --kinematic joint_pd_quintic rns_pinv split_ptp)
+add_test(NAME cli.ets7_zero_reaction_kinematic COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_reactionless3d.py ${RNSIM}
+         ${PLANS}/ets7_zero_reaction.yaml --kinematic rns_pinv rns_pinv)
 add_test(NAME cli.ets7_zero_reaction COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_reactionless3d.py ${RNSIM}
          ${PLANS}/ets7_zero_reaction.yaml rns_pinv rns_pinv)
-set_tests_properties(cli.spatial_run cli.capture3d cli.ets7_zero_reaction PROPERTIES LABELS cli)
+set_tests_properties(cli.spatial_run cli.capture3d cli.ets7_zero_reaction cli.capture3d_kinematic
+                     cli.ets7_zero_reaction_kinematic PROPERTIES LABELS cli)
 cli_case(check_bad 3 "unknown_key.yaml:10:5: .*unknown key 'kpp'" ${RNSIM} check ${CASES}/unknown_key.yaml)
 # exit 4: CVODE gives up (absurd max step)
 bad_plan(cvode_failure 4 "integration failed: phase 'ptp' .*CV_TOO_MUCH_WORK")

@@ -1,15 +1,31 @@
 #!/usr/bin/env python3
-"""check_reactionless3d.py RNSIM PLAN CONTROLLER...: runs a reactionless spatial plan
-(models/plans/capture3d.yaml, ets7_zero_reaction.yaml) with --strict and --report-json
-and checks what such a plan must show (issue 14): its phases use the controllers given,
-in every phase the base turns by less than 1e-6 deg (dynamic simulation: the servo of
-CONVENTIONS.md), every end-effector target is reached to 1 mm and every joint goal to
-1e-6, and from the CSV: the angular momentum stays at zero (relative to the momentum
-scale, through a capture too) and the base's roll, pitch and yaw stay at zero."""
+"""check_reactionless3d.py RNSIM PLAN [--kinematic] CONTROLLER...: runs a reactionless
+spatial plan (models/plans/capture3d.yaml, ets7_zero_reaction.yaml) with --strict and
+--report-json and checks what such a plan must show (issue 14): its phases use the
+controllers given, in every phase the base turns by less than 1e-6 deg (dynamic
+simulation: the servo of CONVENTIONS.md; with --kinematic the plan is run with
+simulation.mode: kinematic, and the bound is 1e-8 deg), every end-effector target is
+reached to 1 mm and every joint goal to 1e-6, and from the CSV: the angular momentum stays
+at zero (relative to the momentum scale, through a capture too) and the base's roll,
+pitch and yaw stay at zero."""
 import csv, json, os, subprocess, sys, tempfile
 
 rnsim, plan, controllers = sys.argv[1], sys.argv[2], sys.argv[3:]
+kinematic = controllers[:1] == ["--kinematic"]
+controllers = controllers[1:] if kinematic else controllers
+max_turn = 1e-8 if kinematic else 1e-6
 with tempfile.TemporaryDirectory() as d:
+    if kinematic:  # the same plan in the kinematic mode, its paths made absolute
+        text = open(plan).read()
+        models = os.path.dirname(os.path.dirname(os.path.abspath(plan)))
+        assert "\nsimulation:\n" in text and "urdf: ../" in text
+        if "  mode: dynamic" in text:
+            text = text.replace("  mode: dynamic", "  mode: kinematic")
+        else:
+            text = text.replace("\nsimulation:\n", "\nsimulation:\n  mode: kinematic\n")
+        text = text.replace("urdf: ../", "urdf: " + models + "/")
+        plan = os.path.join(d, "kinematic.yaml")
+        open(plan, "w").write(text)
     out_csv, out_json = os.path.join(d, "run.csv"), os.path.join(d, "run.json")
     r = subprocess.run([rnsim, plan, "-o", out_csv, "--report-json", out_json, "--strict"], capture_output=True, text=True)
     print(r.stdout)
@@ -17,7 +33,7 @@ with tempfile.TemporaryDirectory() as d:
     rep = json.load(open(out_json))
     assert [p["controller"] for p in rep["phases"]] == controllers, rep
     for p in rep["phases"]:
-        assert p["max_attitude_change_deg"] < 1e-6, (p["name"], p["max_attitude_change_deg"])
+        assert p["max_attitude_change_deg"] < max_turn, (p["name"], p["max_attitude_change_deg"])
         assert p["goal_reached"], p
         assert p["final_joint_error"] is None or p["final_joint_error"] < 1e-6, p
         assert p["final_ee_error_m"] is None or p["final_ee_error_m"] <= 1e-3, p
@@ -28,7 +44,8 @@ with tempfile.TemporaryDirectory() as d:
     worst_L = max(abs(float(row["L_%s_Nms" % a])) for row in rows for a in "xyz")
     worst_rpy = max(abs(float(row["base_%s_deg" % a])) for row in rows for a in ("roll", "pitch", "yaw"))
     assert worst_L < 1e-8 * scale, (worst_L, scale)
-    assert worst_rpy < 1e-6, worst_rpy
+    assert worst_rpy < max_turn, worst_rpy
+    assert rep["mode"] == ("kinematic" if kinematic else "dynamic"), rep["mode"]
     print("%s: max base turn %.3g deg, goal errors %s, |L| <= %.3g N m s (scale %.3g)" % (
         rep["plan"], max(p["max_attitude_change_deg"] for p in rep["phases"]),
         ", ".join("%s %.3g" % (p["name"], p["final_ee_error_m"] if p["final_ee_error_m"] is not None else p["final_joint_error"])

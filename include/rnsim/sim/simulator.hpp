@@ -19,12 +19,9 @@
 #include "rnsim/control/wheel.hpp"
 #include "rnsim/math/dual.hpp"
 #include "rnsim/sim/integrator.hpp"
+#include "rnsim/sim/mode.hpp"
 
 namespace rnsim {
-
-/// Simulation mode.
-enum class SimMode { Kinematic, Dynamic };
-inline const char* simModeName(SimMode m) { return m == SimMode::Kinematic ? "kinematic" : "dynamic"; }
 
 /// What a phase should achieve (for the report; the law drives the motion).
 struct PhaseGoal {

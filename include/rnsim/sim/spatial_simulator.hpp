@@ -23,6 +23,7 @@
 #include "rnsim/control/rate_law.hpp"
 #include "rnsim/control/servo.hpp"
 #include "rnsim/sim/integrator.hpp"
+#include "rnsim/sim/mode.hpp"
 #include "rnsim/spatial/model.hpp"
 
 namespace rnsim::spatial {
@@ -70,6 +71,11 @@ struct TorquePhase {
 /// Simulation settings.
 struct SimOptions {
   Formulation formulation = Formulation::Reduced;
+  /// How rate-law phases realise their command: Dynamic (the servo; torque phases too) or
+  /// Kinematic (theta_dot = the command exactly, w_b from the conserved angular momentum:
+  /// every phase must then be a rate-law phase, the velocity entries of the state are
+  /// set from the positions, the joint torques are 0).
+  SimMode mode = SimMode::Dynamic;
   IntegratorOptions integrator;
   double output_dt = 0.01;        ///< sample period [s]
   double quaternion_gain = 1.0;   ///< gamma of the quaternion's norm-restoring term [1/s]
