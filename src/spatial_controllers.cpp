@@ -6,6 +6,7 @@
 #include "rnsim/control/laws.hpp"
 #include "rnsim/control/registry.hpp"
 #include "rnsim/control/split.hpp"
+#include "rnsim/control/wheel.hpp"
 #include "rnsim/spatial/terms.hpp"
 
 namespace rnsim::spatial {
@@ -127,11 +128,33 @@ Eigen::VectorXd fullGoal(const Model& m, const std::vector<int>& js, const Eigen
   return full;
 }
 
+// rw_attitude: wheel: {kp, kd}; the model's wheel axes must span 3-D space
+void wheelAttitude(const Field& f, const Model& m, TorquePhase& ph) {
+  ph.wheel_attitude = true;
+  if (f.has("wheel")) {
+    const Field w = f["wheel"];
+    w.allowOnly({"kp", "kd"});
+    ph.wheel_gains.kp = positiveOr(w, "kp", ph.wheel_gains.kp);
+    ph.wheel_gains.kd = positiveOr(w, "kd", ph.wheel_gains.kd);
+  }
+  if (f.has("wheel_torques_Nm")) f["wheel_torques_Nm"].fail("rw_attitude sets the wheel torques itself");
+  Eigen::Matrix3Xd A(3, m.nw());
+  for (int k = 0; k < m.nw(); ++k) A.col(k) = m.wheels[k].axis;
+  try {
+    if (m.nw() < 3) throw ControlError("");
+    Eigen::VectorXd tau(m.nw());
+    allocateWheelTorques(A, Eigen::Vector3d::Zero(), tau);
+  } catch (const ControlError&) {
+    f["controller"].fail("rw_attitude needs reaction wheels whose axes span 3-D space (model.wheels; this robot has " +
+                         std::to_string(m.nw()) + (m.nw() == 1 ? " wheel)" : " wheels)"));
+  }
+}
+
 }  // namespace
 
 const std::vector<std::string>& rateControllerNames() {
   static const std::vector<std::string> names = {"far_transpose", "rns_pinv", "split_ptp", "joint_pd_quintic",
-                                                 "rns_joint_ptp"};
+                                                 "rw_attitude", "rns_joint_ptp"};
   return names;
 }
 
@@ -140,6 +163,7 @@ std::vector<std::string> rateControllerKeys(const std::string& name) {
   if (name == "rns_pinv") return {"goal", "gain", "path_time", "damping"};
   if (name == "split_ptp") return {"goal", "kp", "ramp_time", "attitude_joints"};
   if (name == "joint_pd_quintic") return {"goal", "gain", "joints", "attitude_joints"};
+  if (name == "rw_attitude") return {"goal", "gain", "joints", "wheel"};
   return {"goal", "gain", "joints"};  // rns_joint_ptp
 }
 
@@ -166,15 +190,22 @@ void parseRatePhase(const Field& f, const std::string& name, const Model& m, con
     l.ramp_time = numberKey(f, name, "ramp_time", false);
     l.attitude_joints = attitudeJoints(f, m, theta_start, SplitPtpLaw::firstJoints());
     ph.rate_law = makeLaw(l);
-  } else if (name == "joint_pd_quintic") {
+  } else if (name == "joint_pd_quintic" || name == "rw_attitude") {
     JointQuinticLaw l;
     l.gain = numberKey(f, name, "gain", true);
     if (f.has("attitude_joints")) l.attitude_joints = attitudeJoints(f, m, theta_start, l.attitude_joints);
+    if (name == "rw_attitude") wheelAttitude(f, m, ph);
     l.joints = controlledJoints(f, m, l.attitude_joints);
     l.goal = jointGoal(f, m, l.joints);
     l.duration = ph.duration;
     ph.goal = fullGoal(m, l.joints, l.goal);
-    ph.rate_law = makeLaw(l);
+    if (name == "rw_attitude") {
+      RwAttitudeLaw r;
+      static_cast<JointQuinticLaw&>(r) = l;
+      ph.rate_law = makeLaw(r);
+    } else {
+      ph.rate_law = makeLaw(l);
+    }
   } else {
     RnsJointPtpLaw l;
     l.gain = numberKey(f, name, "gain", true);

@@ -149,7 +149,8 @@ std::string reportJson(const Plan& plan, const SimResult& r, const std::string& 
       << n(p.max_quaternion_norm_error) << ", \"final_joint_error\": " << n(p.final_joint_error)
       << ", \"final_ee_error_m\": " << n(p.final_ee_error) << ", \"goal_reached\": " << (p.goal_reached ? "true" : "false")
       << ", \"peak_wheel_torque_Nm\": " << n(p.peak_wheel_torque) << ", \"peak_wheel_momentum_Nms\": " << n(p.peak_wheel_momentum)
-      << ", \"wheel_momentum_exceeded\": " << (p.wheel_momentum_exceeded ? "true" : "false") << ", \"steps\": " << p.steps
+      << ", \"wheel_momentum_exceeded\": " << (p.wheel_momentum_exceeded ? "true" : "false")
+      << ", \"wheel_saturation_time_s\": " << n(p.wheel_saturation_time) << ", \"steps\": " << p.steps
       << ", \"rhs_evals\": " << p.rhs_evals << ", \"wall_time_s\": " << n(p.wall_time) << "}";
   }
   bool ok = true;

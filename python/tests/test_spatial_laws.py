@@ -75,12 +75,13 @@ def test_every_law_is_reactionless():
 
 def test_reactionless_plan_runs_from_python():
     plan = sp.load_plan(str(ROOT / "models/plans/capture3d.yaml"))
-    assert [ph.controller for ph in plan.phases] == ["joint_pd_quintic", "rns_pinv", "split_ptp"]
+    assert [ph.controller for ph in plan.phases] == ["joint_pd_quintic", "rw_attitude", "rns_pinv", "split_ptp"]
     res = rnsim.run(plan)
     assert res.constraints_ok
     for ph in res.report:
         assert ph["max_attitude_change_deg"] < 1e-6 and ph["goal_reached"], ph
-    assert res.report[1]["final_ee_error_m"] < 1e-3 and res.report[2]["final_ee_error_m"] < 1e-3
+    assert res.report[2]["final_ee_error_m"] < 1e-3 and res.report[3]["final_ee_error_m"] < 1e-3
+    assert res.report[1]["wheel_saturation_time_s"] == 0
     assert np.abs(res["base_yaw_deg"]).max() < 1e-6
     with pytest.raises(rnsim.PlanError, match="3 coordinates"):
         sp.plan_from_dict({"model": {"urdf": SAT7}, "initial": {"joints_deg": [0, 30, 0, -60, 0, 40, 0]},

@@ -53,6 +53,10 @@ struct Simulator::Impl {
   SpatialTerms kterms;
   LawWorkspace kws;
   Eigen::Vector3d L0 = Eigen::Vector3d::Zero(), wb_kin = Eigen::Vector3d::Zero();
+  // three-axis wheel attitude control: the attitude held, the wheel axes (3 x nw)
+  Eigen::Matrix3d R_hold = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3Xd A;
+  bool wheel_saturated = false;
   bool kinematic() const { return opt.mode == SimMode::Kinematic; }
 
   Impl(Model m, SimOptions o) : model(std::move(m)), opt(std::move(o)) { setModel(model); }
@@ -75,6 +79,8 @@ struct Simulator::Impl {
     sd = VectorXdual::Zero(4 + L.n);
     kterms = SpatialTerms(L.n);
     kws = LawWorkspace(L.n);
+    A.resize(3, L.nw);
+    for (int k = 0; k < L.nw; ++k) A.col(k) = model.wheels[k].axis;
   }
 
   void checkPhase(const TorquePhase& ph) const;
@@ -82,6 +88,7 @@ struct Simulator::Impl {
   void capture(const Payload& p, Eigen::VectorXd& y);
   void torques(double t, const Eigen::Ref<const Eigen::VectorXd>& y);
   void rateServo(double t, const Eigen::Ref<const Eigen::VectorXd>& y);
+  void wheelAttitude(const Eigen::Ref<const Eigen::VectorXd>& y);
   void kinematicRates(double t, const Eigen::Ref<const Eigen::VectorXd>& y);
   void setKinematicVelocities(double t, Eigen::VectorXd& y);
   void startLaw(const TorquePhase& ph, const Eigen::Ref<const Eigen::VectorXd>& y);
@@ -109,6 +116,9 @@ void Simulator::Impl::checkPhase(const TorquePhase& ph) const {
       throw ModelError(at + "the rate law '" + ph.rate_law->kind() +
                        "' needs the reduced formulation (simulation.formulation: reduced)");
     if (!(opt.servo_time_constant > 0)) throw ModelError(at + "servo_time_constant must be > 0 s");
+    if (ph.wheel_attitude && kinematic())
+      throw ModelError(at + "the wheels' attitude control runs in simulation.mode: dynamic only");
+    if (ph.wheel_attitude) allocateWheelTorques(A, Eigen::Vector3d::Zero(), Eigen::VectorXd(L.nw));  // the axes span 3-D
   }
   if (kinematic() && ph.law != TorquePhase::Law::Rate)
     throw ModelError(at + "the controller '" + ph.controllerName() + "' is torque-driven: it needs simulation.mode: dynamic");
@@ -158,7 +168,31 @@ void Simulator::Impl::rateServo(double t, const Eigen::Ref<const Eigen::VectorXd
   servoAcceleration(cmd, ff, thd, opt.servo_time_constant, acc);
   rd << wb, thd;
   reducedDynamics(model, *data, y.head(4 + n), rd, g);
+  if (ph.wheel_attitude) wheelAttitude(y);
   dwb = computedTorque(data->Ht, data->ct, nb, acc, tau);
+}
+
+// The three-axis wheel law at y (after reducedDynamics and the servo's acc): the moment
+// that makes dw_b = -kp e - kd w_b with the joints' reaction fed forward, allocated to the
+// wheels (A tau_w = -u - w_b x A h, as wheelBaseMoment acts), saturated per wheel; nb then.
+void Simulator::Impl::wheelAttitude(const Eigen::Ref<const Eigen::VectorXd>& y) {
+  const TorquePhase& ph = *phase;
+  const auto wb = y.segment<3>(L.wb());
+  const auto h = y.tail(L.nw);
+  const Eigen::Matrix3d R = quaternionToMatrix<double>(y.segment<4>(L.quat()));
+  const Eigen::Vector3d e = matrixToRotationVector<double>((R_hold.transpose() * R).eval());
+  const Eigen::Vector3d u = wheelAttitudeMoment(data->Ht, data->ct, acc, e, Eigen::Vector3d(wb), ph.wheel_gains);
+  const Eigen::Vector3d hv = A * h;
+  allocateWheelTorques(A, Eigen::Vector3d(-u - wb.cross(hv)), tau_w);
+  wheel_saturated = false;
+  for (int k = 0; k < L.nw; ++k) {
+    const Wheel& w = model.wheels[k];
+    double tk = std::max(-w.max_torque, std::min(w.max_torque, tau_w(k)));
+    if (std::abs(h(k)) >= w.max_momentum && tk * h(k) > 0) tk = 0;  // at its momentum limit
+    wheel_saturated = wheel_saturated || tk != tau_w(k);
+    tau_w(k) = tk;
+  }
+  nb = wheelBaseMoment(model, wb, h, tau_w);
 }
 
 // Kinematic mode, a rate-law phase at (t, y): the command kterms -> kcmd (in cmd) exactly as
@@ -308,6 +342,7 @@ void Simulator::Impl::begin(const TorquePhase& ph, double t, Eigen::VectorXd& y)
 void Simulator::Impl::startLaw(const TorquePhase& ph, const Eigen::Ref<const Eigen::VectorXd>& y) {
   theta_start = y.segment(L.theta(), L.n);
   if (ph.law == TorquePhase::Law::Rate) law_state = ph.rate_law->begin(terms(y, ph.rate_law->taskFrame()));
+  R_hold = quaternionToMatrix<double>(y.segment<4>(L.quat()));
 }
 
 PhaseReport Simulator::Impl::runPhase(const TorquePhase& ph, int index, Integrator& integ, double& t, long& k,
@@ -342,6 +377,7 @@ PhaseReport Simulator::Impl::runPhase(const TorquePhase& ph, int index, Integrat
     if (torque_free) r.max_energy_drift = std::max(std::isnan(r.max_energy_drift) ? 0.0 : r.max_energy_drift, std::abs(s.energy - E0));
     r.momentum_scale = std::max(r.momentum_scale, s.momentum_scale);
     r.max_quaternion_norm_error = std::max(r.max_quaternion_norm_error, std::abs(s.quaternion_norm - 1));
+    if (ph.wheel_attitude && wheel_saturated && tt > r.t_start) r.wheel_saturation_time += opt.output_dt;
     for (int j = 0; j < L.nw; ++j) {
       r.peak_wheel_torque = std::max(r.peak_wheel_torque, std::abs(s.tau_w(j)));
       r.peak_wheel_momentum = std::max(r.peak_wheel_momentum, std::abs(s.h(j)));
@@ -414,8 +450,12 @@ void Simulator::rhs(const TorquePhase& phase, const Eigen::VectorXd& y0, double 
 
 Sample Simulator::sample(const TorquePhase& phase, double t, const Eigen::Ref<const Eigen::VectorXd>& y) {
   Impl& s = *impl_;
-  s.checkPhase(phase);
-  s.phase = &phase;
+  if (s.phase != &phase) {  // as rhs(): the phase starts at t = 0 from y
+    s.checkPhase(phase);
+    s.phase = &phase;
+    s.t0 = 0;
+    s.startLaw(phase, y);
+  }
   return s.sample(t, y);
 }
 

@@ -42,7 +42,8 @@ bad_plan(sp_bad_wheel 3 "sp_bad_wheel.yaml:4:25: model\\.wheels\\[0\\]\\.axis: m
 bad_plan(sp_missing_wheels 3 "sp_missing_wheels.yaml:1:.*model\\.wheels: .*no_such_wheels\\.yaml: cannot open wheels file")
 bad_plan(sp_bad_payload 3 "sp_bad_payload.yaml:8:47: phases\\[0\\]\\.payload\\.inertia: .*triangle inequality")
 bad_plan(sp_unknown_frame 3 "sp_unknown_frame.yaml:4:.*payload\\.frame: model 'sat7': no frame named 'gripper' \\(frames: tool\\)")
-bad_plan(sp_planar_controller 3 "sp_planar_controller.yaml:4:43: phases\\[0\\]\\.controller: 'rw_attitude' is a planar controller")
+bad_plan(sp_planar_controller 3 "sp_planar_controller.yaml:4:44: phases\\[0\\]\\.controller: 'hold' is a planar controller")
+bad_plan(sp_rw_no_wheels 3 "sp_rw_no_wheels.yaml:4:43: phases\\[0\\]\\.controller: rw_attitude needs reaction wheels whose axes span 3-D space .*0 wheels")
 bad_plan(sp_rate_full 3 "sp_rate_full.yaml:5:.*phases\\[0\\]\\.controller: the rate law 'far_transpose' runs in the reduced formulation only")
 bad_plan(sp_kinematic_torque 3 "sp_kinematic_torque.yaml:5:.*phases\\[0\\]\\.controller: 'torque' is torque-driven: it needs simulation.mode: dynamic")
 bad_plan(sp_goal_2d 3 "sp_goal_2d.yaml:4:.*phases\\[0\\]\\.goal\\.ee: a spatial robot's end-effector goal has 3 coordinates")
@@ -56,7 +57,7 @@ cli_case(model_ets_vii 0 "robot 'ets_vii' \\(spatial\\): 7 bodies, 6 moving join
 cli_case(check_sat7 0 "ok: plan 'sat7_slew', spatial robot 'sat7' \\(7 joints, 4 wheels\\), 3 phases, 50 s" ${RNSIM} check ${PLANS}/sat7_slew.yaml)
 add_test(NAME cli.spatial_run COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_spatial.py ${RNSIM} ${PLANS}/sat7_slew.yaml)
 add_test(NAME cli.capture3d COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_reactionless3d.py ${RNSIM}
-         ${PLANS}/capture3d.yaml joint_pd_quintic rns_pinv split_ptp)
+         ${PLANS}/capture3d.yaml joint_pd_quintic rw_attitude rns_pinv split_ptp)
 add_test(NAME cli.capture3d_kinematic COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_reactionless3d.py ${RNSIM}
          ${PLANS}/capture3d.yaml --kinematic joint_pd_quintic rns_pinv split_ptp)
 add_test(NAME cli.ets7_zero_reaction_kinematic COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_reactionless3d.py ${RNSIM}

@@ -5,7 +5,9 @@ spatial plan (models/plans/capture3d.yaml, ets7_zero_reaction.yaml) with --stric
 controllers given, in every phase the base turns by less than 1e-6 deg (dynamic
 simulation: the servo of CONVENTIONS.md; with --kinematic the plan is run with
 simulation.mode: kinematic, and the bound is 1e-8 deg), every end-effector target is
-reached to 1 mm and every joint goal to 1e-6, and from the CSV: the angular momentum stays
+reached to 1 mm and every joint goal to 1e-6, a wheel-held phase (rw_attitude) never
+saturates a wheel (the kinematic run drops it: the wheels act through the dynamics), and
+from the CSV: the angular momentum stays
 at zero (relative to the momentum scale, through a capture too) and the base's roll,
 pitch and yaw stay at zero."""
 import csv, json, os, subprocess, sys, tempfile
@@ -23,7 +25,14 @@ with tempfile.TemporaryDirectory() as d:
             text = text.replace("  mode: dynamic", "  mode: kinematic")
         else:
             text = text.replace("\nsimulation:\n", "\nsimulation:\n  mode: kinematic\n")
-        text = text.replace("urdf: ../", "urdf: " + models + "/")
+        text = text.replace("urdf: ../", "urdf: " + models + "/").replace("wheels: ../", "wheels: " + models + "/")
+        # the wheel-held phase needs the dynamics: the kinematic run drops it (its block runs
+        # from its "- name:" line to the next phase's)
+        while "controller: rw_attitude" in text:
+            at = text.index("controller: rw_attitude")
+            start = text.rindex("  - name:", 0, at)
+            end = text.find("  - name:", at)
+            text = text[:start] + (text[end:] if end >= 0 else "")
         plan = os.path.join(d, "kinematic.yaml")
         open(plan, "w").write(text)
     out_csv, out_json = os.path.join(d, "run.csv"), os.path.join(d, "run.json")
@@ -34,6 +43,8 @@ with tempfile.TemporaryDirectory() as d:
     assert [p["controller"] for p in rep["phases"]] == controllers, rep
     for p in rep["phases"]:
         assert p["max_attitude_change_deg"] < max_turn, (p["name"], p["max_attitude_change_deg"])
+        if p["controller"] == "rw_attitude":  # within the wheels' limits, never saturated, back at rest
+            assert p["wheel_saturation_time_s"] == 0 and not p["wheel_momentum_exceeded"], p
         assert p["goal_reached"], p
         assert p["final_joint_error"] is None or p["final_joint_error"] < 1e-6, p
         assert p["final_ee_error_m"] is None or p["final_ee_error_m"] <= 1e-3, p

@@ -1,9 +1,16 @@
 /// @file
 /// Reaction-wheel attitude control for phases where reactionless motion is not used
-/// (PAPER.md Phase II; gains per CONVENTIONS.md).
+/// (PAPER.md Phase II; gains per CONVENTIONS.md): the planar wheel, and the three-axis law
+/// for N wheels of a spatial robot (feed-forward of the reaction, PD on the attitude error,
+/// pseudo-inverse allocation; the simulator saturates per wheel).
 #pragma once
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <Eigen/LU>
+#include <cmath>
+
+#include "rnsim/errors.hpp"
 
 namespace rnsim {
 
@@ -48,6 +55,46 @@ WheelCommand<Scalar> wheelTorque(const Scalar& mw, const Scalar& ff, const Scala
     c.saturated = true;
   }
   return c;
+}
+
+}  // namespace rnsim
+
+namespace rnsim {
+
+/// Three-axis wheel law parameters (CONVENTIONS.md's gains).
+struct WheelAttitudeParams {
+  double kp = 1.0;  ///< attitude gain [1/s^2]
+  double kd = 2.0;  ///< rate gain [1/s]
+};
+
+/// The moment the wheels must put on the base (base frame) so that the base follows
+/// dw_b = -kp e - kd w_b: u = H~_w (-kp e - kd w_b) + H~_wm a + c~_w, the second and third
+/// terms the feed-forward of the reaction the joint accelerations @p a induce (the angular
+/// rows of the reduced equations, spatial::reducedDynamics). @p e: attitude error as a
+/// rotation vector (shortest rotation from the attitude to hold to the attitude, base
+/// frame) [rad]. Closed loop (no saturation): e'' + kd e' + kp e = 0 to first order.
+template <typename DH, typename DC, typename DA>
+Eigen::Vector3d wheelAttitudeMoment(const Eigen::MatrixBase<DH>& Ht, const Eigen::MatrixBase<DC>& ct,
+                                    const Eigen::MatrixBase<DA>& a, const Eigen::Vector3d& e, const Eigen::Vector3d& w_b,
+                                    const WheelAttitudeParams& p) {
+  const Eigen::Index n = a.size();
+  Eigen::Vector3d u = Ht.template topLeftCorner<3, 3>() * (-p.kp * e - p.kd * w_b);
+  u.noalias() += Ht.topRightCorner(3, n) * a;
+  u += ct.template head<3>();
+  return u;
+}
+
+/// Minimum-norm wheel torques for a required axis torque: A tau = @p m (A: the wheel axes,
+/// 3 x N, base frame), tau = A^T (A A^T)^-1 m (a 4-wheel pyramid: the pseudo-inverse).
+/// Writes @p tau (N). Throws ControlError when the axes do not span 3-D space.
+template <typename DA, typename DT>
+void allocateWheelTorques(const Eigen::MatrixBase<DA>& A, const Eigen::Vector3d& m, const Eigen::MatrixBase<DT>& tau_out) {
+  auto& tau = const_cast<Eigen::MatrixBase<DT>&>(tau_out);
+  const Eigen::Matrix3d AAt = A * A.transpose();
+  const Eigen::LDLT<Eigen::Matrix3d> f(AAt);
+  if (f.info() != Eigen::Success || !(std::abs(AAt.determinant()) > 1e-12 * std::pow(AAt.trace() / 3, 3)))
+    throw ControlError("reaction wheels: their axes do not span 3-D space, so they cannot hold a 3-axis attitude");
+  tau.noalias() = A.transpose() * f.solve(m);
 }
 
 }  // namespace rnsim

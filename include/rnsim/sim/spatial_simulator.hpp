@@ -22,6 +22,7 @@
 
 #include "rnsim/control/rate_law.hpp"
 #include "rnsim/control/servo.hpp"
+#include "rnsim/control/wheel.hpp"
 #include "rnsim/sim/integrator.hpp"
 #include "rnsim/sim/mode.hpp"
 #include "rnsim/spatial/model.hpp"
@@ -61,6 +62,12 @@ struct TorquePhase {
   Eigen::VectorXd wheel_torque;       ///< motor torque of each wheel (dim nw) [N m]; clipped at the wheel's limit
   Payload payload;                    ///< attached at the phase start (frame -1: none)
   std::shared_ptr<const RateLaw> rate_law;  ///< Rate: the law (control/laws.hpp, task dimension 3)
+  /// Rate, dynamic mode: the wheels hold the phase-start attitude by the three-axis law of
+  /// control/wheel.hpp (feed-forward of the joints' reaction, PD on the attitude error,
+  /// pseudo-inverse allocation), each wheel saturated at its max_torque, and a wheel at its
+  /// max_momentum gets no torque that would raise |h_k|; wheel_torque is then ignored.
+  bool wheel_attitude = false;
+  WheelAttitudeParams wheel_gains;
   double goal_tolerance = 1e-3;       ///< Rate with an end-effector target: reached within this [m]
   /// Controller name for reports ("torque", "joint_pd" or the rate law's kind).
   std::string controllerName() const {
@@ -127,6 +134,7 @@ struct PhaseReport {
   double peak_wheel_torque = 0;        ///< max |tau_k| [N m]
   double peak_wheel_momentum = 0;      ///< max |h_k| [N m s]
   bool wheel_momentum_exceeded = false;  ///< some |h_k| beyond its max_momentum
+  double wheel_saturation_time = 0;    ///< wheel_attitude: time some wheel was saturated [s] (at the samples)
   long steps = 0, rhs_evals = 0;
   double wall_time = 0;                ///< [s]
 };
@@ -153,7 +161,8 @@ class Simulator {
   /// starts there): exactly what CVODE evaluates inside run(). For tests and benchmarks.
   void rhs(const TorquePhase& phase, const Eigen::VectorXd& y0, double t, const Eigen::Ref<const Eigen::VectorXd>& y,
            Eigen::Ref<Eigen::VectorXd> ydot);
-  /// The sample at state @p y (as run() records it).
+  /// The sample at state @p y (as run() records it); a phase not seen before starts at
+  /// t = 0 from @p y (its law's phase state, the attitude its wheels hold).
   Sample sample(const TorquePhase& phase, double t, const Eigen::Ref<const Eigen::VectorXd>& y);
 
  private:

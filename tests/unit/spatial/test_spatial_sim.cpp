@@ -500,3 +500,65 @@ TEST(SpatialSimulation, RatePhaseNeedsTheReducedFormulation) {
 }
 
 }  // namespace
+
+namespace {
+
+// The three-axis wheel law against its torque computed by hand at the phase start (the
+// arm at rest, the base turning at w0): u = H~_w (-kd w0) + c~_w, A tau = -u - w0 x A h,
+// tau = A^T (A A^T)^-1 (...); then, integrated, the base's rate follows the closed-form
+// decay of e'' + kd e' + kp e = 0, no wheel saturates and the arm does not move.
+TEST(SpatialSimulation, WheelAttitudePhaseMatchesTheHandComputedTorque) {
+  const sp::Model m = sat7WithWheels();
+  const int n = m.nj();
+  sp::InitialState in;
+  in.theta = (Eigen::VectorXd(n) << 0, 30, 0, -60, 0, 40, 0).finished() * M_PI / 180;
+  in.w_b = Eigen::Vector3d(0.0002, -0.0001, 0.00015);  // within the 0.2 N m wheels: no saturation
+  in.h = Eigen::Vector4d(0.5, -0.2, 0.1, 0.3);
+  sp::TorquePhase ph;
+  ph.name = "hold";
+  ph.duration = 20;
+  ph.law = sp::TorquePhase::Law::Rate;
+  sp::RwAttitudeLaw law;
+  for (int k = 0; k < n; ++k) law.joints.push_back(k);
+  law.goal = in.theta;
+  law.duration = 20;
+  ph.rate_law = rnsim::makeLaw(law);
+  ph.wheel_attitude = true;
+  ph.wheel_gains.kp = 0.04;
+  ph.wheel_gains.kd = 0.4;
+  sp::SimOptions opt;
+  opt.integrator.rtol = 1e-10;
+  opt.integrator.atol = 1e-12;
+  sp::Simulator sim(m, opt);
+  const Eigen::VectorXd y0 = sim.initialState(in);
+  const sp::Sample s0 = sim.sample(ph, 0.0, y0);
+  // by hand
+  sp::Data d(m);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(m.nq());
+  q.segment(3, 4 + n) = y0.head(4 + n);
+  sp::forwardKinematics(m, d, q);
+  const Eigen::Vector3d g = sp::centerOfMass(m, d);
+  Eigen::VectorXd rd = Eigen::VectorXd::Zero(m.nr());
+  rd.head<3>() = in.w_b;
+  sp::reducedDynamics(m, d, y0.head(4 + n), rd, g);
+  const Eigen::Vector3d u = d.Ht.topLeftCorner<3, 3>() * (-0.4 * in.w_b) + d.ct.head<3>();
+  Eigen::Matrix<double, 3, 4> A;
+  for (int k = 0; k < 4; ++k) A.col(k) = m.wheels[k].axis;
+  const Eigen::Vector4d tau = A.transpose() * (A * A.transpose()).inverse() * (-u - in.w_b.cross(A * in.h));
+  EXPECT_LT((s0.tau_w - tau).norm(), 1e-12 * tau.norm()) << s0.tau_w.transpose() << " vs " << tau.transpose();
+  // integrated: the base comes to rest near its start attitude, the arm stays
+  std::vector<sp::Sample> samples;
+  const sp::SimResult res = sim.run(in, {ph}, [&](const sp::Sample& s) { samples.push_back(s); });
+  // closed loop e'' + 0.4 e' + 0.04 e = 0 (critically damped, a = 0.2 /s), e(0) = 0,
+  // e'(0) = w0: w(t) = w0 (1 - a t) e^(-a t) (small angles: e' = w_b to first order)
+  const double T = 20, a = 0.2;
+  const Eigen::Vector3d w_expected = in.w_b * (1 - a * T) * std::exp(-a * T);
+  EXPECT_LT((samples.back().w_b - w_expected).norm(), 1e-3 * w_expected.norm())
+      << samples.back().w_b.transpose() << " vs " << w_expected.transpose();
+  EXPECT_EQ(res.phases[0].wheel_saturation_time, 0.0);
+  EXPECT_LT((samples.back().theta - in.theta).norm(), 1e-9);
+  EXPECT_LT(res.phases[0].max_L_drift, 1e-9 * res.phases[0].momentum_scale);
+  RecordProperty("start_torque_Nm", rnsim_test::sci(tau.norm()));
+}
+
+}  // namespace
