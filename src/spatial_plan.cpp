@@ -239,8 +239,6 @@ Plan loadPlanString(const std::string& yaml, const std::string& path) {
     if (plan.phases.back().law != TorquePhase::Law::Rate && plan.options.mode == SimMode::Kinematic)
       phs.at(i)["controller"].fail("'" + plan.phases.back().controllerName() +
                                    "' is torque-driven: it needs simulation.mode: dynamic (the kinematic mode takes rate laws only)");
-    if (plan.phases.back().wheel_attitude && plan.options.mode == SimMode::Kinematic)
-      phs.at(i)["controller"].fail("rw_attitude needs simulation.mode: dynamic (the wheels act through the dynamics)");
     if (plan.phases.back().law == TorquePhase::Law::Rate && plan.options.formulation == Formulation::Full)
       phs.at(i)["controller"].fail("the rate law '" + plan.phases.back().controllerName() +
                                    "' runs in the reduced formulation only (simulation.formulation: reduced)");

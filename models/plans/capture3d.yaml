@@ -43,7 +43,7 @@ phases:
   - name: approach
     duration: 20
     controller: rns_pinv
-    goal: {ee: [1.0, 0.3, 3.0], tolerance: 0.001}   # inertial frame [m]
+    goal: {ee: [1.312, 0.305, 2.723], tolerance: 0.001}   # inertial frame [m]
     path_time: 15
   - name: return
     duration: 60

@@ -57,6 +57,7 @@ struct Simulator::Impl {
   Eigen::Matrix3d R_hold = Eigen::Matrix3d::Identity();
   Eigen::Matrix3Xd A;
   bool wheel_saturated = false;
+  Eigen::VectorXd h_null, h_kin;  // kinematic mode: the wheels' momentum outside A's row space, and h
   bool kinematic() const { return opt.mode == SimMode::Kinematic; }
 
   Impl(Model m, SimOptions o) : model(std::move(m)), opt(std::move(o)) { setModel(model); }
@@ -79,6 +80,7 @@ struct Simulator::Impl {
     sd = VectorXdual::Zero(4 + L.n);
     kterms = SpatialTerms(L.n);
     kws = LawWorkspace(L.n);
+    h_null = h_kin = Eigen::VectorXd::Zero(L.nw);
     A.resize(3, L.nw);
     for (int k = 0; k < L.nw; ++k) A.col(k) = model.wheels[k].axis;
   }
@@ -116,8 +118,6 @@ void Simulator::Impl::checkPhase(const TorquePhase& ph) const {
       throw ModelError(at + "the rate law '" + ph.rate_law->kind() +
                        "' needs the reduced formulation (simulation.formulation: reduced)");
     if (!(opt.servo_time_constant > 0)) throw ModelError(at + "servo_time_constant must be > 0 s");
-    if (ph.wheel_attitude && kinematic())
-      throw ModelError(at + "the wheels' attitude control runs in simulation.mode: dynamic only");
     if (ph.wheel_attitude) allocateWheelTorques(A, Eigen::Vector3d::Zero(), Eigen::VectorXd(L.nw));  // the axes span 3-D
   }
   if (kinematic() && ph.law != TorquePhase::Law::Rate)
@@ -204,9 +204,15 @@ void Simulator::Impl::kinematicRates(double t, const Eigen::Ref<const Eigen::Vec
   ph.rate_law->rates(kterms, law_state, t - t0, kws, cmd);
   Eigen::Vector3d rhs = data->R[0].transpose() * L0;
   rhs.noalias() -= kterms.Hwm * cmd;
+  tau.setZero();
+  if (ph.wheel_attitude) {  // ideal wheels: the base is held (w_b = 0), the wheels take the momentum
+    wb_kin.setZero();
+    allocateWheelTorques(A, rhs, h_kin);  // minimum-norm A h = R_b^T L0 - H~_wm theta_dot ...
+    h_kin += h_null;                      // ... plus what the wheels held outside A's row space
+    return;
+  }
   for (int k = 0; k < L.nw; ++k) rhs -= y(L.wheels() + k) * model.wheels[k].axis;
   wb_kin = kterms.Hw.ldlt().solve(rhs);
-  tau.setZero();
 }
 
 // Kinematic mode: the state's velocity entries from its positions (the sample, the next
@@ -215,6 +221,7 @@ void Simulator::Impl::setKinematicVelocities(double t, Eigen::VectorXd& y) {
   kinematicRates(t, y);
   y.segment<3>(L.wb()) = wb_kin;
   y.segment(L.thetaDot(), L.n) = cmd;
+  if (phase->wheel_attitude) y.tail(L.nw) = h_kin;
 }
 
 // Wheel torques (tau_w), their moment on the base (nb) and the joint torques (tau) at time
@@ -343,6 +350,11 @@ void Simulator::Impl::startLaw(const TorquePhase& ph, const Eigen::Ref<const Eig
   theta_start = y.segment(L.theta(), L.n);
   if (ph.law == TorquePhase::Law::Rate) law_state = ph.rate_law->begin(terms(y, ph.rate_law->taskFrame()));
   R_hold = quaternionToMatrix<double>(y.segment<4>(L.quat()));
+  if (ph.wheel_attitude && L.nw > 0) {  // the part of h the base does not feel (null space of A)
+    Eigen::VectorXd hr(L.nw);
+    allocateWheelTorques(A, Eigen::Vector3d(A * y.tail(L.nw)), hr);
+    h_null = y.tail(L.nw) - hr;
+  }
 }
 
 PhaseReport Simulator::Impl::runPhase(const TorquePhase& ph, int index, Integrator& integ, double& t, long& k,

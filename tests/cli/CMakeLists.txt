@@ -59,7 +59,7 @@ add_test(NAME cli.spatial_run COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_
 add_test(NAME cli.capture3d COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_reactionless3d.py ${RNSIM}
          ${PLANS}/capture3d.yaml joint_pd_quintic rw_attitude rns_pinv split_ptp)
 add_test(NAME cli.capture3d_kinematic COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_reactionless3d.py ${RNSIM}
-         ${PLANS}/capture3d.yaml --kinematic joint_pd_quintic rns_pinv split_ptp)
+         ${PLANS}/capture3d.yaml --kinematic joint_pd_quintic rw_attitude rns_pinv split_ptp)
 add_test(NAME cli.ets7_zero_reaction_kinematic COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_reactionless3d.py ${RNSIM}
          ${PLANS}/ets7_zero_reaction.yaml --kinematic rns_pinv rns_pinv)
 add_test(NAME cli.ets7_zero_reaction COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_reactionless3d.py ${RNSIM}

@@ -6,7 +6,7 @@ controllers given, in every phase the base turns by less than 1e-6 deg (dynamic
 simulation: the servo of CONVENTIONS.md; with --kinematic the plan is run with
 simulation.mode: kinematic, and the bound is 1e-8 deg), every end-effector target is
 reached to 1 mm and every joint goal to 1e-6, a wheel-held phase (rw_attitude) never
-saturates a wheel (the kinematic run drops it: the wheels act through the dynamics), and
+saturates a wheel (kinematic: ideal wheels hold the base exactly), and
 from the CSV: the angular momentum stays
 at zero (relative to the momentum scale, through a capture too) and the base's roll,
 pitch and yaw stay at zero."""
@@ -26,13 +26,7 @@ with tempfile.TemporaryDirectory() as d:
         else:
             text = text.replace("\nsimulation:\n", "\nsimulation:\n  mode: kinematic\n")
         text = text.replace("urdf: ../", "urdf: " + models + "/").replace("wheels: ../", "wheels: " + models + "/")
-        # the wheel-held phase needs the dynamics: the kinematic run drops it (its block runs
-        # from its "- name:" line to the next phase's)
-        while "controller: rw_attitude" in text:
-            at = text.index("controller: rw_attitude")
-            start = text.rindex("  - name:", 0, at)
-            end = text.find("  - name:", at)
-            text = text[:start] + (text[end:] if end >= 0 else "")
+
         plan = os.path.join(d, "kinematic.yaml")
         open(plan, "w").write(text)
     out_csv, out_json = os.path.join(d, "run.csv"), os.path.join(d, "run.json")

@@ -66,6 +66,8 @@ struct TorquePhase {
   /// control/wheel.hpp (feed-forward of the joints' reaction, PD on the attitude error,
   /// pseudo-inverse allocation), each wheel saturated at its max_torque, and a wheel at its
   /// max_momentum gets no torque that would raise |h_k|; wheel_torque is then ignored.
+  /// Kinematic mode: ideal wheels, the base held exactly (w_b = 0) and h the minimum-norm
+  /// momentum that keeps the total (plus what h held in the null space of the axes).
   bool wheel_attitude = false;
   WheelAttitudeParams wheel_gains;
   double goal_tolerance = 1e-3;       ///< Rate with an end-effector target: reached within this [m]
