@@ -83,7 +83,7 @@ foreach(src IN LISTS RNSIM_CONTROLLER_SOURCES)
   string(APPEND _list "RNSIM_CONTROLLER(${_name})\n")
 endforeach()
 file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/src/rnsim_controllers_list.inc CONTENT "${_list}")
-add_library(rnsim_sim src/sim/simulator.cpp src/sim/spatial_simulator.cpp src/sim/equations.cpp src/sim/metrics.cpp src/sweep.cpp src/registry.cpp
+add_library(rnsim_sim src/sim/simulator.cpp src/sim/spatial_simulator.cpp src/sim/spatial_sweep.cpp src/sim/equations.cpp src/sim/metrics.cpp src/sweep.cpp src/registry.cpp
             ${RNSIM_CONTROLLER_SOURCES})
 target_include_directories(rnsim_sim PRIVATE ${PROJECT_BINARY_DIR}/src)
 find_package(Threads REQUIRED)

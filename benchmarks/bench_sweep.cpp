@@ -13,7 +13,7 @@ void BM_SweepCases(benchmark::State& st) {
   static const std::vector<rnsim::SweepCase> all = rnsim::allCases(plan);
   const std::vector<rnsim::SweepCase> cases(all.begin(), all.begin() + 400);
   const int threads = static_cast<int>(st.range(0));
-  for (auto _ : st) benchmark::DoNotOptimize(rnsim::runSweep(plan.spec, cases, threads).data());
+  for (auto _ : st) benchmark::DoNotOptimize(rnsim::runSweep(plan.runner(), cases, threads).data());
   st.SetItemsProcessed(st.iterations() * static_cast<int64_t>(cases.size()));
 }
 

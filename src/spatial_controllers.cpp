@@ -150,7 +150,52 @@ void wheelAttitude(const Field& f, const Model& m, TorquePhase& ph) {
   }
 }
 
+FarTransposeLaw farTransposeKeys(const Field& f) {
+  FarTransposeLaw l;
+  l.K_v = gain3(f, "kv", registryDefault("far_transpose", "kv"));
+  l.ramp_time = numberKey(f, "far_transpose", "ramp_time", false);
+  return l;
+}
+
+SplitPtpLaw splitPtpKeys(const Field& f, const Model& m, const Eigen::VectorXd& theta_start) {
+  SplitPtpLaw l;
+  l.K_p = numberKey(f, "split_ptp", "kp", true);
+  l.ramp_time = numberKey(f, "split_ptp", "ramp_time", false);
+  l.attitude_joints = attitudeJoints(f, m, theta_start, SplitPtpLaw::firstJoints());
+  return l;
+}
+
 }  // namespace
+
+const std::vector<std::string>& sweepControllerNames() {
+  static const std::vector<std::string> names = {"far_transpose", "split_ptp"};
+  return names;
+}
+
+SweepLaw parseSweepLaw(const Field& f, const std::string& name, const Model& m) {
+  std::vector<std::string> keys = rateControllerKeys(name);
+  keys.erase(std::remove(keys.begin(), keys.end(), "goal"), keys.end());
+  keys.push_back("controller");
+  f.allowOnly(keys);
+  SweepLaw l;
+  l.kind = name;
+  if (name == "far_transpose") {
+    const FarTransposeLaw law = farTransposeKeys(f);
+    l.make = [law](const EndEffectorTarget& t) {
+      FarTransposeLaw c = law;
+      c.target = t;
+      return makeLaw(c);
+    };
+  } else {
+    const SplitPtpLaw law = splitPtpKeys(f, m, Eigen::VectorXd());
+    l.make = [law](const EndEffectorTarget& t) {
+      SplitPtpLaw c = law;
+      c.target = t;
+      return makeLaw(c);
+    };
+  }
+  return l;
+}
 
 const std::vector<std::string>& rateControllerNames() {
   static const std::vector<std::string> names = {"far_transpose", "rns_pinv", "split_ptp", "joint_pd_quintic",
@@ -171,10 +216,8 @@ void parseRatePhase(const Field& f, const std::string& name, const Model& m, con
                     TorquePhase& ph) {
   ph.law = TorquePhase::Law::Rate;
   if (name == "far_transpose") {
-    FarTransposeLaw l;
+    FarTransposeLaw l = farTransposeKeys(f);
     l.target = readGoal(f["goal"], true, ph.goal_tolerance);
-    l.K_v = gain3(f, "kv", registryDefault(name, "kv"));
-    l.ramp_time = numberKey(f, name, "ramp_time", false);
     ph.rate_law = makeLaw(l);
   } else if (name == "rns_pinv") {
     RnsPinvLaw l;
@@ -184,11 +227,8 @@ void parseRatePhase(const Field& f, const std::string& name, const Model& m, con
     l.damping = numberKey(f, name, "damping", false);
     ph.rate_law = makeLaw(l);
   } else if (name == "split_ptp") {
-    SplitPtpLaw l;
+    SplitPtpLaw l = splitPtpKeys(f, m, theta_start);
     l.target = readGoal(f["goal"], true, ph.goal_tolerance);
-    l.K_p = numberKey(f, name, "kp", true);
-    l.ramp_time = numberKey(f, name, "ramp_time", false);
-    l.attitude_joints = attitudeJoints(f, m, theta_start, SplitPtpLaw::firstJoints());
     ph.rate_law = makeLaw(l);
   } else if (name == "joint_pd_quintic" || name == "rw_attitude") {
     JointQuinticLaw l;

@@ -8,7 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "rnsim/io/spatial_plan.hpp"
 #include "rnsim/sim/spatial_simulator.hpp"
+#include "rnsim/sim/spatial_sweep.hpp"
 #include "yaml_field.hpp"
 
 namespace rnsim::spatial {
@@ -26,4 +28,23 @@ std::vector<std::string> rateControllerKeys(const std::string& name);
 void parseRatePhase(const yamlio::Field& f, const std::string& name, const Model& m, const Eigen::VectorXd& theta_start,
                     TorquePhase& ph);
 
+/// The controllers a spatial sweep takes: those whose goal may be a point of frame {A}.
+const std::vector<std::string>& sweepControllerNames();
+
+/// A sweep's law entry {controller, keys...} (mapping @p f, the keys checked here) for
+/// model @p m: the controller's keys but its goal, which each case sets.
+SweepLaw parseSweepLaw(const yamlio::Field& f, const std::string& name, const Model& m);
+
+/// The `model` mapping {urdf, backend, end_effector: {link, offset}, wheels} of a spatial
+/// plan or sweep read from @p source_path: the robot with its wheels. Sets @p urdf_out and
+/// @p wheels_out (the wheel sidecar file, empty if none).
+Model parseSpatialModel(const yamlio::Field& mf, const std::string& source_path, std::string& urdf_out,
+                        std::string& wheels_out);
+
 }  // namespace rnsim::spatial
+
+namespace rnsim {
+/// The backend that reads an input whose `model` mapping is @p mf (model.backend, else
+/// whether the URDF is planar).
+Backend modelBackend(const yamlio::Field& mf, const std::string& source_path);
+}  // namespace rnsim

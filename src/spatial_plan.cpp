@@ -23,7 +23,10 @@ Backend planBackend(const std::string& path) {
   const YAML::Node root = parseYaml(readTextFile(path, "plan"), path);
   const Field top(path, root, "", root.Mark());
   if (!root.IsMap() || !top.has("model") || !top["model"].node().IsMap()) return Backend::Planar;  // the parser explains
-  const Field mf = top["model"];
+  return modelBackend(top["model"], path);
+}
+
+Backend modelBackend(const Field& mf, const std::string& path) {
   const std::string b = mf.has("backend") ? mf["backend"].choice({"auto", "planar", "spatial"}) : "auto";
   if (b != "auto") return b == "spatial" ? Backend::Spatial : Backend::Planar;
   if (!mf.has("urdf")) return Backend::Planar;
@@ -78,10 +81,13 @@ std::vector<Wheel> parseWheels(const Field& f, const std::string& plan_path, std
   return w;
 }
 
-Model parseSpatialModel(const Field& mf, Plan& plan) {
+}  // namespace
+
+Model parseSpatialModel(const Field& mf, const std::string& source_path, std::string& urdf_path,
+                        std::string& wheels_path) {
   mf.allowOnly({"urdf", "backend", "end_effector", "wheels"});
   if (mf.has("backend")) mf["backend"].choice({"auto", "planar", "spatial"});
-  plan.urdf_path = resolveUrdfPath(mf, plan.path);
+  urdf_path = resolveUrdfPath(mf, source_path);
   UrdfOptions uo;
   if (mf.has("end_effector")) {
     const Field ee = mf["end_effector"];
@@ -89,17 +95,19 @@ Model parseSpatialModel(const Field& mf, Plan& plan) {
     uo.end_effector_link = ee["link"].text();
     if (ee.has("offset")) uo.end_effector_offset = ee["offset"].vector(3);
   }
-  Model m = loadModelAt(mf, [&] { return loadUrdf(plan.urdf_path, uo); });
+  Model m = loadModelAt(mf, [&] { return loadUrdf(urdf_path, uo); });
   if (m.nj() < 1) mf["urdf"].fail("the robot has no moving joint");
   if (!mf.has("wheels")) return m;
   const Field wf = mf["wheels"];
-  const std::vector<Wheel> wheels = parseWheels(wf, plan.path, plan.wheels_path);
+  const std::vector<Wheel> wheels = parseWheels(wf, source_path, wheels_path);
   try {
     return withWheels(m, wheels);
   } catch (const ModelError& e) {
     wf.fail(e.what());
   }
 }
+
+namespace {
 
 // A joint vector in plan units (degrees or metres) to SI.
 Eigen::VectorXd jointVector(const Field& f, const Model& m, double deg_scale = kDeg) {
@@ -226,7 +234,7 @@ Plan loadPlanString(const std::string& yaml, const std::string& path) {
   Plan plan;
   plan.path = path;
   plan.name = top.has("name") ? top["name"].text() : fs::path(path).stem().string();
-  plan.model = parseSpatialModel(top["model"], plan);
+  plan.model = parseSpatialModel(top["model"], plan.path, plan.urdf_path, plan.wheels_path);
   parseInitial(top["initial"], plan);
   if (top.has("simulation")) parseSimulation(top["simulation"], plan);
   if (top.has("integrator")) parseIntegrator(top["integrator"], plan.options.integrator);

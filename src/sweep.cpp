@@ -55,7 +55,7 @@ CaseResult runCase(const SweepSpec& spec, const SweepCase& c) {
   ph[0].duration = spec.time_limit;
   ph[0].goal.kind = PhaseGoal::Kind::EndEffector;
   ph[0].goal.tolerance = spec.tolerance;
-  const EndEffectorTarget target{EndEffectorTarget::Frame::A, c.target_A};
+  const EndEffectorTarget target{EndEffectorTarget::Frame::A, Eigen::Vector2d(c.target_A.head<2>())};
   ph[0].goal.target = target;
   ph[0].law = makePtpLaw(sl, target, spec.model);
   SimOptions opt = spec.options;
@@ -74,6 +74,7 @@ CaseResult runCase(const SweepSpec& spec, const SweepCase& c) {
     out.final_error = p.final_error;
     out.steps = p.steps;
     out.rhs_evals = p.rhs_evals;
+    out.final_drive = p.final_drive;
     out.outcome = p.goal_met ? Outcome::Reached : p.stalled ? Outcome::Stalled : Outcome::TimedOut;
   } catch (const Error& e) {
     out.outcome = Outcome::Failed;
@@ -94,7 +95,7 @@ struct SweepQueue {
   std::map<long, std::pair<SweepCase, CaseResult>> ready;  // finished, waiting for earlier ones
 };
 
-void sweepWorker(const SweepSpec& spec, const SweepSource& next, SweepQueue& q) {
+void sweepWorker(const CaseRunner& run, const SweepSource& next, SweepQueue& q) {
   for (;;) {
     SweepCase c;
     long seq;
@@ -116,7 +117,7 @@ void sweepWorker(const SweepSpec& spec, const SweepSource& next, SweepQueue& q) 
       }
       seq = q.taken++;
     }
-    CaseResult r = runCase(spec, c);
+    CaseResult r = run(c);
     std::lock_guard<std::mutex> lock(q.m);
     q.ready.emplace(seq, std::make_pair(std::move(c), std::move(r)));
     q.cv.notify_all();
@@ -127,11 +128,16 @@ void sweepWorker(const SweepSpec& spec, const SweepSource& next, SweepQueue& q) 
 
 long runSweep(const SweepSpec& spec, const SweepSource& next, const SweepSink& sink, int threads, long total,
               const SweepProgress& progress) {
+  return runSweep([&spec](const SweepCase& c) { return runCase(spec, c); }, next, sink, threads, total, progress);
+}
+
+long runSweep(const CaseRunner& run, const SweepSource& next, const SweepSink& sink, int threads, long total,
+              const SweepProgress& progress) {
   SweepQueue q;
   const int nt = std::max(1, threads);
   q.window = kSweepWindowPerThread * nt;
   std::vector<std::thread> pool;
-  for (int t = 0; t < nt; ++t) pool.emplace_back(sweepWorker, std::cref(spec), std::cref(next), std::ref(q));
+  for (int t = 0; t < nt; ++t) pool.emplace_back(sweepWorker, std::cref(run), std::cref(next), std::ref(q));
   std::unique_lock<std::mutex> lock(q.m);
   auto finished = [&] { return q.stop || (q.source_done && q.written == q.taken); };
   auto last = std::chrono::steady_clock::now();
@@ -174,11 +180,16 @@ long runSweep(const SweepSpec& spec, const SweepSource& next, const SweepSink& s
 
 std::vector<CaseResult> runSweep(const SweepSpec& spec, const std::vector<SweepCase>& cases, int threads,
                                  const SweepProgress& progress) {
+  return runSweep([&spec](const SweepCase& c) { return runCase(spec, c); }, cases, threads, progress);
+}
+
+std::vector<CaseResult> runSweep(const CaseRunner& run, const std::vector<SweepCase>& cases, int threads,
+                                 const SweepProgress& progress) {
   std::vector<CaseResult> results;
   results.reserve(cases.size());
   size_t i = 0;
   runSweep(
-      spec, [&](SweepCase& c) { return i < cases.size() ? (c = cases[i++], true) : false; },
+      run, [&](SweepCase& c) { return i < cases.size() ? (c = cases[i++], true) : false; },
       [&](const SweepCase&, const CaseResult& r) { results.push_back(r); }, threads, static_cast<long>(cases.size()),
       progress);
   return results;

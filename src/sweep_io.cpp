@@ -14,6 +14,7 @@
 #include "rnsim/io/sweep.hpp"
 #include "rnsim/io/urdf.hpp"
 #include "controller_params.hpp"
+#include "spatial_controllers.hpp"
 #include "yaml_field.hpp"
 
 namespace fs = std::filesystem;
@@ -63,8 +64,9 @@ constexpr long kMaxSeed = 9007199254740992L;  // 2^53: every whole double below 
 // write about 2 TB of CSV.
 constexpr double kMaxSweepCases = 1e10;
 
-// mode, integrator, time_limit, tolerance, sample_dt (defaults: SweepSpec's)
-void parseSweepSettings(const Field& top, SweepSpec& spec) {
+// mode, integrator, time_limit, tolerance, sample_dt (defaults: the spec's); planar or spatial
+template <typename Spec>
+void parseSweepSettings(const Field& top, Spec& spec) {
   if (top.has("mode"))
     spec.options.mode = top["mode"].choice({"kinematic", "dynamic"}) == "dynamic" ? SimMode::Dynamic : SimMode::Kinematic;
   if (top.has("integrator")) parseIntegrator(top["integrator"], spec.options.integrator);
@@ -73,28 +75,45 @@ void parseSweepSettings(const Field& top, SweepSpec& spec) {
   spec.options.output_dt = positiveOr(top, "sample_dt", spec.options.output_dt);
 }
 
-// laws: registered controllers with an end-effector goal in frame {A}, each once
-std::vector<SweepLaw> parseSweepLaws(const Field& lf, const Model& m) {
+// laws: each {controller: one of @p names, its keys}, each controller once; @p parse(f,
+// name) reads one
+template <typename Law, typename Parse>
+std::vector<Law> parseLawList(const Field& lf, const std::vector<std::string>& names, Parse parse) {
   if (!lf.node().IsSequence() || lf.size() == 0) lf.fail("expected a non-empty list of laws, got " + lf.shown());
-  std::vector<std::string> sweepable;
-  for (const ControllerSpec& c : controllers())
-    if (c.goal == GoalKind::EndEffector && c.goal_frame_A) sweepable.push_back(c.name);
   std::set<std::string> seen;
-  std::vector<SweepLaw> laws;
+  std::vector<Law> laws;
   for (size_t i = 0; i < lf.size(); ++i) {
     const Field f = lf.at(i);
     f.requireMap();
+    const std::string kind = f["controller"].choice(names);
+    if (!seen.insert(kind).second) f["controller"].fail("law '" + kind + "' listed twice");
+    laws.push_back(parse(f, kind));
+  }
+  return laws;
+}
+
+// planar laws: registered controllers with an end-effector goal in frame {A}
+std::vector<SweepLaw> parseSweepLaws(const Field& lf, const Model& m) {
+  std::vector<std::string> sweepable;
+  for (const ControllerSpec& c : controllers())
+    if (c.goal == GoalKind::EndEffector && c.goal_frame_A) sweepable.push_back(c.name);
+  return parseLawList<SweepLaw>(lf, sweepable, [&](const Field& f, const std::string& kind) {
     SweepLaw l;
-    l.kind = f["controller"].choice(sweepable);
-    if (!seen.insert(l.kind).second) f["controller"].fail("law '" + l.kind + "' listed twice");
+    l.kind = kind;
     const ControllerSpec& cs = controller(l.kind);
     std::vector<std::string> allowed = {"controller"};
     for (const ParamSpec& ps : cs.params) allowed.push_back(ps.key);
     f.allowOnly(allowed);
     l.params = readControllerParams(f, cs, m);
-    laws.push_back(l);
-  }
-  return laws;
+    return l;
+  });
+}
+
+// spatial laws: the 3-D far_transpose and split_ptp (spatial_controllers.hpp)
+std::vector<spatial::SweepLaw> parseSpatialSweepLaws(const Field& lf, const spatial::Model& m) {
+  return parseLawList<spatial::SweepLaw>(lf, spatial::sweepControllerNames(), [&](const Field& f, const std::string& kind) {
+    return spatial::parseSweepLaw(f, kind, m);
+  });
 }
 
 // starts.ranges_deg: [min, max] per joint (default [-180, 180]; metres for prismatic joints)
@@ -123,7 +142,8 @@ struct StartFilter {
   bool keep(const Eigen::VectorXd& th_deg) const { return joint < 0 || keepValue(th_deg(joint)); }
 };
 
-StartFilter startFilter(const Field& sf, const Model& m) {
+template <typename M>
+StartFilter startFilter(const Field& sf, const M& m) {
   StartFilter f;
   if (!sf.has("exclude")) return f;
   const Field ef = sf["exclude"];
@@ -136,7 +156,8 @@ StartFilter startFilter(const Field& sf, const Model& m) {
 }
 
 // Plan units to SI per joint (deg -> rad, m -> m).
-Eigen::VectorXd unitScale(const Model& m) {
+template <typename M>
+Eigen::VectorXd unitScale(const M& m) {
   Eigen::VectorXd s(m.nj());
   for (int k = 0; k < m.nj(); ++k) s(k) = planUnitToSI(m, k);
   return s;
@@ -145,7 +166,8 @@ Eigen::VectorXd unitScale(const Model& m) {
 // starts.random {count, seed}: uniform in the ranges, filtered; a stream gives up (with
 // the sweep file's location in the message) when one start takes kMaxStartDraws draws.
 constexpr long kMaxStartDraws = 1000000;
-PointSet randomStarts(const Field& rf, const Eigen::MatrixXd& ranges, const StartFilter& keep, const Model& m,
+template <typename M>
+PointSet randomStarts(const Field& rf, const Eigen::MatrixXd& ranges, const StartFilter& keep, const M& m,
                       const std::string& fail_msg) {
   rf.allowOnly({"count", "seed"});
   PointSet set;
@@ -175,7 +197,8 @@ PointSet randomStarts(const Field& rf, const Eigen::MatrixXd& ranges, const Star
 }
 
 // starts.grid {steps per joint}: every grid point in odometer order (last joint fastest), filtered.
-PointSet gridStarts(const Field& gf, const Eigen::MatrixXd& ranges, const StartFilter& keep, const Model& m) {
+template <typename M>
+PointSet gridStarts(const Field& gf, const Eigen::MatrixXd& ranges, const StartFilter& keep, const M& m) {
   gf.allowOnly({"steps"});
   const Field sf2 = gf["steps"];
   const int n = m.nj();
@@ -218,7 +241,8 @@ PointSet gridStarts(const Field& gf, const Eigen::MatrixXd& ranges, const StartF
 }
 
 // starts.random {count, seed} within the ranges, or starts.grid {steps per joint}
-PointSet parseStarts(const Field& sf, const Model& m) {
+template <typename M>
+PointSet parseStarts(const Field& sf, const M& m) {
   sf.allowOnly({"random", "grid", "ranges_deg", "exclude"});
   const Eigen::MatrixXd ranges = startRanges(sf, m.nj());
   const StartFilter keep = startFilter(sf, m);
@@ -233,33 +257,55 @@ PointSet parseStarts(const Field& sf, const Model& m) {
   return set;
 }
 
-// Radius of a uniform random target in the region's disc or annulus (area-uniform) for
-// the accessible radius R and the full reach F: inside [0, R), between [R, F),
-// outside [F, kOutsideShell F), any [0, kOutsideShell F).
-double regionRadius(const std::string& region, double R, double F, double v) {
+// Where targets are drawn: in the plane (dim 2) around joint 1 with the accessible radius
+// R and the full reach F, or in space (dim 3) within the reach F.
+struct TargetSpace {
+  int dim = 2;
+  double R = 0, F = 0;
+};
+
+// Radius of a uniform random target in the region for a planar sweep (area-uniform):
+// inside [0, R), between [R, F), outside [F, kOutsideShell F), any [0, kOutsideShell F);
+// a spatial one (volume-uniform): inside [0, F), outside [F, kOutsideShell F), any
+// [0, kOutsideShell F).
+double regionRadius(const std::string& region, const TargetSpace& sp, double v) {
+  const double R = sp.R, F = sp.F;
+  if (sp.dim == 3) {
+    const double s3 = kOutsideShell * kOutsideShell * kOutsideShell;
+    if (region == "inside") return F * std::cbrt(v);
+    if (region == "outside") return F * std::cbrt(1 + v * (s3 - 1));
+    return kOutsideShell * F * std::cbrt(v);
+  }
   if (region == "inside") return R * std::sqrt(v);
   if (region == "between") return std::sqrt(R * R + v * (F * F - R * R));
   if (region == "outside") return std::sqrt(F * F + v * (kOutsideShellSquared * F * F - F * F));
   return kOutsideShell * F * std::sqrt(v);
 }
 
-// targets.random {count, seed, region}: area-uniform in the region around joint 1
-PointSet randomTargets(const Field& rf, const SweepSpec& spec) {
+// targets.random {count, seed, region}: uniform in the region around joint 1 (a direction
+// uniform on the circle or the sphere, a radius by regionRadius)
+PointSet randomTargets(const Field& rf, const TargetSpace& sp) {
   rf.allowOnly({"count", "seed", "region"});
   PointSet set;
   set.count = rf["count"].wholeNumber(1, kMaxSweepItems);
-  const std::string region = rf.has("region") ? rf["region"].choice({"inside", "between", "outside", "any"}) : "inside";
+  const std::vector<std::string> regions = sp.dim == 3 ? std::vector<std::string>{"inside", "outside", "any"}
+                                                       : std::vector<std::string>{"inside", "between", "outside", "any"};
+  const std::string region = rf.has("region") ? rf["region"].choice(regions) : "inside";
   const uint64_t seed = static_cast<uint64_t>(rf.has("seed") ? rf["seed"].wholeNumber(0, kMaxSeed) : 2);
-  const double R = std::max(spec.r_ex, 0.0), F = spec.reach;
-  if (region == "inside" && !(R > 0)) rf["region"].fail("this robot has no accessible disc (R_ex <= 0)");
+  if (sp.dim == 2 && region == "inside" && !(sp.R > 0)) rf["region"].fail("this robot has no accessible disc (R_ex <= 0)");
   set.open = [=]() -> PointStream {
     auto rng = std::make_shared<std::mt19937_64>(seed);
     auto i = std::make_shared<long>(0);
     return [=](Eigen::VectorXd& t) {
       if ((*i)++ == set.count) return false;
       std::uniform_real_distribution<double> u(0, 1);
-      const double a = 2 * M_PI * u(*rng), v = u(*rng);
-      const double r = regionRadius(region, R, F, v);
+      const double a = 2 * M_PI * u(*rng);
+      if (sp.dim == 3) {
+        const double z = 2 * u(*rng) - 1, r = regionRadius(region, sp, u(*rng)), c = std::sqrt(1 - z * z);
+        t = r * Eigen::Vector3d(c * std::cos(a), c * std::sin(a), z);
+        return true;
+      }
+      const double r = regionRadius(region, sp, u(*rng));
       t = Eigen::Vector2d(r * std::cos(a), r * std::sin(a));
       return true;
     };
@@ -267,24 +313,38 @@ PointSet randomTargets(const Field& rf, const SweepSpec& spec) {
   return set;
 }
 
-// targets.grid {x, y: [min, max, count]}: x outer, y inner
-PointSet gridTargets(const Field& gf) {
-  gf.allowOnly({"x", "y"});
-  const Eigen::VectorXd gx = gf["x"].vector(3), gy = gf["y"].vector(3);
-  const long nx = gf["x"].at(2).wholeNumber(1, kMaxSweepItems), ny = gf["y"].at(2).wholeNumber(1, kMaxSweepItems);
-  if (gx(0) > gx(1) || gy(0) > gy(1)) gf.fail("x and y are [min, max, count] with min <= max");
-  if (static_cast<double>(nx) * static_cast<double>(ny) > kMaxSweepItems)
-    gf.fail("the grid has " + fmt(static_cast<double>(nx) * static_cast<double>(ny)) + " targets, more than " +
-            std::to_string(kMaxSweepItems));
+// targets.grid {x, y[, z]: [min, max, count]}: x outermost, the last axis innermost
+PointSet gridTargets(const Field& gf, int dim) {
+  const std::vector<std::string> axes = dim == 3 ? std::vector<std::string>{"x", "y", "z"} : std::vector<std::string>{"x", "y"};
+  gf.allowOnly(axes);
+  Eigen::MatrixXd g(dim, 2);
+  std::vector<long> n(static_cast<size_t>(dim));
+  double total = 1;
+  for (int a = 0; a < dim; ++a) {
+    if (!gf.has(axes[static_cast<size_t>(a)]))
+      gf.fail("missing key '" + axes[static_cast<size_t>(a)] + "': a " + (dim == 3 ? "spatial" : "planar") +
+              " robot's target grid is " + join(axes) + ", each [min, max, count]");
+    const Field f = gf[axes[static_cast<size_t>(a)]];
+    const Eigen::VectorXd v = f.vector(3);
+    n[static_cast<size_t>(a)] = f.at(2).wholeNumber(1, kMaxSweepItems);
+    if (v(0) > v(1)) f.fail("expected [min, max, count] with min <= max");
+    g.row(a) << v(0), v(1);
+    total *= static_cast<double>(n[static_cast<size_t>(a)]);
+  }
+  if (total > kMaxSweepItems) gf.fail("the grid has " + fmt(total) + " targets, more than " + std::to_string(kMaxSweepItems));
   PointSet set;
-  set.count = nx * ny;
+  set.count = static_cast<long>(total);
   set.open = [=]() -> PointStream {
     auto i = std::make_shared<long>(0);
     return [=](Eigen::VectorXd& t) {
       if (*i == set.count) return false;
-      const long ix = *i / ny, iy = (*i)++ % ny;
-      t = Eigen::Vector2d(nx == 1 ? gx(0) : gx(0) + ix * (gx(1) - gx(0)) / (nx - 1),
-                          ny == 1 ? gy(0) : gy(0) + iy * (gy(1) - gy(0)) / (ny - 1));
+      t.resize(dim);
+      long rest = (*i)++;
+      for (int a = dim - 1; a >= 0; --a) {  // the last axis counts fastest
+        const long na = n[static_cast<size_t>(a)], ia = rest % na;
+        rest /= na;
+        t(a) = na == 1 ? g(a, 0) : g(a, 0) + ia * (g(a, 1) - g(a, 0)) / (na - 1);
+      }
       return true;
     };
   };
@@ -310,11 +370,11 @@ PointSet concatenate(const std::vector<PointSet>& sets) {
 }
 
 // targets: one target set or a list of them
-PointSet parseTargets(const Field& tf, const SweepSpec& spec) {
+PointSet parseTargets(const Field& tf, const TargetSpace& sp) {
   auto one = [&](const Field& f) {
     f.allowOnly({"random", "grid"});
     if (f.has("random") == f.has("grid")) f.fail("give exactly one of 'random' or 'grid'");
-    return f.has("random") ? randomTargets(f["random"], spec) : gridTargets(f["grid"]);
+    return f.has("random") ? randomTargets(f["random"], sp) : gridTargets(f["grid"], sp.dim);
   };
   if (!tf.node().IsSequence()) return one(tf);
   if (tf.size() == 0) tf.fail("expected at least one target set");
@@ -323,7 +383,54 @@ PointSet parseTargets(const Field& tf, const SweepSpec& spec) {
   return concatenate(sets);
 }
 
+// The joints' names and units, for the CSV.
+template <typename M>
+void jointColumns(const M& m, SweepPlan& sp) {
+  for (int k = 0; k < m.nj(); ++k) {
+    sp.joint_names.push_back(m.jointName(k));
+    sp.prismatic.push_back(m.bodies[m.dof_body[k]].joint == JointType::Prismatic);
+  }
+}
+
+// A spatial robot's sweep: the robot (wheels allowed: they stay still), the 3-D laws,
+// starts as for planar robots, targets in space; `spec` keeps the common settings.
+void loadSpatialSweep(const Field& top, SweepPlan& sp) {
+  sp.backend = Backend::Spatial;
+  auto s = std::make_shared<spatial::SweepSpec>();
+  std::string wheels;
+  s->name = sp.spec.name;
+  s->model = spatial::parseSpatialModel(top["model"], sp.path, sp.urdf_path, wheels);
+  try {
+    s->reach = spatial::chainReach(s->model);
+  } catch (const ModelError& e) {
+    top["model"]["urdf"].fail(e.what());
+  }
+  parseSweepSettings(top, *s);
+  s->laws = parseSpatialSweepLaws(top["laws"], s->model);
+  sp.starts = parseStarts(top["starts"], s->model);
+  sp.targets = parseTargets(top["targets"], TargetSpace{3, 0, s->reach});
+  jointColumns(s->model, sp);
+  SweepSpec& c = sp.spec;  // what the CSV and the summary read
+  c.time_limit = s->time_limit;
+  c.tolerance = s->tolerance;
+  c.reach = s->reach;
+  c.options.mode = s->options.mode;
+  c.options.integrator = s->options.integrator;
+  c.options.output_dt = s->options.output_dt;
+  for (const spatial::SweepLaw& l : s->laws) c.laws.push_back(SweepLaw{l.kind, {}});
+  sp.spatial = s;
+}
+
 }  // namespace
+
+CaseRunner SweepPlan::runner() const {
+  if (backend == Backend::Spatial) {
+    const spatial::SweepSpec* s = spatial.get();
+    return [s](const SweepCase& c) { return spatial::runCase(*s, c); };
+  }
+  const SweepSpec* s = &spec;
+  return [s](const SweepCase& c) { return runCase(*s, c); };
+}
 
 SweepPlan loadSweepString(const std::string& yaml, const std::string& path) {
   const YAML::Node root = parseYaml(yaml, path);
@@ -337,16 +444,21 @@ SweepPlan loadSweepString(const std::string& yaml, const std::string& path) {
   SweepSpec& spec = sp.spec;
   spec.name = top.has("name") ? top["name"].text() : fs::path(path).stem().string();
   const Field mf = top["model"];
-  spec.model = parseModel(mf, path, sp.urdf_path);
-  try {
-    chainGeometry(spec.model, spec.r_ex, spec.reach);
-  } catch (const ModelError& e) {
-    mf["urdf"].fail(e.what());
+  if (mf.node().IsMap() && modelBackend(mf, path) == Backend::Spatial) {
+    loadSpatialSweep(top, sp);
+  } else {
+    spec.model = parseModel(mf, path, sp.urdf_path);
+    try {
+      chainGeometry(spec.model, spec.r_ex, spec.reach);
+    } catch (const ModelError& e) {
+      mf["urdf"].fail(e.what());
+    }
+    parseSweepSettings(top, spec);
+    spec.laws = parseSweepLaws(top["laws"], spec.model);
+    sp.starts = parseStarts(top["starts"], spec.model);
+    sp.targets = parseTargets(top["targets"], TargetSpace{2, std::max(spec.r_ex, 0.0), spec.reach});
+    jointColumns(spec.model, sp);
   }
-  parseSweepSettings(top, spec);
-  spec.laws = parseSweepLaws(top["laws"], spec.model);
-  sp.starts = parseStarts(top["starts"], spec.model);
-  sp.targets = parseTargets(top["targets"], spec);
   const double total = static_cast<double>(sp.starts.count) * static_cast<double>(sp.targets.count) * spec.laws.size();
   if (total > kMaxSweepCases)
     top["targets"].fail(fmt(total) + " cases (starts x targets x laws), more than " + fmt(kMaxSweepCases) +
@@ -374,7 +486,8 @@ bool SweepCaseStream::next(SweepCase& c) {
     c.theta0 = start_;
     c.target_A = target_;
     c.law = law;
-    c.region = classifyTarget(plan_.spec, c.target_A);
+    c.region = plan_.backend == Backend::Spatial ? spatial::classifyTarget(*plan_.spatial, c.target_A)
+                                                 : classifyTarget(plan_.spec, c.target_A);
     return true;
   }
 }
@@ -398,27 +511,35 @@ SweepPlan loadSweep(const std::string& path) {
   return sp;
 }
 
+// Plan units per joint: degrees, or metres for prismatic joints.
+namespace {
+double unitToSI(const SweepPlan& p, size_t k) { return p.prismatic[k] ? 1.0 : kDeg; }
+}  // namespace
+
 std::string sweepCsvHeader(const SweepPlan& plan) {
   std::string h = "case,law";
-  const Model& m = plan.spec.model;
-  auto unit = [&](int k) { return m.bodies[m.dof_body[k]].joint == JointType::Prismatic ? "_m" : "_deg"; };
-  for (int k = 0; k < m.nj(); ++k) h += "," + csvField("start_" + m.jointName(k) + unit(k));
-  h += ",target_A_x_m,target_A_y_m,region,outcome,final_error_m,time_to_tol_s,max_attitude_deg,min_sigma_m,steps,rhs_evals";
-  for (int k = 0; k < m.nj(); ++k) h += "," + csvField("final_" + m.jointName(k) + unit(k));
-  h += ",r_ex_m,reach_m,sweep,shard";
+  const size_t n = plan.joint_names.size();
+  auto unit = [&](size_t k) { return plan.prismatic[k] ? "_m" : "_deg"; };
+  for (size_t k = 0; k < n; ++k) h += "," + csvField("start_" + plan.joint_names[k] + unit(k));
+  h += plan.targetDim() == 3 ? ",target_A_x_m,target_A_y_m,target_A_z_m" : ",target_A_x_m,target_A_y_m";
+  h += ",region,outcome,final_error_m,time_to_tol_s,max_attitude_deg,min_sigma_m,steps,rhs_evals";
+  for (size_t k = 0; k < n; ++k) h += "," + csvField("final_" + plan.joint_names[k] + unit(k));
+  h += plan.backend == Backend::Spatial ? ",reach_m,sweep,shard" : ",r_ex_m,reach_m,sweep,shard";
   return h;
 }
 
 std::string sweepCsvRow(const SweepPlan& plan, const SweepCase& c, const CaseResult& r, Shard shard) {
-  const Model& m = plan.spec.model;
   std::string s = std::to_string(c.id) + "," + plan.spec.laws[static_cast<size_t>(c.law)].kind;
-  for (int k = 0; k < c.theta0.size(); ++k) s += "," + num(c.theta0(k) / planUnitToSI(m, k));
-  s += "," + num(c.target_A(0)) + "," + num(c.target_A(1)) + "," + regionName(c.region) + "," + outcomeName(r.outcome);
+  for (int k = 0; k < c.theta0.size(); ++k) s += "," + num(c.theta0(k) / unitToSI(plan, static_cast<size_t>(k)));
+  for (int a = 0; a < c.target_A.size(); ++a) s += "," + num(c.target_A(a));
+  s += std::string(",") + regionName(c.region) + "," + outcomeName(r.outcome);
   s += "," + num(r.final_error) + "," + (r.time_to_tol < 0 ? std::string("") : num(r.time_to_tol)) + "," +
        num(r.max_attitude_deg) + "," + num(r.min_sigma) + "," + std::to_string(r.steps) + "," + std::to_string(r.rhs_evals);
   for (int k = 0; k < c.theta0.size(); ++k)
-    s += "," + (r.theta_final.size() == c.theta0.size() ? num(r.theta_final(k) / planUnitToSI(m, k)) : std::string(""));
-  s += "," + num(plan.spec.r_ex) + "," + num(plan.spec.reach);  // for tools/plot: the robot actually swept
+    s += "," + (r.theta_final.size() == c.theta0.size() ? num(r.theta_final(k) / unitToSI(plan, static_cast<size_t>(k)))
+                                                        : std::string(""));
+  if (plan.backend == Backend::Planar) s += "," + num(plan.spec.r_ex);
+  s += "," + num(plan.spec.reach);  // for tools/plot: the robot actually swept
   s += "," + plan.fingerprint + "," + shard.text();
   return s;
 }

@@ -99,7 +99,7 @@ int runSweepCommand(const SweepOptions& o) {
   rnsim::SweepSummary sums(plan.lawNames());
   out.write(rnsim::sweepCsvHeader(plan) + "\n");
   const long ran = rnsim::runSweep(
-      plan.spec, [&](rnsim::SweepCase& c) { return cases.next(c); },
+      plan.runner(), [&](rnsim::SweepCase& c) { return cases.next(c); },
       [&](const rnsim::SweepCase& c, const rnsim::CaseResult& r) {  // in case order, on this thread
         out.write(rnsim::sweepCsvRow(plan, c, r, shard) + "\n");
         sums.add(rnsim::sweepRecord(plan, c, r));

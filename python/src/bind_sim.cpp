@@ -147,7 +147,7 @@ SweepOutput runSweep(const rnsim::SweepPlan& plan, int jobs, int k, int n) {
     SignalPoll poll;
     rnsim::SweepCaseStream cases(plan, shard);
     rnsim::runSweep(
-        plan.spec, [&](rnsim::SweepCase& c) { return cases.next(c); },
+        plan.runner(), [&](rnsim::SweepCase& c) { return cases.next(c); },
         [&](const rnsim::SweepCase& c, const rnsim::CaseResult& r) {
           out.rows.push_back(rnsim::sweepCsvRow(plan, c, r, shard));
           sums.add(rnsim::sweepRecord(plan, c, r));
@@ -164,7 +164,16 @@ void bindSweep(py::module_& m) {
       .def_readonly("path", &rnsim::SweepPlan::path, "the sweep file")
       .def_readonly("fingerprint", &rnsim::SweepPlan::fingerprint, "16 hex digits of the sweep file and its URDF")
       .def_property_readonly("name", [](const rnsim::SweepPlan& p) { return p.spec.name; }, "sweep name")
-      .def_property_readonly("model", [](const rnsim::SweepPlan& p) { return p.spec.model; }, "the robot")
+      .def_property_readonly(
+          "model",
+          [](const rnsim::SweepPlan& p) -> py::object {
+            if (p.spatial) return py::cast(p.spatial->model);
+            return py::cast(p.spec.model);
+          },
+          "the robot (rnsim.Model, or rnsim.spatial.Model for a spatial sweep)")
+      .def_property_readonly(
+          "backend", [](const rnsim::SweepPlan& p) { return p.backend == rnsim::Backend::Spatial ? "spatial" : "planar"; },
+          "'planar' or 'spatial'")
       .def_property_readonly("case_count", &rnsim::SweepPlan::caseCount, "cases (starts x targets x laws)")
       .def_property_readonly("law_names", &rnsim::SweepPlan::lawNames, "the laws' controller names");
   m.def("load_sweep", &rnsim::loadSweep, py::arg("path"), "Reads and validates a sweep file (PlanError as the CLI).");

@@ -6,6 +6,7 @@
 #include "output_grid.hpp"
 #include "rnsim/control/quintic.hpp"
 #include "rnsim/io/format.hpp"
+#include "rnsim/control/diagnostics.hpp"
 #include "rnsim/control/laws.hpp"
 #include "rnsim/spatial.hpp"
 
@@ -98,6 +99,8 @@ struct Simulator::Impl {
   void evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> yd);
   void state(const Eigen::Ref<const Eigen::VectorXd>& y);  // data.q, data.vfull and the kinematics at y
   Sample sample(double t, const Eigen::Ref<const Eigen::VectorXd>& y);
+  void taskFigures(const Eigen::Ref<const Eigen::VectorXd>& y, Sample& s);
+  void finishTarget(const TorquePhase& ph, const Eigen::VectorXd& y, PhaseReport& r);
   PhaseReport runPhase(const TorquePhase& ph, int index, Integrator& integ, double& t, long& k, Eigen::VectorXd& y,
                        const std::function<void(const Sample&)>& on_sample, const Sample& first);
 };
@@ -314,7 +317,17 @@ Sample Simulator::Impl::sample(double t, const Eigen::Ref<const Eigen::VectorXd>
                         model.bodies[i].mass * (d.com[i] - gr).cross(vc).norm();
   }
   s.momentum_scale += s.h.cwiseAbs().sum();
+  taskFigures(y, s);
   return s;
+}
+
+// A rate-law phase with an end-effector target: the error and the task Jacobian's sigma_min.
+void Simulator::Impl::taskFigures(const Eigen::Ref<const Eigen::VectorXd>& y, Sample& s) {
+  if (!phase || phase->law != TorquePhase::Law::Rate || !phase->rate_law->target()) return;
+  const auto* target = phase->rate_law->target();
+  const SpatialTerms tt = terms(y, target->frame);
+  s.ee_error = target->error(tt).norm();
+  s.sigma_min = smallestSingularValue3(phase->rate_law->taskJacobian(tt, kws));
 }
 
 // The payload joins the body of its frame; v' = H'^-1 H v keeps the generalized momentum.
@@ -373,6 +386,7 @@ PhaseReport Simulator::Impl::runPhase(const TorquePhase& ph, int index, Integrat
   double E0 = 0;
   Eigen::Vector3d com0 = Eigen::Vector3d::Zero();
   bool started = false;
+  double ee_error = std::numeric_limits<double>::infinity();
   auto record = [&](double tt) {
     Sample s = sample(tt, y);
     s.phase = index;
@@ -400,21 +414,33 @@ PhaseReport Simulator::Impl::runPhase(const TorquePhase& ph, int index, Integrat
       for (int j = 0; j < L.n; ++j)
         if (!std::isnan(ph.goal(j))) r.final_joint_error = std::max(r.final_joint_error, std::abs(ph.goal(j) - s.theta(j)));
     }
+    if (!std::isnan(s.sigma_min)) r.min_sigma = std::isnan(r.min_sigma) ? s.sigma_min : std::min(r.min_sigma, s.sigma_min);
+    if (!std::isnan(s.ee_error)) ee_error = s.ee_error;
     if (on_sample) on_sample(s);
   };
-  sim::integrateOnGrid(integ, t, t + ph.duration, k, opt.output_dt, y, record, [] { return false; });
+  sim::integrateOnGrid(integ, t, t + ph.duration, k, opt.output_dt, y, record,
+                       [&] { return opt.stop_error > 0 && ee_error < opt.stop_error; });
   r.t_end = t;
   if (kinematic()) setKinematicVelocities(t, y);  // what the next phase (and a capture) starts from
-  if (ph.law == TorquePhase::Law::Rate && ph.rate_law->target()) {
-    const auto* target = ph.rate_law->target();
-    r.final_ee_error = target->error(terms(y, target->frame)).norm();
-    r.goal_reached = r.final_ee_error <= ph.goal_tolerance;
-  }
+  if (ph.law == TorquePhase::Law::Rate && ph.rate_law->target()) finishTarget(ph, y, r);
   const IntegratorStats st1 = integ.stats();
   r.steps = st1.steps - st0.steps;
   r.rhs_evals = st1.rhs_evals - st0.rhs_evals;
   r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
   return r;
+}
+
+// The end of a phase with an end-effector target: reached, or stalled (isStalled).
+void Simulator::Impl::finishTarget(const TorquePhase& ph, const Eigen::VectorXd& y, PhaseReport& r) {
+  const auto* target = ph.rate_law->target();
+  const SpatialTerms tt = terms(y, target->frame);
+  const Eigen::Vector3d dx = target->error(tt);
+  r.final_ee_error = dx.norm();
+  r.goal_reached = r.final_ee_error <= ph.goal_tolerance;
+  if (r.goal_reached) return;
+  const auto& J = ph.rate_law->taskJacobian(tt, kws);
+  r.final_drive = (J.transpose() * dx).norm();
+  r.stalled = isStalled(J, dx, ph.goal_tolerance, opt.stall_rel_tol);
 }
 
 Simulator::Simulator(Model model, SimOptions options) : impl_(new Impl(std::move(model), std::move(options))) {}

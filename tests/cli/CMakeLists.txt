@@ -112,6 +112,8 @@ set_tests_properties(tools.plot PROPERTIES LABELS cli)
 # bad sweep file gets the same clear errors as plans.
 add_test(NAME cli.sweep_determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_determinism.sh ${RNSIM} ${CASES}/small_sweep.yaml)
 set_tests_properties(cli.sweep_determinism PROPERTIES LABELS cli)
+add_test(NAME cli.sweep_determinism_spatial COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_determinism.sh ${RNSIM} ${CASES}/small_sweep3d.yaml)
+set_tests_properties(cli.sweep_determinism_spatial PROPERTIES LABELS cli)
 cli_case(sweep_unknown_key 3 "bad_sweep.yaml:5:29: laws\\[0\\]\\.kpp: unknown key 'kpp'" ${RNSIM} sweep ${CASES}/bad_sweep.yaml -o out.csv)
 cli_case(sweep_bad_region 3 "bad_sweep_region.yaml:5:47: targets\\.random\\.region: unknown value 'middle'" ${RNSIM} sweep ${CASES}/bad_sweep_region.yaml -o out.csv)
 cli_case(sweep_missing_file 3 "nope.yaml: cannot open sweep file" ${RNSIM} sweep nope.yaml -o out.csv)

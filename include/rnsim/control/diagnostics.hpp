@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 #include <cmath>
 
 #include "rnsim/planar/geometry.hpp"
@@ -26,6 +27,14 @@ typename DJ::Scalar smallestSingularValue(const Eigen::MatrixBase<DJ>& J) {
   Scalar lmin = tr / Scalar(2) - sqrt(disc);
   if (lmin < Scalar(0)) lmin = Scalar(0);
   return sqrt(lmin);
+}
+
+/// Smallest singular value of a 3 x k matrix (k >= 1, double): the square root of the
+/// smallest eigenvalue of the 3 x 3 Gram matrix J J^T (0 when the rank is below 3).
+inline double smallestSingularValue3(const Eigen::Ref<const Eigen::Matrix<double, 3, Eigen::Dynamic>>& J) {
+  const Eigen::Matrix3d A = J * J.transpose();
+  const double lmin = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(A, Eigen::EigenvaluesOnly).eigenvalues()(0);
+  return lmin > 0 ? std::sqrt(lmin) : 0.0;
 }
 
 /// Determinant of a 2 x 2 matrix (e.g. J^_v23 of the paper's 3R arm).

@@ -91,8 +91,10 @@ struct BuiltController {
 };
 
 /// Plan units of joint k: degrees for revolute joints, metres for prismatic ones. Returns
-/// the factor to SI (pi/180 or 1). Keys named *_deg and *_deg_s use it per joint.
-inline double planUnitToSI(const Model& m, int k) {
+/// the factor to SI (pi/180 or 1). Keys named *_deg and *_deg_s use it per joint. Any
+/// model with bodies[dof_body[k]].joint (planar Model, spatial::Model).
+template <typename AnyModel>
+inline double planUnitToSI(const AnyModel& m, int k) {
   return m.bodies[m.dof_body[k]].joint == JointType::Prismatic ? 1.0 : M_PI / 180.0;
 }
 

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "rnsim/io/spatial_plan.hpp"
+#include "rnsim/sim/spatial_sweep.hpp"
 #include "rnsim/sim/sweep.hpp"
 
 namespace rnsim {
@@ -30,11 +32,20 @@ struct SweepPlan {
   /// 16 hex digits identifying the sweep (FNV-1a of the sweep file's text and the URDF's):
   /// every CSV row carries it, so shards of different sweeps are never merged.
   std::string fingerprint;
+  /// Planar: the robot, laws and settings. Spatial: the name, the laws' names (kind only),
+  /// the settings, the tolerance and the reach; the robot is in `spatial`.
   SweepSpec spec;
+  Backend backend = Backend::Planar;
+  std::shared_ptr<const spatial::SweepSpec> spatial;  ///< spatial sweeps: robot, laws, settings
+  std::vector<std::string> joint_names;  ///< the robot's joints in theta order
+  std::vector<bool> prismatic;           ///< per joint: metres (else degrees) in the CSV
   PointSet starts;        ///< joint positions [rad, m]
-  PointSet targets;       ///< targets in frame {A} [m] (2-vectors)
+  PointSet targets;       ///< targets in frame {A} [m] (2-vectors planar, 3-vectors spatial)
   long caseCount() const { return starts.count * targets.count * static_cast<long>(spec.laws.size()); }
   std::vector<std::string> lawNames() const;
+  int targetDim() const { return backend == Backend::Spatial ? 3 : 2; }
+  /// Runs one case of this sweep with its backend (thread-safe; the plan must outlive it).
+  CaseRunner runner() const;
 };
 
 /// Reads and validates a sweep file; errors as for plans (PlanError with file:line:col).

@@ -89,6 +89,10 @@ struct SimOptions {
   double output_dt = 0.01;        ///< sample period [s]
   double quaternion_gain = 1.0;   ///< gamma of the quaternion's norm-restoring term [1/s]
   double servo_time_constant = kDefaultServoTimeConstant;  ///< T_s of rate-law phases' servo [s]
+  double stall_rel_tol = 1e-3;    ///< isStalled() relative tolerance (control/diagnostics.hpp)
+  /// If > 0: a rate-law phase with an end-effector target ends early at the first sample
+  /// whose error is below this [m] (sweeps stop a converged case there).
+  double stop_error = 0;
 };
 
 /// The state at t = 0.
@@ -116,6 +120,10 @@ struct Sample {
   Eigen::Vector3d P = Eigen::Vector3d::Zero();               ///< linear momentum [kg m/s]
   Eigen::Vector3d L = Eigen::Vector3d::Zero();               ///< angular momentum about the CoM, wheels included [N m s]
   double energy = 0;                                         ///< kinetic energy, wheels' axial energy included [J]
+  /// Rate-law phases with an end-effector target: |x_des - x_e| [m] and the smallest
+  /// singular value of the law's task Jacobian (J_FAR, J^ or J_v) [m]; NaN otherwise.
+  double ee_error = std::numeric_limits<double>::quiet_NaN();
+  double sigma_min = std::numeric_limits<double>::quiet_NaN();
   double momentum_scale = 0;  ///< sum over bodies of |I w| + |m (c - g) x cdot| + sum |h_k| [N m s] (drift reference)
 };
 
@@ -133,6 +141,12 @@ struct PhaseReport {
   double final_joint_error = std::numeric_limits<double>::quiet_NaN();  ///< joint goals: max |goal - theta| at the end
   double final_ee_error = std::numeric_limits<double>::quiet_NaN();     ///< Rate with a target: |x_des - x_e| at the end [m]
   bool goal_reached = true;            ///< Rate with a target: final_ee_error <= goal_tolerance
+  /// Rate with a target not reached: the transposed-Jacobian drive |J^T dx| vanishes
+  /// relative to |dx| at the end (isStalled with SimOptions::stall_rel_tol): the law is at
+  /// an equilibrium short of its target. final_drive is |J^T dx| there [m^2].
+  bool stalled = false;
+  double final_drive = 0;
+  double min_sigma = std::numeric_limits<double>::quiet_NaN();  ///< min Sample::sigma_min over the phase [m]
   double peak_wheel_torque = 0;        ///< max |tau_k| [N m]
   double peak_wheel_momentum = 0;      ///< max |h_k| [N m s]
   bool wheel_momentum_exceeded = false;  ///< some |h_k| beyond its max_momentum

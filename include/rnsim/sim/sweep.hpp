@@ -24,7 +24,9 @@ struct SweepLaw {
 /// The phase law for @p law driving to @p target on @p model, through the registry.
 std::shared_ptr<const RateLaw> makePtpLaw(const SweepLaw& law, const EndEffectorTarget& target, const Model& model);
 
-/// Where a target lies relative to the accessible disc of eq. (10).
+/// Where a target lies: planar sweeps relative to the accessible disc of eq. (10)
+/// (inside it, between it and the full reach, outside the reach); spatial sweeps, which
+/// have no such disc, relative to the full reach only (Inside: within it).
 enum class Region { Inside, Between, OutsideReach };
 const char* regionName(Region r);
 
@@ -36,7 +38,7 @@ const char* outcomeName(Outcome o);
 struct SweepCase {
   long id = 0;
   Eigen::VectorXd theta0;           ///< [rad]
-  Eigen::Vector2d target_A = Eigen::Vector2d::Zero();  ///< [m], frame {A}
+  Eigen::VectorXd target_A = Eigen::VectorXd::Zero(2);  ///< [m], frame {A}: 2 (planar) or 3 (spatial) coordinates
   int law = 0;                      ///< index into SweepSpec::laws
   Region region = Region::Inside;
 };
@@ -48,6 +50,7 @@ struct CaseResult {
   double time_to_tol = -1;          ///< first time the error fell below the tolerance [s], -1 never
   double max_attitude_deg = 0;      ///< max |phi_b| [deg]
   double min_sigma = 0;             ///< min smallest singular value of the law's Jacobian [m]
+  double final_drive = 0;           ///< |J^T dx| at the end (stall measure; 0 when reached) [m^2]
   long steps = 0, rhs_evals = 0;
   Eigen::VectorXd theta_final;      ///< joint angles where the case ended [rad]
   std::string message;              ///< for Failed: the error
@@ -89,6 +92,10 @@ Region classifyTarget(const SweepSpec& spec, const Eigen::Vector2d& target_A);
 /// Simulates one case (thread-safe: builds its own simulator).
 CaseResult runCase(const SweepSpec& spec, const SweepCase& c);
 
+/// Simulates one case (must be thread-safe): runCase of a planar spec, spatial::runCase
+/// of a spatial one (rnsim/sim/spatial_sweep.hpp).
+using CaseRunner = std::function<CaseResult(const SweepCase& c)>;
+
 /// Progress callback: cases done, total.
 using SweepProgress = std::function<void(long done, long total)>;
 /// Source of cases for runSweep: fills the next case, false after the last.
@@ -106,10 +113,15 @@ constexpr long kSweepWindowPerThread = 64;
 /// every 200 ms with @p total as the expected number of cases. Cases are taken from
 /// @p next one at a time as threads free up; an exception from @p next or @p sink stops
 /// the sweep and is rethrown here. Returns the number of cases run.
+long runSweep(const CaseRunner& run, const SweepSource& next, const SweepSink& sink, int threads, long total,
+              const SweepProgress& progress = {});
+/// As above with runCase(@p spec, case).
 long runSweep(const SweepSpec& spec, const SweepSource& next, const SweepSink& sink, int threads, long total,
               const SweepProgress& progress = {});
 
 /// As above for a list of cases held in memory: results[i] belongs to cases[i].
+std::vector<CaseResult> runSweep(const CaseRunner& run, const std::vector<SweepCase>& cases, int threads,
+                                 const SweepProgress& progress = {});
 std::vector<CaseResult> runSweep(const SweepSpec& spec, const std::vector<SweepCase>& cases, int threads,
                                  const SweepProgress& progress = {});
 

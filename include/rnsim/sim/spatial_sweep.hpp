@@ -1,0 +1,63 @@
+/// @file
+/// Sweeps of spatial robots: the cases of rnsim/sim/sweep.hpp (start posture, target in
+/// frame {A}, law) run by the spatial simulator with the 3-D PTP laws (docs/sweeps.md).
+/// The thread pool, the case order, the CSV and the summary are the planar sweeps'.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rnsim/sim/spatial_simulator.hpp"
+#include "rnsim/sim/sweep.hpp"
+
+namespace rnsim::spatial {
+
+/// One PTP law of a spatial sweep: a registered controller whose goal is an end-effector
+/// point in frame {A} (far_transpose, eq. 6; split_ptp, eq. 8), with its keys read once;
+/// make() returns the law driving to a case's target.
+struct SweepLaw {
+  std::string kind;
+  std::function<std::shared_ptr<const RateLaw>(const EndEffectorTarget& target)> make;
+};
+
+/// A spatial sweep's default settings: those of a planar sweep (kinematic mode, BDF at
+/// rtol 1e-10, atol 1e-12, samples every 0.1 s).
+inline SimOptions defaultSweepOptions() {
+  const rnsim::SimOptions p = rnsim::defaultSweepOptions();
+  SimOptions o;
+  o.mode = p.mode;
+  o.integrator = p.integrator;
+  o.output_dt = p.output_dt;
+  return o;
+}
+
+/// Everything a spatial sweep needs besides its cases.
+struct SweepSpec {
+  std::string name;
+  Model model;
+  std::vector<SweepLaw> laws;
+  SimOptions options = defaultSweepOptions();  ///< mode, integrator; output_dt samples time_to_tol
+  double time_limit = 60;   ///< [s]
+  double tolerance = 1e-3;  ///< success: final error below this [m]
+  double reach = 0;         ///< full reach from joint 1 (chainReach) [m]
+};
+
+/// The full reach of @p model's end effector from the origin of its joint 1 (frame {A}'s
+/// origin): the sum of the distances between successive joint origins on the path from
+/// joint 1 to the end-effector frame, and from the last to the frame. No posture puts the
+/// end effector farther from joint 1. Throws ModelError if no joint moves the end effector.
+double chainReach(const Model& model);
+
+/// Inside when |target_A| < reach, else OutsideReach (a spatial sweep has no eq. (10) disc).
+Region classifyTarget(const SweepSpec& spec, const Eigen::Vector3d& target_A);
+
+/// Simulates one case (thread-safe: builds its own simulator): one rate-law phase of
+/// time_limit from the start posture at rest, ended at the first sample within the
+/// tolerance; stalled when the law's drive J^T dx vanishes short of the target
+/// (PhaseReport::stalled). max_attitude_deg is the base's largest rotation angle from its
+/// start attitude; a law or model error gives Outcome::Failed with the message.
+CaseResult runCase(const SweepSpec& spec, const SweepCase& c);
+
+}  // namespace rnsim::spatial
