@@ -9,7 +9,8 @@ if(RNSIM_BUILD_TESTS)
            ${CMAKE_CURRENT_BINARY_DIR}/capture-cpp.csv)
   set_tests_properties(examples.cpp_capture PROPERTIES LABELS cli)
   if(TARGET rnsim_python)
-    foreach(ex capture sweep_map custom_controller pinocchio_crosscheck pinocchio_spatial_crosscheck spatial_slew)
+    foreach(ex capture sweep_map custom_controller pinocchio_crosscheck pinocchio_spatial_crosscheck spatial_slew
+             spatial_sweep_stalls)
       add_test(NAME examples.python_${ex} COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/${ex}.py
                ${CMAKE_CURRENT_BINARY_DIR}/out)
       set_tests_properties(examples.python_${ex} PROPERTIES LABELS python SKIP_RETURN_CODE 77

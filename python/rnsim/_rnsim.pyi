@@ -11,6 +11,7 @@ Array = npt.NDArray[np.float64]
 __version__: str
 
 import types
+from . import spatial as _spatial
 
 spatial: types.ModuleType  # typed in rnsim/spatial.pyi (what users import: rnsim.spatial)
 
@@ -163,7 +164,9 @@ class SweepPlan:
     @property
     def name(self) -> str: ...
     @property
-    def model(self) -> Model: ...
+    def model(self) -> Union[Model, "_spatial.Model"]: ...
+    @property
+    def backend(self) -> str: ...
     @property
     def case_count(self) -> int: ...
     @property

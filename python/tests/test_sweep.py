@@ -71,3 +71,16 @@ def test_the_gil_is_released_during_a_sweep():
     t.join()
     # with the GIL held for the whole sweep this loop would barely tick at all
     assert len(result[0]) == 40 and ticks >= 0.25 * elapsed_ms and ticks >= 20, (ticks, elapsed_ms)
+
+
+def test_a_spatial_sweep_through_the_same_api(tmp_path):
+    path = str(CASES / "small_sweep3d.yaml")
+    plan = rnsim.load_sweep(path)
+    assert plan.backend == "spatial" and plan.case_count == 40
+    assert isinstance(plan.model, rnsim.spatial.Model) and plan.model.nj == 7
+    a = rnsim.sweep(path, jobs=2)
+    assert len(a) == 40 and a["target_A_z_m"].dtype == float
+    assert "r_ex_m" not in a.columns and set(a["region"]) <= {"inside", "outside"}
+    assert (a["max_attitude_deg"] < 1e-6).all()  # reactionless: the base does not turn
+    subprocess.run([CLI, "sweep", path, "-q", "-j", "1", "-o", str(tmp_path / "s.csv")], check=True)
+    assert a.csv_text() == (tmp_path / "s.csv").read_text()

@@ -152,6 +152,12 @@ add_test(NAME tools.plot_sweep_other_robot
 '${PROJECT_SOURCE_DIR}/tools/plot' --sweep \"$d/s.csv\" > \"$d/out.txt\" && cat \"$d/out.txt\" && \
 grep -q 'R_ex = 0.509902 m, full reach = 2.5099 m' \"$d/out.txt\" && test -s \"$d/s-map.png\"; s=$?; rm -rf \"$d\"; exit $s")
 set_tests_properties(tools.plot_sweep_other_robot PROPERTIES LABELS cli)
+# ... and a spatial robot's sweep map: its reach, one panel per law and grid z level
+add_test(NAME tools.plot_sweep_spatial
+         COMMAND sh -c "d=$(mktemp -d) && ${RNSIM} sweep '${CASES}/small_sweep3d.yaml' -q -j 1 -o \"$d/s.csv\" && \
+'${PROJECT_SOURCE_DIR}/tools/plot' --sweep \"$d/s.csv\" > \"$d/out.txt\" && cat \"$d/out.txt\" && \
+grep -q 'full reach = 2.297 m' \"$d/out.txt\" && test -s \"$d/s-map.png\"; s=$?; rm -rf \"$d\"; exit $s")
+set_tests_properties(tools.plot_sweep_spatial PROPERTIES LABELS cli)
 # docs/plan.md's controller table is the registry's (rnsim controllers)
 add_test(NAME cli.docs_controller_table COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_docs_table.sh ${RNSIM} ${PROJECT_SOURCE_DIR}/docs/plan.md)
 set_tests_properties(cli.docs_controller_table PROPERTIES LABELS cli)

@@ -22,13 +22,22 @@ struct SweepLaw {
   std::function<std::shared_ptr<const RateLaw>(const EndEffectorTarget& target)> make;
 };
 
+/// Integrator steps a spatial sweep's case may take between two samples (by default): a
+/// case whose law drives the arm towards a posture where its rates grow without bound (the
+/// attitude joints' block of H~_wm nearly singular for eq. 8) needs ever smaller steps and
+/// would run for hours; it fails instead (Outcome::Failed, CVODE's "too much work"). Normal
+/// cases take a few hundred steps per 0.1 s sample at most.
+constexpr long kSweepStepsPerSample = 5000;
+
 /// A spatial sweep's default settings: those of a planar sweep (kinematic mode, BDF at
-/// rtol 1e-10, atol 1e-12, samples every 0.1 s).
+/// rtol 1e-10, atol 1e-12, samples every 0.1 s) with at most kSweepStepsPerSample steps
+/// between samples.
 inline SimOptions defaultSweepOptions() {
   const rnsim::SimOptions p = rnsim::defaultSweepOptions();
   SimOptions o;
   o.mode = p.mode;
   o.integrator = p.integrator;
+  o.integrator.max_num_steps = kSweepStepsPerSample;
   o.output_dt = p.output_dt;
   return o;
 }
