@@ -38,6 +38,10 @@ TrajectoryColumns::TrajectoryColumns(const Model& m, const std::vector<TorquePha
   for (const char* c : {"com_x_m", "com_y_m", "com_z_m", "P_x_Ns", "P_y_Ns", "P_z_Ns", "L_x_Nms", "L_y_Nms", "L_z_Nms",
                         "P_drift_Ns", "L_drift_Nms", "energy_J", "quat_norm_error"})
     names_.push_back(c);
+  // rate-law phases with an end-effector target (empty elsewhere)
+  for (const char* c : {"ee_error_m", "sigma_min_m"}) names_.push_back(c);
+  empty_if_nan_.assign(names_.size(), 0);
+  empty_if_nan_[names_.size() - 2] = empty_if_nan_[names_.size() - 1] = 1;
   for (const TorquePhase& p : phases) phase_fields_.push_back(csvField(p.name));
 }
 
@@ -71,10 +75,12 @@ void TrajectoryColumns::values(const Sample& s, double* o) {
   *o++ = (s.L - L0_).norm();
   *o++ = s.energy;
   *o++ = s.quaternion_norm - 1;
+  *o++ = s.ee_error;
+  *o++ = s.sigma_min;
 }
 
 void TrajectoryColumns::formatRow(const double* v, std::string& o) const {
-  formatCsvRow(v, size(), phase_fields_, nullptr, o);
+  formatCsvRow(v, size(), phase_fields_, empty_if_nan_.data(), o);
 }
 
 CsvWriter::CsvWriter(AtomicFile& file, const Model& model, const std::vector<TorquePhase>& phases)
@@ -118,9 +124,17 @@ std::string formatReport(const Plan& plan, const SimResult& r) {
                   p.wall_time * 1e3);
     o << line;
   }
-  for (const PhaseReport& p : r.phases)
+  for (const PhaseReport& p : r.phases) {
     if (!p.goal_reached)
-      o << "goal: phase '" << p.name << "' ended " << num(p.final_ee_error, 4) << " m from its end-effector target\n";
+      o << "goal: phase '" << p.name << "' ended " << num(p.final_ee_error, 4) << " m from its end-effector target"
+        << (p.stalled ? " (stalled: the law's drive |J^T dx| = " + num(p.final_drive, 3) +
+                            " m^2 has vanished there; J has lost rank, sigma_min " + num(p.min_sigma, 3) + " m)"
+                      : "")
+        << "\n";
+    if (!std::isnan(p.min_sigma))
+      o << "task: phase '" << p.name << "': smallest singular value of the law's Jacobian " << num(p.min_sigma, 3)
+        << " m, peak joint rate " << num(p.peak_joint_rate * 180 / M_PI, 3) << " deg/s\n";
+  }
   for (const PhaseReport& p : r.phases)
     if (p.wheel_momentum_exceeded)
       o << "wheel momentum: phase '" << p.name << "' reached |h| = " << num(p.peak_wheel_momentum, 4)
@@ -148,6 +162,8 @@ std::string reportJson(const Plan& plan, const SimResult& r, const std::string& 
       << ", \"max_energy_drift_J\": " << n(p.max_energy_drift) << ", \"max_quaternion_norm_error\": "
       << n(p.max_quaternion_norm_error) << ", \"final_joint_error\": " << n(p.final_joint_error)
       << ", \"final_ee_error_m\": " << n(p.final_ee_error) << ", \"goal_reached\": " << (p.goal_reached ? "true" : "false")
+      << ", \"stalled\": " << (p.stalled ? "true" : "false") << ", \"final_drive_m2\": " << n(p.final_drive)
+      << ", \"min_sigma_m\": " << n(p.min_sigma) << ", \"peak_joint_rate_deg_s\": " << n(p.peak_joint_rate * 180 / M_PI)
       << ", \"peak_wheel_torque_Nm\": " << n(p.peak_wheel_torque) << ", \"peak_wheel_momentum_Nms\": " << n(p.peak_wheel_momentum)
       << ", \"wheel_momentum_exceeded\": " << (p.wheel_momentum_exceeded ? "true" : "false")
       << ", \"wheel_saturation_time_s\": " << n(p.wheel_saturation_time) << ", \"steps\": " << p.steps

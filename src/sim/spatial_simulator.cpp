@@ -416,6 +416,9 @@ PhaseReport Simulator::Impl::runPhase(const TorquePhase& ph, int index, Integrat
     }
     if (!std::isnan(s.sigma_min)) r.min_sigma = std::isnan(r.min_sigma) ? s.sigma_min : std::min(r.min_sigma, s.sigma_min);
     if (!std::isnan(s.ee_error)) ee_error = s.ee_error;
+    for (int j = 0; j < L.n; ++j)
+      if (model.bodies[model.dof_body[j]].joint == JointType::Revolute)
+        r.peak_joint_rate = std::max(r.peak_joint_rate, std::abs(s.dtheta(j)));
     if (on_sample) on_sample(s);
   };
   sim::integrateOnGrid(integ, t, t + ph.duration, k, opt.output_dt, y, record,

@@ -34,6 +34,7 @@ class TrajectoryColumns {
  private:
   std::vector<std::string> names_, phase_fields_;
   std::vector<double> joint_scale_;  // per joint: rad -> deg, or 1 (prismatic)
+  std::vector<unsigned char> empty_if_nan_;  // per column: NaN written as an empty field
   Eigen::Vector3d P0_ = Eigen::Vector3d::Zero(), L0_ = Eigen::Vector3d::Zero();
   bool first_ = true;
 };

@@ -147,6 +147,7 @@ struct PhaseReport {
   bool stalled = false;
   double final_drive = 0;
   double min_sigma = std::numeric_limits<double>::quiet_NaN();  ///< min Sample::sigma_min over the phase [m]
+  double peak_joint_rate = 0;          ///< max |theta_dot_k| over the revolute joints at the samples [rad/s]
   double peak_wheel_torque = 0;        ///< max |tau_k| [N m]
   double peak_wheel_momentum = 0;      ///< max |h_k| [N m s]
   bool wheel_momentum_exceeded = false;  ///< some |h_k| beyond its max_momentum
