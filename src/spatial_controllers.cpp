@@ -53,12 +53,54 @@ Eigen::Matrix3d gain3(const Field& f, const std::string& key, double def) {
   return d.asDiagonal();
 }
 
-// attitude_joints: three distinct joints (numbers 1..n or names); checked at the start
-// posture when it is known
+// H~_wm at posture theta (base at rest, identity attitude: H~_wm does not depend on it).
+Eigen::Matrix3Xd hwmAt(const Model& m, const Eigen::VectorXd& theta) {
+  Data d(m);
+  SpatialTerms t(m.nj());
+  Eigen::VectorXd s(4 + m.nj());
+  s << 0, 0, 0, 1, theta;
+  computeFloatingBaseTerms(m, d, s, Eigen::Vector3d::Zero(), TaskFrame::Inertial, t);
+  return t.Hwm;
+}
+
+std::string jointList(const Model& m, const AttitudeJoints<3>& a) {
+  return "[" + m.jointName(a[0]) + ", " + m.jointName(a[1]) + ", " + m.jointName(a[2]) + "]";
+}
+
+bool isAuto(const Field& f) {
+  return f.has("attitude_joints") && f["attitude_joints"].node().IsScalar() && f["attitude_joints"].text() == "auto";
+}
+
+// The best-conditioned attitude joints at theta (bestAttitudeJoints); ControlError if no
+// three joints can absorb the reaction there.
+AttitudeJoints<3> autoAttitudeJoints(const Model& m, const Eigen::VectorXd& theta, double& condition) {
+  const AttitudeJoints<3> a = bestAttitudeJoints<3>(hwmAt(m, theta), &condition);
+  if (!(condition > kSplitConditionThreshold))
+    throw ControlError("attitude_joints auto: H~_wm has rank < 3 at the start posture (no three joints can absorb the "
+                       "base's reaction there)");
+  return a;
+}
+
+// attitude_joints: three distinct joints (numbers 1..n or names), or auto (the best-
+// conditioned block of H~_wm at the start posture, which must then be known: @p note says
+// which); checked at the start posture when it is known
 AttitudeJoints<3> attitudeJoints(const Field& f, const Model& m, const Eigen::VectorXd& theta_start,
-                                 const AttitudeJoints<3>& def) {
+                                 const AttitudeJoints<3>& def, std::string* note = nullptr) {
   AttitudeJoints<3> a = def;
   if (m.nj() < 4) f.fail("a spatial split-joint law needs at least 4 joints (3 attitude joints and a free one)");
+  if (isAuto(f)) {
+    if (theta_start.size() != m.nj())
+      f["attitude_joints"].fail("auto needs the phase's start posture, known here for the first phase only: give "
+                                "three joints (or make this phase the first)");
+    double c = 0;
+    try {
+      a = autoAttitudeJoints(m, theta_start, c);
+    } catch (const ControlError& e) {
+      f["attitude_joints"].fail(e.what());
+    }
+    if (note) *note = "attitude_joints auto: " + jointList(m, a) + " (condition " + fmt(c) + " at the start posture)";
+    return a;
+  }
   if (f.has("attitude_joints")) {
     const Field v = f["attitude_joints"];
     if (!v.node().IsSequence() || v.size() != 3) v.fail("expected 3 joints (numbers or names), got " + v.shown());
@@ -69,22 +111,18 @@ AttitudeJoints<3> attitudeJoints(const Field& f, const Model& m, const Eigen::Ve
     }
   }
   if (theta_start.size() == m.nj()) {
-    Data d(m);
-    SpatialTerms t(m.nj());
-    Eigen::VectorXd s(4 + m.nj());
-    s << 0, 0, 0, 1, theta_start;
-    computeFloatingBaseTerms(m, d, s, Eigen::Vector3d::Zero(), TaskFrame::Inertial, t);
-    const double c = attitudeBlockCondition<3>(t.Hwm, a);
+    const Eigen::Matrix3Xd Hwm = hwmAt(m, theta_start);
+    const double c = attitudeBlockCondition<3>(Hwm, a);
     if (!(c > kSplitConditionThreshold)) {
       double best_c = 0;
-      const auto best = bestAttitudeJoints<3>(t.Hwm, &best_c);
+      const auto best = bestAttitudeJoints<3>(Hwm, &best_c);
       const Field at = f.has("attitude_joints") ? f["attitude_joints"] : f;
       if (!(best_c > kSplitConditionThreshold))
         at.fail("H~_wm has rank < 3 at the start posture: no three joints can absorb the base's reaction there "
                 "(a singular posture for eq. 7; start from another posture or use a transposed-FAR law)");
       at.fail("the attitude joints' block of H~_wm is singular at the start posture (condition " + fmt(c) +
-              "): they cannot absorb the reaction; the best-conditioned joints there are [" + m.jointName(best[0]) + ", " +
-              m.jointName(best[1]) + ", " + m.jointName(best[2]) + "] (condition " + fmt(best_c) + ")");
+              "): they cannot absorb the reaction; the best-conditioned joints there are " + jointList(m, best) +
+              " (condition " + fmt(best_c) + "; attitude_joints: auto picks them)");
     }
   }
   return a;
@@ -157,11 +195,11 @@ FarTransposeLaw farTransposeKeys(const Field& f) {
   return l;
 }
 
-SplitPtpLaw splitPtpKeys(const Field& f, const Model& m, const Eigen::VectorXd& theta_start) {
+SplitPtpLaw splitPtpKeys(const Field& f, const Model& m, const Eigen::VectorXd& theta_start, std::string* note) {
   SplitPtpLaw l;
   l.K_p = numberKey(f, "split_ptp", "kp", true);
   l.ramp_time = numberKey(f, "split_ptp", "ramp_time", false);
-  l.attitude_joints = attitudeJoints(f, m, theta_start, SplitPtpLaw::firstJoints());
+  l.attitude_joints = attitudeJoints(f, m, theta_start, SplitPtpLaw::firstJoints(), note);
   return l;
 }
 
@@ -181,14 +219,27 @@ SweepLaw parseSweepLaw(const Field& f, const std::string& name, const Model& m) 
   l.kind = name;
   if (name == "far_transpose") {
     const FarTransposeLaw law = farTransposeKeys(f);
-    l.make = [law](const EndEffectorTarget& t) {
+    l.make = [law](const EndEffectorTarget& t, const Eigen::VectorXd&) {
       FarTransposeLaw c = law;
       c.target = t;
       return makeLaw(c);
     };
+  } else if (isAuto(f)) {  // per case: the best-conditioned block at the case's start
+    if (m.nj() < 4) f.fail("a spatial split-joint law needs at least 4 joints (3 attitude joints and a free one)");
+    SplitPtpLaw law;
+    law.K_p = numberKey(f, "split_ptp", "kp", true);
+    law.ramp_time = numberKey(f, "split_ptp", "ramp_time", false);
+    auto model = std::make_shared<const Model>(m);
+    l.make = [law, model](const EndEffectorTarget& t, const Eigen::VectorXd& theta0) {
+      SplitPtpLaw c = law;
+      double cond = 0;
+      c.attitude_joints = autoAttitudeJoints(*model, theta0, cond);
+      c.target = t;
+      return makeLaw(c);
+    };
   } else {
-    const SplitPtpLaw law = splitPtpKeys(f, m, Eigen::VectorXd());
-    l.make = [law](const EndEffectorTarget& t) {
+    const SplitPtpLaw law = splitPtpKeys(f, m, Eigen::VectorXd(), nullptr);
+    l.make = [law](const EndEffectorTarget& t, const Eigen::VectorXd&) {
       SplitPtpLaw c = law;
       c.target = t;
       return makeLaw(c);
@@ -213,7 +264,8 @@ std::vector<std::string> rateControllerKeys(const std::string& name) {
 }
 
 void parseRatePhase(const Field& f, const std::string& name, const Model& m, const Eigen::VectorXd& theta_start,
-                    TorquePhase& ph) {
+                    TorquePhase& ph, std::vector<std::string>& notes) {
+  std::string note;
   ph.law = TorquePhase::Law::Rate;
   if (name == "far_transpose") {
     FarTransposeLaw l = farTransposeKeys(f);
@@ -227,13 +279,13 @@ void parseRatePhase(const Field& f, const std::string& name, const Model& m, con
     l.damping = numberKey(f, name, "damping", false);
     ph.rate_law = makeLaw(l);
   } else if (name == "split_ptp") {
-    SplitPtpLaw l = splitPtpKeys(f, m, theta_start);
+    SplitPtpLaw l = splitPtpKeys(f, m, theta_start, &note);
     l.target = readGoal(f["goal"], true, ph.goal_tolerance);
     ph.rate_law = makeLaw(l);
   } else if (name == "joint_pd_quintic" || name == "rw_attitude") {
     JointQuinticLaw l;
     l.gain = numberKey(f, name, "gain", true);
-    if (f.has("attitude_joints")) l.attitude_joints = attitudeJoints(f, m, theta_start, l.attitude_joints);
+    if (f.has("attitude_joints")) l.attitude_joints = attitudeJoints(f, m, theta_start, l.attitude_joints, &note);
     if (name == "rw_attitude") wheelAttitude(f, m, ph);
     l.joints = controlledJoints(f, m, l.attitude_joints);
     l.goal = jointGoal(f, m, l.joints);
@@ -254,6 +306,7 @@ void parseRatePhase(const Field& f, const std::string& name, const Model& m, con
     ph.goal = l.goal;
     ph.rate_law = makeLaw(l);
   }
+  if (!note.empty()) notes.push_back("phase '" + ph.name + "': " + note);
 }
 
 }  // namespace rnsim::spatial

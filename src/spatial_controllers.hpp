@@ -24,15 +24,17 @@ std::vector<std::string> rateControllerKeys(const std::string& name);
 /// Builds phase @p ph's rate law of controller @p name from the phase mapping @p f (the
 /// caller has checked the keys) for model @p m, whose posture at the phase start is
 /// @p theta_start if known (the plan's first phase: the attitude-joint block is checked
-/// there), else empty. Fails on @p f's keys as the plan parser does.
+/// there; `attitude_joints: auto` is resolved there, and @p notes says which joints it
+/// chose), else empty. Fails on @p f's keys as the plan parser does.
 void parseRatePhase(const yamlio::Field& f, const std::string& name, const Model& m, const Eigen::VectorXd& theta_start,
-                    TorquePhase& ph);
+                    TorquePhase& ph, std::vector<std::string>& notes);
 
 /// The controllers a spatial sweep takes: those whose goal may be a point of frame {A}.
 const std::vector<std::string>& sweepControllerNames();
 
 /// A sweep's law entry {controller, keys...} (mapping @p f, the keys checked here) for
-/// model @p m: the controller's keys but its goal, which each case sets.
+/// model @p m: the controller's keys but its goal, which each case sets
+/// (`attitude_joints: auto`: each case's best-conditioned block at its start).
 SweepLaw parseSweepLaw(const yamlio::Field& f, const std::string& name, const Model& m);
 
 /// The `model` mapping {urdf, backend, end_effector: {link, offset}, wheels} of a spatial

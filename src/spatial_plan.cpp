@@ -174,7 +174,8 @@ Payload parsePayload(const Field& f, const Model& m) {
 }
 
 // @p theta_start: the posture at the phase start if known (the first phase), else empty.
-TorquePhase parsePhase(const Field& f, size_t i, const Model& m, const Eigen::VectorXd& theta_start) {
+TorquePhase parsePhase(const Field& f, size_t i, const Model& m, const Eigen::VectorXd& theta_start,
+                       std::vector<std::string>& notes) {
   f.requireMap();
   TorquePhase ph;
   ph.name = f.has("name") ? f["name"].text() : "phase" + std::to_string(i + 1);
@@ -199,7 +200,7 @@ TorquePhase parsePhase(const Field& f, size_t i, const Model& m, const Eigen::Ve
   } else if (const auto& rate = rateControllerNames(); std::find(rate.begin(), rate.end(), c) != rate.end()) {
     for (const std::string& k : rateControllerKeys(c)) keys.push_back(k);
     f.allowOnly(keys);
-    parseRatePhase(f, c, m, theta_start, ph);
+    parseRatePhase(f, c, m, theta_start, ph, notes);
   } else {
     const std::vector<std::string> planar = rnsim::controllerNames();
     if (std::find(planar.begin(), planar.end(), c) != planar.end())
@@ -243,7 +244,8 @@ Plan loadPlanString(const std::string& yaml, const std::string& path) {
   double total = 0;
   std::set<std::string> names;
   for (size_t i = 0; i < phs.size(); ++i) {
-    plan.phases.push_back(parsePhase(phs.at(i), i, plan.model, i == 0 ? plan.initial.theta : Eigen::VectorXd()));
+    plan.phases.push_back(
+        parsePhase(phs.at(i), i, plan.model, i == 0 ? plan.initial.theta : Eigen::VectorXd(), plan.notes));
     if (plan.phases.back().law != TorquePhase::Law::Rate && plan.options.mode == SimMode::Kinematic)
       phs.at(i)["controller"].fail("'" + plan.phases.back().controllerName() +
                                    "' is torque-driven: it needs simulation.mode: dynamic (the kinematic mode takes rate laws only)");

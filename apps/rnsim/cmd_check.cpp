@@ -20,6 +20,7 @@ void setupCheck(CLI::App& app, std::function<int()>& action) {
         std::cout << *plan_path << ": ok: plan '" << plan.name << "', spatial robot '" << plan.model.name << "' ("
                   << plan.model.nj() << " joints, " << plan.model.nw() << " wheels), " << plan.phases.size() << " phases, "
                   << total << " s, " << rnsim::spatial::formulationName(plan.options.formulation) << " formulation\n";
+        for (const std::string& n : plan.notes) std::cout << "  note: " << n << "\n";
         for (const auto& p : plan.phases)
           std::cout << "  " << p.name << ": " << p.controllerName() << ", " << p.duration << " s"
                     << (p.payload.frame >= 0 ? ", payload " + std::to_string(p.payload.mass) + " kg" : "") << "\n";

@@ -95,7 +95,10 @@ def test_plan_cases_as_the_cli_sees_them(case):
     what it rejects as invalid input (exit 3) raises the same message."""
     p = cli("check", str(case))
     if p.returncode == 0:
-        assert isinstance(rnsim.load_plan(str(case)), rnsim.Plan)
+        plan = rnsim.load_plan(str(case))
+        assert isinstance(plan, (rnsim.Plan, rnsim.spatial.Plan))
+        if isinstance(plan, rnsim.spatial.Plan):  # what check printed of the parser's choices
+            assert all(f"note: {n}" in p.stdout for n in plan.notes)
         return
     assert p.returncode == 3, p.stderr
     message = p.stderr.strip().splitlines()[-1].removeprefix("rnsim: error: ")

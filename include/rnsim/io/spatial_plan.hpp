@@ -34,6 +34,9 @@ struct Plan {
   InitialState initial;
   std::vector<TorquePhase> phases;
   double max_output_gb = 4;  ///< largest trajectory CSV allowed [GB]
+  /// What the parser chose for the user (e.g. `attitude_joints: auto`), one line each;
+  /// `rnsim` and `rnsim check` print them.
+  std::vector<std::string> notes;
   /// Default CSV path: the plan's directory and stem with ".csv".
   std::string defaultCsvPath() const;
 };

@@ -16,10 +16,11 @@ namespace rnsim::spatial {
 
 /// One PTP law of a spatial sweep: a registered controller whose goal is an end-effector
 /// point in frame {A} (far_transpose, eq. 6; split_ptp, eq. 8), with its keys read once;
-/// make() returns the law driving to a case's target.
+/// make() returns the law driving to a case's target from its start posture theta0 (a
+/// law may depend on it: automatic attitude joints; ControlError if it cannot start there).
 struct SweepLaw {
   std::string kind;
-  std::function<std::shared_ptr<const RateLaw>(const EndEffectorTarget& target)> make;
+  std::function<std::shared_ptr<const RateLaw>(const EndEffectorTarget& target, const Eigen::VectorXd& theta0)> make;
 };
 
 /// Integrator steps a spatial sweep's case may take between two samples (by default): a

@@ -138,3 +138,36 @@ TEST(SpatialSweep, BadSpatialSweepFilesNameTheKey) {
   fails(head + "laws: [{controller: split_ptp, attitude_joints: [1, 1, 2]}]\ntargets: {random: {count: 1}}\n",
         "joint listed twice");
 }
+
+TEST(SpatialSweep, AutoAttitudeJointsAreEachCasesBestConditionedBlock) {
+  const std::string head = "model: {urdf: ../sat7.urdf}\ntime_limit: 3\n";
+  const std::string rest =
+      "starts: {random: {count: 3, seed: 5}, ranges_deg: [[15, 25], [-3, 3], [25, 35], [-3, 3], [-45, -35], "
+      "[-3, 3], [5, 15]]}\ntargets: {grid: {x: [0.2, 0.2, 1], y: [0.1, 0.1, 1], z: [1.6, 1.6, 1]}}\n";
+  // a row without its last two fields (the sweep's fingerprint, which differs, and the shard)
+  auto body = [](const std::string& row) { return row.substr(0, row.rfind(',', row.rfind(',') - 1)); };
+  int not_first = 0;
+  const SweepPlan autop = plan3d(head + "laws: [{controller: split_ptp, kp: 10, attitude_joints: auto}]\n" + rest);
+  const std::vector<SweepCase> cases = allCases(autop);
+  ASSERT_EQ(cases.size(), 3u);
+  const spatial::Model& m = autop.spatial->model;
+  for (const SweepCase& c : cases) {
+    spatial::Data d(m);
+    spatial::SpatialTerms t(m.nj());
+    Eigen::VectorXd s(4 + m.nj());
+    s << 0, 0, 0, 1, c.theta0;
+    spatial::computeFloatingBaseTerms(m, d, s, Eigen::Vector3d::Zero(), TaskFrame::Inertial, t);
+    const auto best = bestAttitudeJoints<3>(t.Hwm);
+    not_first += best != AttitudeJoints<3>{0, 1, 2};
+    const std::string joints = "[" + std::to_string(best[0] + 1) + ", " + std::to_string(best[1] + 1) + ", " +
+                               std::to_string(best[2] + 1) + "]";
+    const SweepPlan fixed = plan3d(head + "laws: [{controller: split_ptp, kp: 10, attitude_joints: " + joints + "}]\n" + rest);
+    const CaseResult a = autop.runner()(c), b = fixed.runner()(c);
+    EXPECT_EQ(a.outcome, b.outcome) << joints;
+    EXPECT_EQ(a.message, b.message) << joints;  // a case that fails fails alike
+    EXPECT_EQ(body(sweepCsvRow(autop, c, a)), body(sweepCsvRow(fixed, c, b))) << joints;
+    EXPECT_EQ(a.final_error, b.final_error) << joints;
+    EXPECT_EQ(a.steps, b.steps);
+  }
+  EXPECT_GT(not_first, 0);  // near joints 2, 4, 6 at 0 the first three joints are not the best
+}
