@@ -94,6 +94,7 @@ struct Simulator::Impl {
   void wheelAttitude(const Eigen::Ref<const Eigen::VectorXd>& y);
   void kinematicRates(double t, const Eigen::Ref<const Eigen::VectorXd>& y);
   void setKinematicVelocities(double t, Eigen::VectorXd& y);
+  void idealWheelTorques(double t, const Eigen::Ref<const Eigen::VectorXd>& y);
   void startLaw(const TorquePhase& ph, const Eigen::Ref<const Eigen::VectorXd>& y);
   SpatialTerms terms(const Eigen::Ref<const Eigen::VectorXd>& y, TaskFrame frame);
   void evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> yd);
@@ -218,6 +219,24 @@ void Simulator::Impl::kinematicRates(double t, const Eigen::Ref<const Eigen::Vec
   wb_kin = kterms.Hw.ldlt().solve(rhs);
 }
 
+// Kinematic mode, a wheel-held phase: the ideal wheels' torques tau_w = dh/dt. With the
+// base held (w_b = 0: R_b and L0 constant) A h = R_b^T L0 - H~_wm theta_dot + const, so
+// dh/dt is the minimum-norm solution of A dh/dt = -d/dt(H~_wm theta_dot), the derivative
+// exact from one Dual pass of the terms and the law (positions seeded with their rates).
+// Needs cmd (kinematicRates at y).
+void Simulator::Impl::idealWheelTorques(double t, const Eigen::Ref<const Eigen::VectorXd>& y) {
+  const TorquePhase& ph = *phase;
+  for (int i = 0; i < 4; ++i) sd(i) = DualD(y(L.quat() + i), 0.0);
+  for (int k = 0; k < L.n; ++k) sd(4 + k) = DualD(y(L.theta() + k), cmd(k));
+  const Eigen::Matrix<DualD, 3, 1> gd(DualD(g(0)), DualD(g(1)), DualD(g(2)));
+  computeFloatingBaseTerms(*dmodel, *ddata, sd, gd, ph.rate_law->taskFrame(), dterms);
+  ph.rate_law->rates(dterms, law_state, DualD(t - t0, 1.0), dws, dcmd);
+  Eigen::Vector3d dm = Eigen::Vector3d::Zero();  // d/dt(H~_wm theta_dot)
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < L.n; ++k) dm(i) += (dterms.Hwm(i, k) * dcmd(k)).d;
+  allocateWheelTorques(A, Eigen::Vector3d(-dm), tau_w);
+}
+
 // Kinematic mode: the state's velocity entries from its positions (the sample, the next
 // phase and a capture read them).
 void Simulator::Impl::setKinematicVelocities(double t, Eigen::VectorXd& y) {
@@ -289,6 +308,7 @@ Sample Simulator::Impl::sample(double t, const Eigen::Ref<const Eigen::VectorXd>
   Eigen::VectorXd y = y_in;
   if (kinematic()) setKinematicVelocities(t, y);
   torques(t, y);
+  if (kinematic() && phase->law == TorquePhase::Law::Rate && phase->wheel_attitude) idealWheelTorques(t, y);
   state(y);
   Data& d = *data;
   Sample s;

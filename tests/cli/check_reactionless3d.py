@@ -6,7 +6,8 @@ controllers given, in every phase the base turns by less than 1e-6 deg (dynamic
 simulation: the servo of CONVENTIONS.md; with --kinematic the plan is run with
 simulation.mode: kinematic, and the bound is 1e-8 deg), every end-effector target is
 reached to 1 mm and every joint goal to 1e-6, a wheel-held phase (rw_attitude) never
-saturates a wheel (kinematic: ideal wheels hold the base exactly), and
+saturates a wheel (kinematic: ideal wheels hold the base exactly, and their torques are
+dh/dt: central differences of the CSV's h), and
 from the CSV: the angular momentum stays
 at zero (relative to the momentum scale, through a capture too) and the base's roll,
 pitch and yaw stay at zero."""
@@ -51,6 +52,20 @@ with tempfile.TemporaryDirectory() as d:
     assert worst_L < 1e-8 * scale, (worst_L, scale)
     assert worst_rpy < max_turn, worst_rpy
     assert rep["mode"] == ("kinematic" if kinematic else "dynamic"), rep["mode"]
+    wheels = [c[len("h_"):-len("_Nms")] for c in rows[0] if c.startswith("h_") and c.endswith("_Nms")]
+    held = [p["name"] for p in rep["phases"] if p["controller"] == "rw_attitude"]
+    if kinematic and wheels and held:  # the ideal wheels' torques are dh/dt (central differences of h)
+        worst, peak = 0.0, 0.0
+        for a, b, c in zip(rows, rows[1:], rows[2:]):
+            if not (a["phase"] == b["phase"] == c["phase"] and b["phase"] in held):
+                continue
+            dt = float(c["t_s"]) - float(a["t_s"])
+            for w in wheels:
+                fd = (float(c["h_%s_Nms" % w]) - float(a["h_%s_Nms" % w])) / dt
+                worst = max(worst, abs(fd - float(b["tau_%s_Nm" % w])))
+                peak = max(peak, abs(float(b["tau_%s_Nm" % w])))
+        assert peak > 1e-3 and worst < 1e-3 * peak, (worst, peak)
+        print("ideal wheels: peak |tau| %.4g N m, |tau - dh/dt| <= %.3g N m (central differences)" % (peak, worst))
     print("%s: max base turn %.3g deg, goal errors %s, |L| <= %.3g N m s (scale %.3g)" % (
         rep["plan"], max(p["max_attitude_change_deg"] for p in rep["phases"]),
         ", ".join("%s %.3g" % (p["name"], p["final_ee_error_m"] if p["final_ee_error_m"] is not None else p["final_joint_error"])
