@@ -26,8 +26,9 @@ double numberKey(const Field& f, const std::string& controller, const std::strin
   return positive ? f[key].positive() : f[key].nonNegative();
 }
 
-// goal: {ee: [x, y, z], frame: inertial|A, tolerance}
-EndEffectorTarget readGoal(const Field& goal, bool frame_A, double& tolerance) {
+// goal: {ee: [x, y, z], frame: inertial|A, tolerance}; a target of frame {A} beyond the
+// arm's full reach from joint 1 (chainReach: no posture gets there) is refused
+EndEffectorTarget readGoal(const Field& goal, bool frame_A, double& tolerance, const Model& m) {
   goal.allowOnly({"ee", "frame", "tolerance"});
   EndEffectorTarget t;
   const Field ee = goal["ee"];
@@ -39,6 +40,17 @@ EndEffectorTarget readGoal(const Field& goal, bool frame_A, double& tolerance) {
     if (t.frame == TaskFrame::A && !frame_A) goal["frame"].fail("this controller takes inertial targets only");
   }
   tolerance = positiveOr(goal, "tolerance", kDefaultEndEffectorTolerance);
+  if (t.frame == TaskFrame::A) {
+    double reach = 0;
+    try {
+      reach = chainReach(m);
+    } catch (const ModelError& e) {
+      goal["frame"].fail(e.what());
+    }
+    if (t.position.norm() > reach)
+      ee.fail("target [" + fmt(t.position(0)) + ", " + fmt(t.position(1)) + ", " + fmt(t.position(2)) + "] m of {A} is " +
+              fmt(t.position.norm()) + " m from joint 1, beyond the arm's reach of " + fmt(reach) + " m");
+  }
   return t;
 }
 
@@ -269,18 +281,18 @@ void parseRatePhase(const Field& f, const std::string& name, const Model& m, con
   ph.law = TorquePhase::Law::Rate;
   if (name == "far_transpose") {
     FarTransposeLaw l = farTransposeKeys(f);
-    l.target = readGoal(f["goal"], true, ph.goal_tolerance);
+    l.target = readGoal(f["goal"], true, ph.goal_tolerance, m);
     ph.rate_law = makeLaw(l);
   } else if (name == "rns_pinv") {
     RnsPinvLaw l;
-    l.target = readGoal(f["goal"], false, ph.goal_tolerance);
+    l.target = readGoal(f["goal"], false, ph.goal_tolerance, m);
     l.gain = numberKey(f, name, "gain", false);
     l.path_time = f.has("path_time") ? f["path_time"].positive() : ph.duration;
     l.damping = numberKey(f, name, "damping", false);
     ph.rate_law = makeLaw(l);
   } else if (name == "split_ptp") {
     SplitPtpLaw l = splitPtpKeys(f, m, theta_start, &note);
-    l.target = readGoal(f["goal"], true, ph.goal_tolerance);
+    l.target = readGoal(f["goal"], true, ph.goal_tolerance, m);
     ph.rate_law = makeLaw(l);
   } else if (name == "joint_pd_quintic" || name == "rw_attitude") {
     JointQuinticLaw l;

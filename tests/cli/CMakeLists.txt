@@ -50,6 +50,7 @@ bad_plan(sp_goal_2d 3 "sp_goal_2d.yaml:4:.*phases\\[0\\]\\.goal\\.ee: a spatial 
 cli_case(sp_auto_attitude 0 "note: phase 'ptp': attitude_joints auto: \\[joint1, joint2, joint4\\] \\(condition [0-9.e-]+ at the start posture\\)" ${RNSIM} ${CASES}/sp_auto_attitude.yaml --no-csv)
 cli_case(sp_auto_attitude_check 0 "note: phase 'ptp': attitude_joints auto: \\[joint1, joint2, joint4\\]" ${RNSIM} check ${CASES}/sp_auto_attitude.yaml)
 bad_plan(sp_auto_attitude_later 3 "sp_auto_attitude_later.yaml:7:.*phases\\[1\\]\\.attitude_joints: auto needs the phase's start posture, known here for the first phase only")
+bad_plan(sp_beyond_reach 3 "sp_beyond_reach.yaml:5:.*phases\\[0\\]\\.goal\\.ee: target \\[0\\.5, 0\\.5, 2\\.4\\] m of \\{A\\} is 2\\.50[0-9]* m from joint 1, beyond the arm's reach of 2\\.297 m")
 bad_plan(sp_singular_attitude 3 "sp_singular_attitude.yaml:7:70: phases\\[0\\]\\.attitude_joints: the attitude joints' block of H~_wm is singular at the start posture .*best-conditioned joints there are \\[joint1, joint2, joint4\\]")
 bad_plan(sp_rank_deficient 3 "sp_rank_deficient.yaml:6:5: phases\\[0\\]: H~_wm has rank < 3 at the start posture")
 bad_plan(sp_dup_phase 3 "sp_dup_phase.yaml:5:12: phases\\[1\\]\\.name: duplicate phase name 'a'")
