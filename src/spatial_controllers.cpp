@@ -207,10 +207,16 @@ FarTransposeLaw farTransposeKeys(const Field& f) {
   return l;
 }
 
-SplitPtpLaw splitPtpKeys(const Field& f, const Model& m, const Eigen::VectorXd& theta_start, std::string* note) {
+// split_ptp's kp and ramp_time
+SplitPtpLaw splitPtpGains(const Field& f) {
   SplitPtpLaw l;
   l.K_p = numberKey(f, "split_ptp", "kp", true);
   l.ramp_time = numberKey(f, "split_ptp", "ramp_time", false);
+  return l;
+}
+
+SplitPtpLaw splitPtpKeys(const Field& f, const Model& m, const Eigen::VectorXd& theta_start, std::string* note) {
+  SplitPtpLaw l = splitPtpGains(f);
   l.attitude_joints = attitudeJoints(f, m, theta_start, SplitPtpLaw::firstJoints(), note);
   return l;
 }
@@ -238,9 +244,7 @@ SweepLaw parseSweepLaw(const Field& f, const std::string& name, const Model& m) 
     };
   } else if (isAuto(f)) {  // per case: the best-conditioned block at the case's start
     if (m.nj() < 4) f.fail("a spatial split-joint law needs at least 4 joints (3 attitude joints and a free one)");
-    SplitPtpLaw law;
-    law.K_p = numberKey(f, "split_ptp", "kp", true);
-    law.ramp_time = numberKey(f, "split_ptp", "ramp_time", false);
+    const SplitPtpLaw law = splitPtpGains(f);
     auto model = std::make_shared<const Model>(m);
     l.make = [law, model](const EndEffectorTarget& t, const Eigen::VectorXd& theta0) {
       SplitPtpLaw c = law;
