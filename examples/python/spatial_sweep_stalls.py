@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Why reactionless PTP stalls on a spatial robot: reads a spatial sweep CSV (default: the
-shipped models/sweeps/sat7-reach.csv of `rnsim sweep models/sweeps/sat7-reach.yaml`) and,
+CSV of `rnsim sweep models/sweeps/sat7-reach.yaml` kept in docs/results/sat7-reach.csv) and,
 from each case's start and final postures, measures
   - the success rate against the start's distance from the target,
   - sigma_min / sigma_max of the law's Jacobian J_FAR = J_v P at every stall's final
@@ -22,7 +22,7 @@ import rnsim.spatial as sp
 root = pathlib.Path(__file__).resolve().parents[2]
 out = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else ".")
 out.mkdir(parents=True, exist_ok=True)
-path = pathlib.Path(sys.argv[2]) if len(sys.argv) > 2 else root / "models" / "sweeps" / "sat7-reach.csv"
+path = pathlib.Path(sys.argv[2]) if len(sys.argv) > 2 else root / "docs" / "results" / "sat7-reach.csv"
 rows = list(csv.DictReader(open(path, newline="")))
 model = sp.load_urdf(str(root / "models" / "sat7.urdf"))
 data = sp.Data(model)
