@@ -17,7 +17,7 @@ void setupRun(CLI::App& app, std::function<int()>& action) {
                   "regular file is replaced atomically; a device, FIFO, directory, symbolic link or an input of the "
                   "run never is (exit 6)");
   run->add_option("--report-json", opt->json, "Also write the per-phase report as JSON to this file");
-  run->add_option("--mode", opt->mode, "Override simulation.mode of the plan (planar robots)")->check(CLI::IsMember({"kinematic", "dynamic"}));
+  run->add_option("--mode", opt->mode, "Override simulation.mode of the plan (kinematic: rate-law phases only)")->check(CLI::IsMember({"kinematic", "dynamic"}));
   run->add_flag("--strict", opt->strict, "Exit 5 if a task constraint is violated or a phase goal is missed");
   run->add_flag("--no-csv", opt->no_csv, "Do not write the trajectory CSV");
   run->add_flag("-q,--quiet", opt->quiet, "Do not print the report table (warnings and errors still go to stderr)");

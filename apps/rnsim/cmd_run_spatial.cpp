@@ -8,9 +8,16 @@ namespace rnsim_cli {
 
 int runSpatialPlan(const RunOptions& opt) {
   namespace sp = rnsim::spatial;
-  const sp::Plan plan = sp::loadPlan(opt.plan);
-  if (!opt.mode.empty())
-    throw UsageError("--mode is for planar robots; '" + opt.plan + "' is a spatial plan (torque-driven, always dynamic)");
+  sp::Plan plan = sp::loadPlan(opt.plan);
+  if (!opt.mode.empty()) {  // as for planar plans: the kinematic mode takes rate laws in the reduced formulation only
+    plan.options.mode = opt.mode == "kinematic" ? rnsim::SimMode::Kinematic : rnsim::SimMode::Dynamic;
+    if (plan.options.mode == rnsim::SimMode::Kinematic && plan.options.formulation == sp::Formulation::Full)
+      throw rnsim::PlanError(opt.plan + ": simulation.formulation: full: --mode kinematic needs the reduced formulation");
+    for (const auto& p : plan.phases)
+      if (p.law != sp::TorquePhase::Law::Rate && plan.options.mode == rnsim::SimMode::Kinematic)
+        throw rnsim::PlanError(opt.plan + ": phase '" + p.name + "': controller '" + p.controllerName() +
+                               "' is torque-driven: it needs --mode dynamic");
+  }
   rnsim::protectInput(opt.plan);  // no output may replace an input of the run
   rnsim::protectInput(plan.urdf_path);
   if (!plan.wheels_path.empty()) rnsim::protectInput(plan.wheels_path);

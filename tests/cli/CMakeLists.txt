@@ -55,7 +55,7 @@ bad_plan(sp_singular_attitude 3 "sp_singular_attitude.yaml:7:70: phases\\[0\\]\\
 bad_plan(sp_rank_deficient 3 "sp_rank_deficient.yaml:6:5: phases\\[0\\]: H~_wm has rank < 3 at the start posture")
 bad_plan(sp_dup_phase 3 "sp_dup_phase.yaml:5:12: phases\\[1\\]\\.name: duplicate phase name 'a'")
 bad_plan(sp_huge_output 3 "sp_huge_output.yaml:3:25: simulation\\.output_dt: the trajectory CSV would be about")
-cli_case(sp_mode_usage 2 "--mode is for planar robots" ${RNSIM} ${PLANS}/sat7_slew.yaml --mode kinematic -o out.csv)
+cli_case(sp_mode_torque 3 "sat7_slew.yaml: phase 'slew': controller 'joint_pd' is torque-driven: it needs --mode dynamic" ${RNSIM} ${PLANS}/sat7_slew.yaml --mode kinematic -o out.csv)
 cli_case(model_sat7 0 "every joint at 0\\.5 rad .*: dimension 4 \\(n = 7, rank H~_wm = 3\\)" ${RNSIM} model ${PROJECT_SOURCE_DIR}/models/sat7.urdf)
 cli_case(model_ets_vii 0 "robot 'ets_vii' \\(spatial\\): 7 bodies, 6 moving joints" ${RNSIM} model ${PROJECT_SOURCE_DIR}/models/ets_vii.urdf)
 cli_case(check_sat7 0 "ok: plan 'sat7_slew', spatial robot 'sat7' \\(7 joints, 4 wheels\\), 3 phases, 50 s" ${RNSIM} check ${PLANS}/sat7_slew.yaml)
@@ -68,8 +68,11 @@ add_test(NAME cli.ets7_zero_reaction_kinematic COMMAND python3 ${CMAKE_CURRENT_S
          ${PLANS}/ets7_zero_reaction.yaml --kinematic rns_pinv rns_pinv)
 add_test(NAME cli.ets7_zero_reaction COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_reactionless3d.py ${RNSIM}
          ${PLANS}/ets7_zero_reaction.yaml rns_pinv rns_pinv)
+# the planar robot's task through the spatial laws reproduces the planar laws' CSV (both modes)
+add_test(NAME cli.planar_through_spatial COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_planar_spatial.py ${RNSIM}
+         ${CASES}/planar_laws2d.yaml ${CASES}/planar_laws3d.yaml)
 set_tests_properties(cli.spatial_run cli.capture3d cli.ets7_zero_reaction cli.capture3d_kinematic
-                     cli.ets7_zero_reaction_kinematic PROPERTIES LABELS cli)
+                     cli.ets7_zero_reaction_kinematic cli.planar_through_spatial PROPERTIES LABELS cli)
 cli_case(check_bad 3 "unknown_key.yaml:10:5: .*unknown key 'kpp'" ${RNSIM} check ${CASES}/unknown_key.yaml)
 # exit 4: CVODE gives up (absurd max step)
 bad_plan(cvode_failure 4 "integration failed: phase 'ptp' .*CV_TOO_MUCH_WORK")
