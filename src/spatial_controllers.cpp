@@ -272,7 +272,7 @@ const std::vector<std::string>& rateControllerNames() {
 
 std::vector<std::string> rateControllerKeys(const std::string& name) {
   if (name == "far_transpose") return {"goal", "kv", "ramp_time"};
-  if (name == "rns_pinv") return {"goal", "gain", "path_time", "damping"};
+  if (name == "rns_pinv") return {"goal", "gain", "path_time", "damping", "posture_gain", "posture_deg"};
   if (name == "split_ptp") return {"goal", "kp", "ramp_time", "attitude_joints"};
   if (name == "joint_pd_quintic") return {"goal", "gain", "joints", "attitude_joints"};
   if (name == "rw_attitude") return {"goal", "gain", "joints", "wheel"};
@@ -293,6 +293,11 @@ void parseRatePhase(const Field& f, const std::string& name, const Model& m, con
     l.gain = numberKey(f, name, "gain", false);
     l.path_time = f.has("path_time") ? f["path_time"].positive() : ph.duration;
     l.damping = numberKey(f, name, "damping", false);
+    l.posture_gain = numberKey(f, name, "posture_gain", false);
+    if (f.has("posture_deg")) {
+      l.posture = f["posture_deg"].vector(m.nj());
+      for (int k = 0; k < m.nj(); ++k) l.posture(k) *= planUnitToSI(m, k);
+    }
     ph.rate_law = makeLaw(l);
   } else if (name == "split_ptp") {
     SplitPtpLaw l = splitPtpKeys(f, m, theta_start, &note);

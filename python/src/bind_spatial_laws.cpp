@@ -157,17 +157,22 @@ void bindLaws(py::module_& m) {
       "Eq. (6): theta_dot = alpha(t) J_FAR^T K_v (x_des - x_e), K_v diagonal [m^-2 s^-1].");
   m.def(
       "rns_pinv_law",
-      [](const V3& target, double path_time, double gain, double damping) {
+      [](const V3& target, double path_time, double gain, double damping, std::optional<Eigen::VectorXd> posture,
+         double posture_gain) {
         sp::RnsPinvLaw l;
         l.target = {rnsim::TaskFrame::Inertial, target};
         l.path_time = path_time;
         l.gain = gain;
         l.damping = damping;
+        if (posture) l.posture = *posture;
+        l.posture_gain = posture_gain;
         return handle(rnsim::makeLaw(l));
       },
       py::arg("target"), py::arg("path_time") = 1.0, py::arg("gain") = 5.0, py::arg("damping") = 0.0,
+      py::arg("posture") = py::none(), py::arg("posture_gain") = 0.0,
       "Eq. (4): damped least-squares resolved rates of J_FAR along a straight line (quintic timing) to an inertial "
-      "target.");
+      "target; with posture_gain > 0 [1/s] a secondary task drives the joints towards posture [rad, m] (None: the "
+      "phase-start posture) in the part of the reaction null space the path leaves free.");
   m.def(
       "split_ptp_law",
       [](const V3& target, const std::string& frame, const std::array<int, 3>& joints, double K_p, double ramp_time) {

@@ -57,6 +57,7 @@ def test_every_law_is_reactionless():
         sp.far_transpose_law(t.x + [0.2, -0.1, 0.3]),
         sp.far_transpose_law(tA.x + [0.2, -0.1, 0.3], frame="A", K_v=[1, 2, 3]),
         sp.rns_pinv_law(t.x + [0.1, 0.1, 0], damping=0.01),
+        sp.rns_pinv_law(t.x + [0.1, 0.1, 0], posture=np.zeros(7), posture_gain=2.0),
         sp.split_ptp_law(tA.x + [0.1, 0.2, 0.1], frame="A", attitude_joints=joints, ramp_time=0),
         sp.rns_joint_ptp_law(np.r_[np.zeros(6), np.nan]),
     ]
@@ -71,6 +72,27 @@ def test_every_law_is_reactionless():
     # an attitude joint beyond the robot's joints: the law refuses it when it runs (a ControlError in C++)
     with pytest.raises(rnsim.SimulationError, match="out of range"):
         sp.split_ptp_law(t.x, attitude_joints=(1, 2, 9)).rates(m, d, s, 0.0)
+
+
+def test_secondary_task_uses_the_free_part_of_the_rns():
+    """Eq. (4)'s posture task: at the phase start (the path's rates are 0) the rates are
+    N z, reactionless, leaving the path alone (J_FAR N z = 0), never against z."""
+    m = sp.load_urdf(SAT7)
+    d = sp.Data(m)
+    s = posture(m, 5)
+    t = sp.floating_base_terms(m, d, s)
+    goal = np.linspace(-0.5, 0.5, 7)
+    law = sp.rns_pinv_law(t.x + [0.1, 0.0, 0.1], posture=goal, posture_gain=2.0)
+    np.testing.assert_allclose(sp.rns_pinv_law(t.x + [0.1, 0.0, 0.1]).rates(m, d, s, 0.0), 0, atol=0)
+    Nz = law.rates(m, d, s, 0.0)
+    z = 2.0 * (goal - s[4:])
+    J = law.task_jacobian(t)
+    assert np.linalg.norm(Nz) > 1e-3 * np.linalg.norm(z)  # sat7: one RNS direction is free of the path
+    assert np.linalg.norm(t.Hwm @ Nz) <= 1e-10 * np.linalg.norm(t.Hwm) * np.linalg.norm(z)
+    assert np.linalg.norm(J @ Nz) <= 1e-10 * np.linalg.norm(J) * np.linalg.norm(z)
+    assert z @ Nz > 0
+    with pytest.raises(rnsim.SimulationError, match="posture has 3 joints"):
+        sp.rns_pinv_law(t.x, posture=np.zeros(3), posture_gain=1.0).rates(m, d, s, 0.0)
 
 
 def test_reactionless_plan_runs_from_python():

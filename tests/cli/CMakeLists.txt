@@ -53,6 +53,7 @@ bad_plan(sp_auto_attitude_later 3 "sp_auto_attitude_later.yaml:7:.*phases\\[1\\]
 bad_plan(sp_beyond_reach 3 "sp_beyond_reach.yaml:5:.*phases\\[0\\]\\.goal\\.ee: target \\[0\\.5, 0\\.5, 2\\.4\\] m of \\{A\\} is 2\\.50[0-9]* m from joint 1, beyond the arm's reach of 2\\.297 m")
 bad_plan(sp_singular_attitude 3 "sp_singular_attitude.yaml:7:70: phases\\[0\\]\\.attitude_joints: the attitude joints' block of H~_wm is singular at the start posture .*best-conditioned joints there are \\[joint1, joint2, joint4\\]")
 bad_plan(sp_rank_deficient 3 "sp_rank_deficient.yaml:6:5: phases\\[0\\]: H~_wm has rank < 3 at the start posture")
+bad_plan(sp_posture_size 3 "sp_posture_size.yaml:.*phases\\[0\\]\\.posture_deg: expected 7 numbers")
 bad_plan(sp_dup_phase 3 "sp_dup_phase.yaml:5:12: phases\\[1\\]\\.name: duplicate phase name 'a'")
 bad_plan(sp_huge_output 3 "sp_huge_output.yaml:3:25: simulation\\.output_dt: the trajectory CSV would be about")
 cli_case(sp_mode_torque 3 "sat7_slew.yaml: phase 'slew': controller 'joint_pd' is torque-driven: it needs --mode dynamic" ${RNSIM} ${PLANS}/sat7_slew.yaml --mode kinematic -o out.csv)
@@ -68,11 +69,16 @@ add_test(NAME cli.ets7_zero_reaction_kinematic COMMAND python3 ${CMAKE_CURRENT_S
          ${PLANS}/ets7_zero_reaction.yaml --kinematic rns_pinv rns_pinv)
 add_test(NAME cli.ets7_zero_reaction COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_reactionless3d.py ${RNSIM}
          ${PLANS}/ets7_zero_reaction.yaml rns_pinv rns_pinv)
+add_test(NAME cli.sp_posture_task COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_reactionless3d.py ${RNSIM}
+         ${CASES}/sp_posture_task.yaml rns_pinv)
+add_test(NAME cli.sp_posture_task_kinematic COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_reactionless3d.py ${RNSIM}
+         ${CASES}/sp_posture_task.yaml --kinematic rns_pinv)
 # the planar robot's task through the spatial laws reproduces the planar laws' CSV (both modes)
 add_test(NAME cli.planar_through_spatial COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_planar_spatial.py ${RNSIM}
          ${CASES}/planar_laws2d.yaml ${CASES}/planar_laws3d.yaml)
 set_tests_properties(cli.spatial_run cli.capture3d cli.ets7_zero_reaction cli.capture3d_kinematic
-                     cli.ets7_zero_reaction_kinematic cli.planar_through_spatial PROPERTIES LABELS cli)
+                     cli.ets7_zero_reaction_kinematic cli.planar_through_spatial cli.sp_posture_task
+                     cli.sp_posture_task_kinematic PROPERTIES LABELS cli)
 cli_case(check_bad 3 "unknown_key.yaml:10:5: .*unknown key 'kpp'" ${RNSIM} check ${CASES}/unknown_key.yaml)
 # exit 4: CVODE gives up (absurd max step)
 bad_plan(cvode_failure 4 "integration failed: phase 'ptp' .*CV_TOO_MUCH_WORK")

@@ -181,9 +181,13 @@ struct FarTransposeLawTpl {
 };
 
 /// Reactionless resolved-rate path law, eq. (4): the end-effector follows a straight
-/// line from its position at the phase start (the phase state) to the target with
-/// quintic timing over @c path_time, dtheta = pinv_lambda(J_FAR) (v_path + K (x_path - x_e)).
-/// Inertial targets only.
+/// line from its position at the phase start to the target with quintic timing over
+/// @c path_time, dtheta = pinv_lambda(J_FAR) (v_path + K (x_path - x_e)) + N z, where the
+/// optional secondary task z = K_s (theta_s - theta) (a joint posture theta_s; @c posture
+/// empty: the phase-start posture) is projected by N = P_RNS - pinv_lambda(J_FAR) J_FAR into
+/// the part of the reaction null space that the path leaves free: H~_wm N = 0 (reactionless)
+/// and J_FAR N = lambda^2 (J_FAR J_FAR^T + lambda^2 I)^-1 J_FAR (0 without damping: the path
+/// is not disturbed). Off while @c posture_gain is 0. Inertial targets only.
 template <int D>
 struct RnsPinvLawTpl {
   static constexpr const char* kKind = "rns_pinv";
@@ -192,23 +196,40 @@ struct RnsPinvLawTpl {
   double path_time = 1.0;          ///< [s]
   double gain = 5.0;               ///< position feedback [1/s]
   double damping = 0.0;            ///< damped least-squares lambda [m]
+  Eigen::VectorXd posture;         ///< secondary task's theta_s (dim n) [rad or m]; empty: the phase-start posture
+  double posture_gain = 0.0;       ///< K_s [1/s]; 0: no secondary task
 
   TaskFrame taskFrame() const { return TaskFrame::Inertial; }
-  /// The path starts at the current end-effector position.
+  /// The path starts at the current end-effector position; the state is [x_e (D), theta (n)].
   PhaseState begin(const TaskTermsTpl<double, D>& terms) const {
     if (target.frame != TaskFrame::Inertial) throw ControlError("rns_pinv takes inertial targets only");
-    return terms.x;
+    if (posture.size() != 0 && posture.size() != terms.nj())
+      throw ControlError("rns_pinv: the secondary task's posture has " + std::to_string(posture.size()) +
+                         " joints, the robot " + std::to_string(terms.nj()));
+    PhaseState s(D + terms.nj());
+    s << terms.x, terms.theta;
+    return s;
   }
   template <typename Scalar>
   void rates(const TaskTermsTpl<Scalar, D>& terms, const PhaseState& start, const Scalar& t,
              TaskWorkspaceTpl<Scalar, D>& ws, Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& dtheta) const {
-    if (start.size() != D) throw ControlError("rns_pinv law evaluated without the phase state begin() returns");
+    const int n = terms.nj();
+    if (start.size() != D + n) throw ControlError("rns_pinv law evaluated without the phase state begin() returns");
     const auto& J = farTaskJacobian(terms, ws);
     Eigen::Matrix<Scalar, D, 1> p, v, a;
-    quinticTrajectory(start, target.position, path_time, t, p, v, a);
+    quinticTrajectory(start.template head<D>(), target.position, path_time, t, p, v, a);
     const Eigen::Matrix<Scalar, D, 1> ve = v + Scalar(gain) * (p - terms.x);
-    dtheta.resize(terms.nj());
+    dtheta.resize(n);
     rnsPinvRates(J, ve, Scalar(damping), dtheta);
+    if (posture_gain > 0) {
+      auto z = ws.p.head(n), Pz = ws.free.head(n), back = ws.v.head(n);
+      for (int i = 0; i < n; ++i)
+        z(i) = Scalar(posture_gain) * (Scalar(posture.size() ? posture(i) : start(D + i)) - terms.theta(i));
+      Pz.noalias() = ws.P * z;
+      const Eigen::Matrix<Scalar, D, 1> Jz = J * z;  // J_FAR z = J_FAR P z
+      rnsPinvRates(J, Jz, Scalar(damping), back);
+      dtheta += Pz - back;
+    }
   }
   const Eigen::Matrix<double, D, Eigen::Dynamic>& taskJacobian(const TaskTermsTpl<double, D>& terms,
                                                                TaskWorkspaceTpl<double, D>& ws) const {

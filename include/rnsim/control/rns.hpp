@@ -88,42 +88,45 @@ void farJacobian(const Eigen::MatrixBase<DJ>& Jv, const Eigen::MatrixBase<DP>& P
 
 /// Damped least-squares inverse applied to a task vector (D = 2 or 3, fixed at compile
 /// time): J^T (J J^T + lambda^2 I)^-1 v. With lambda = 0 and J of full row rank this is
-/// pinv(J) v. Closed form (cofactors), so Dual-evaluable. Throws ControlError if
-/// J J^T + lambda^2 I is singular (lambda = 0 at a singular posture).
+/// pinv(J) v. The D x D system is solved by an LDL^T factorisation (Cholesky without
+/// square roots: backward stable for the symmetric positive semi-definite J J^T + lambda^2 I,
+/// so J (the result) equals v to about eps cond(J J^T)), closed form, so Dual-evaluable.
+/// Throws ControlError if J J^T + lambda^2 I is singular (lambda = 0 at a singular posture):
+/// det / (product of its diagonal) <= 1e-14.
 template <typename DJ, typename DV, typename DO>
 void dampedPinvApply(const Eigen::MatrixBase<DJ>& J, const Eigen::MatrixBase<DV>& v,
                      typename DJ::Scalar lambda, const Eigen::MatrixBase<DO>& out_) {
   using Scalar = typename DJ::Scalar;
-  using std::abs;
   constexpr int D = DJ::RowsAtCompileTime;
   static_assert(D == 2 || D == 3, "dampedPinvApply: the task dimension must be 2 or 3 at compile time");
   auto& out = const_cast<Eigen::MatrixBase<DO>&>(out_);
   RNSIM_CHECK_ARGUMENT_SIZE("dampedPinvApply", "v", v.size(), D);
   Eigen::Matrix<Scalar, D, D> A = J * J.transpose();
   for (int i = 0; i < D; ++i) A(i, i) += lambda * lambda;
-  Eigen::Matrix<Scalar, D, D> adj;  // adjugate: A^-1 = adj / det
-  Scalar det, scale;
-  if constexpr (D == 2) {
-    det = A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0);
-    scale = A(0, 0) * A(1, 1) + A(0, 1) * A(1, 0) + Scalar(1e-300);
-    adj << A(1, 1), -A(0, 1), -A(1, 0), A(0, 0);
-  } else {
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) {
-        const int i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
-        adj(j, i) = A(i1, j1) * A(i2, j2) - A(i1, j2) * A(i2, j1);
-      }
-    det = A(0, 0) * adj(0, 0) + A(0, 1) * adj(1, 0) + A(0, 2) * adj(2, 0);
-    scale = A(0, 0) * A(1, 1) * A(2, 2) + Scalar(1e-300);  // >= det for A >= 0 (Hadamard)
+  Eigen::Matrix<Scalar, D, D> L = Eigen::Matrix<Scalar, D, D>::Identity();  // A = L diag(d) L^T
+  Eigen::Matrix<Scalar, D, 1> d, w;
+  Scalar ratio(1);  // det(A) / prod A(i, i): 1 for a diagonal A, 0 for a singular one
+  for (int j = 0; j < D; ++j) {
+    d(j) = A(j, j);
+    for (int k = 0; k < j; ++k) d(j) -= L(j, k) * L(j, k) * d(k);
+    if (!(d(j) > Scalar(0)) || !(A(j, j) > Scalar(0)))
+      throw ControlError("FAR Jacobian is singular (det(J J^T) = 0): use a damping factor or another law");
+    ratio *= d(j) / A(j, j);
+    for (int i = j + 1; i < D; ++i) {
+      L(i, j) = A(i, j);
+      for (int k = 0; k < j; ++k) L(i, j) -= L(i, k) * L(j, k) * d(k);
+      L(i, j) /= d(j);
+    }
   }
-  if (!(abs(det) > Scalar(1e-14) * abs(scale)))
+  if (!(ratio > Scalar(1e-14)))
     throw ControlError("FAR Jacobian is singular (det(J J^T) = 0): use a damping factor or another law");
-  Eigen::Matrix<Scalar, D, 1> w;
-  if constexpr (D == 2) {
-    w(0) = (A(1, 1) * v(0) - A(0, 1) * v(1)) / det;
-    w(1) = (-A(1, 0) * v(0) + A(0, 0) * v(1)) / det;
-  } else {
-    w = adj * v / det;
+  for (int i = 0; i < D; ++i) {  // L y = v, then diag(d) L^T w = y
+    w(i) = v(i);
+    for (int k = 0; k < i; ++k) w(i) -= L(i, k) * w(k);
+  }
+  for (int i = D - 1; i >= 0; --i) {
+    w(i) /= d(i);
+    for (int k = i + 1; k < D; ++k) w(i) -= L(k, i) * w(k);
   }
   out.noalias() = J.transpose() * w;
 }

@@ -17,6 +17,8 @@ phases:
     path_time: 8
     gain: 5
     damping: 0.01
+    posture_gain: 2                # the secondary task (eq. 4): with damping, N = P - J_FAR^T (J_FAR J_FAR^T + lambda^2)^-1 J_FAR != 0
+    posture_deg: [0, 90, 45]
     goal: {ee: [-1.2, 1.6, 0], frame: inertial}
   - name: ptp                      # eq. (6), a target of frame {A}
     duration: 20

@@ -3,7 +3,8 @@
 // random trees with 6-10 moving joints every law's rates satisfy H~_wm theta_dot = 0;
 // P_RNS is symmetric and idempotent with the RNS of dimension n - 3; the stall sets of
 // eqs. (6) and (8) coincide (J_FAR^T dx = G (G^T G)^-1 J^^T dx); the Dual evaluation is
-// the derivative along the motion; integrating the laws keeps the base still; the
+// the derivative along the motion; integrating the laws keeps the base still; eq. (4)'s
+// secondary joint task stays in the part of the RNS the path leaves free; the
 // planar robot through the spatial laws gives the planar laws' rates.
 #include <gtest/gtest.h>
 
@@ -63,6 +64,9 @@ std::vector<std::shared_ptr<const sp::RateLaw>> lawsFor(const sp::SpatialTerms& 
   sp::RnsPinvLaw pinv;
   pinv.target = {TaskFrame::Inertial, ti.x + 0.2 * Eigen::Vector3d(u(g), u(g), u(g))};
   pinv.damping = 0.05;
+  laws.push_back(rnsim::makeLaw(pinv));
+  pinv.posture = Eigen::VectorXd::Random(n);  // eq. (4) with the secondary joint task
+  pinv.posture_gain = 0.8;
   laws.push_back(rnsim::makeLaw(pinv));
   sp::SplitPtpLaw split;
   split.attitude_joints = att;
@@ -285,6 +289,54 @@ TEST(SpatialLaws, IntegratedMotionLeavesTheBaseStill) {
   EXPECT_LT(worst_angle, 1e-10);
   RecordProperty("worst_w_b_rad_s", rnsim_test::sci(worst_w));
   RecordProperty("worst_base_turn_rad", rnsim_test::sci(worst_angle));
+}
+
+// Eq. (4)'s secondary joint task N z, z = K_s (theta_s - theta) (the rates at the phase start,
+// where the path's are 0), is reactionless, leaves the path alone (J_FAR N z = 0 without damping, = lambda^2 (J_FAR
+// J_FAR^T + lambda^2)^-1 J_FAR z with it) and never drives the posture away (z^T N z >= 0),
+// and is P_RNS z where the path takes nothing (a robot whose RNS is larger than the task).
+TEST(SpatialLaws, SecondaryTaskStaysInTheFreePartOfTheRns) {
+  int states = 0;
+  double worst_react = 0, worst_path = 0, worst_damped = 0, min_descent = 1;
+  for (unsigned r = 0; r < 10; ++r) {
+    const sp::Model m = randomRobot(r + 80);
+    sp::Data d(m);
+    const int n = m.nj();
+    for (unsigned k = 0; k < 20; ++k, ++states) {
+      const Eigen::VectorXd s = reducedPositions(m, 3000 * r + k);
+      sp::SpatialTerms t(n);
+      sp::computeFloatingBaseTerms(m, d, s, Eigen::Vector3d::Zero(), TaskFrame::Inertial, t);
+      sp::LawWorkspaceTpl<double> ws(n);
+      for (double lambda : {0.0, 0.05}) {
+        sp::RnsPinvLaw law;
+        law.target = {TaskFrame::Inertial, t.x + Eigen::Vector3d(0.1, -0.2, 0.05)};
+        law.damping = lambda;
+        const rnsim::PhaseState st = law.begin(t);
+        Eigen::VectorXd base(n), Nz(n);
+        law.rates(t, st, 0.0, ws, base);  // at the phase start the path's rates are 0 ...
+        EXPECT_EQ(base.norm(), 0.0);
+        law.posture = Eigen::VectorXd::Random(n);
+        law.posture_gain = 1.5;
+        law.rates(t, st, 0.0, ws, Nz);  // ... so these are the secondary task's N z
+        const Eigen::VectorXd z = 1.5 * (law.posture - t.theta);
+        const Eigen::Matrix3Xd J = law.taskJacobian(t, ws);
+        worst_react = std::max(worst_react, (t.Hwm * Nz).norm() / (t.Hwm.norm() * z.norm()));
+        min_descent = std::min(min_descent, z.dot(Nz) / (z.squaredNorm() + 1e-300));
+        Eigen::Matrix3d A = J * J.transpose();
+        A.diagonal().array() += lambda * lambda;
+        const Eigen::Vector3d expect = lambda * lambda * A.ldlt().solve(J * z);
+        const double e = (J * Nz - expect).norm() / (J.norm() * z.norm());
+        (lambda == 0 ? worst_path : worst_damped) = std::max(lambda == 0 ? worst_path : worst_damped, e);
+      }
+    }
+  }
+  EXPECT_GE(states, 200);
+  EXPECT_LT(worst_react, 1e-10);
+  EXPECT_LT(worst_path, 1e-10);
+  EXPECT_LT(worst_damped, 1e-10);
+  EXPECT_GE(min_descent, -1e-12);
+  RecordProperty("worst_relative_reaction", rnsim_test::sci(worst_react));
+  RecordProperty("worst_path_disturbance", rnsim_test::sci(worst_path));
 }
 
 TEST(SpatialLaws, AttitudeJointsAreChosenByTheConditionOfTheirBlock) {
