@@ -8,16 +8,17 @@ function(rnsim_unit_test name)
   target_link_libraries(${name} PRIVATE rnsim::rnsim GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
   target_compile_definitions(${name} PRIVATE RNSIM_MODELS_DIR="${RNSIM_MODELS_DIR}")
-  if(RNSIM_UNITY_TESTS)
-    set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
-  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endfunction()
 
 rnsim_unit_test(test_model unit/planar/test_model.cpp unit/io/test_urdf.cpp unit/io/test_output.cpp
                 unit/io/test_plan.cpp)
 rnsim_unit_test(test_algorithm unit/planar/test_dynamics.cpp unit/planar/test_reduced.cpp)
-rnsim_unit_test(test_no_alloc unit/planar/test_no_alloc.cpp)
+# Allocation counting says nothing under AddressSanitizer (its allocator replaces malloc) and
+# this TU was the sanitizer build's longest (155 s of CPU): sanitized builds leave it out.
+if(NOT RNSIM_SANITIZE)
+  rnsim_unit_test(test_no_alloc unit/planar/test_no_alloc.cpp)
+endif()
 rnsim_unit_test(test_float unit/planar/test_float.cpp)
 # GCC 12 reports a false -Wstringop-overread inside Eigen's vectorized float assignment
 # (a 16-byte packet over a 12-byte Vector3f, guarded at run time); keep the build quiet.
