@@ -2,6 +2,7 @@
 #include "spatial_controllers.hpp"
 
 #include <limits>
+#include <type_traits>
 
 #include "rnsim/control/laws.hpp"
 #include "rnsim/control/registry.hpp"
@@ -29,7 +30,7 @@ double numberKey(const Field& f, const std::string& controller, const std::strin
 // goal: {ee: [x, y, z], frame: inertial|A, tolerance}; a target of frame {A} beyond the
 // arm's full reach from joint 1 (chainReach: no posture gets there) is refused
 EndEffectorTarget readGoal(const Field& goal, bool frame_A, double& tolerance, const Model& m) {
-  goal.allowOnly({"ee", "frame", "tolerance"});
+  goal.allowOnly({"ee", "frame", "tolerance", "orientation_rpy_deg", "quaternion", "orientation_tolerance_deg"});
   EndEffectorTarget t;
   const Field ee = goal["ee"];
   if (ee.node().IsSequence() && ee.size() == 2)
@@ -52,6 +53,52 @@ EndEffectorTarget readGoal(const Field& goal, bool frame_A, double& tolerance, c
               fmt(t.position.norm()) + " m from joint 1, beyond the arm's reach of " + fmt(reach) + " m");
   }
   return t;
+}
+
+// The goal's orientation (orientation_rpy_deg: URDF roll-pitch-yaw, or quaternion: [x, y, z,
+// w], in the goal's frame) into R, its tolerance [rad]; false if the goal has none.
+bool readOrientation(const Field& goal, Eigen::Matrix3d& R, double& tolerance) {
+  const bool rpy = goal.has("orientation_rpy_deg"), quat = goal.has("quaternion");
+  if (rpy && quat) goal["quaternion"].fail("give orientation_rpy_deg or quaternion, not both");
+  if (!rpy && !quat) {
+    if (goal.has("orientation_tolerance_deg")) goal["orientation_tolerance_deg"].fail("the goal has no orientation");
+    return false;
+  }
+  if (rpy) {
+    const Eigen::Vector3d a = goal["orientation_rpy_deg"].vector(3) * kDeg;
+    R = rpyToMatrix<double>(a(0), a(1), a(2));
+  } else {
+    const Field qf = goal["quaternion"];
+    const Eigen::Vector4d q = qf.vector(4);
+    if (!(std::abs(q.norm() - 1) < 1e-6)) qf.fail("must be a unit quaternion [x, y, z, w], |q| = " + fmt(q.norm()));
+    R = quaternionToMatrix<double>(q);
+  }
+  tolerance = positiveOr(goal, "orientation_tolerance_deg", kDefaultOrientationToleranceDeg) * kDeg;
+  return true;
+}
+
+// A pose target from a position target and an orientation.
+PoseTarget poseTarget(const EndEffectorTarget& t, const Eigen::Matrix3d& R) {
+  PoseTarget p;
+  p.frame = t.frame;
+  p.position << t.position, matrixToRotationVector<double>(R);
+  return p;
+}
+
+// A pose task on a robot whose RNS (n - 3) is smaller than 6: a note (the law descends in
+// that subspace and generally stops short), or for eq. (4) without damping an error.
+void poseTaskDimension(const Field& f, const Model& m, bool pinv, double damping, std::vector<std::string>& notes,
+                       const std::string& phase) {
+  const int rns = m.nj() - 3;
+  if (rns >= 6) return;
+  const std::string what = "a pose goal (position and orientation: 6 task dimensions) on a robot whose reaction null "
+                           "space has dimension n - 3 = " + std::to_string(rns) + " (" + std::to_string(m.nj()) + " joints)";
+  if (pinv && !(damping > 0))
+    f["goal"].fail(what + ": eq. (4) cannot track it (J_FAR has rank <= " + std::to_string(rns) +
+                   " < 6); give damping > 0 for a least-squares compromise, drop the orientation, or use a robot with "
+                   ">= 9 joints");
+  notes.push_back("phase '" + phase + "': " + what + ": reactionless motion spans at most " + std::to_string(rns) +
+                  " of the 6 directions, so the law generally stops short of the pose");
 }
 
 // kv: one number (times the identity) or [kx, ky, kz], each > 0
@@ -230,7 +277,7 @@ const std::vector<std::string>& sweepControllerNames() {
 
 SweepLaw parseSweepLaw(const Field& f, const std::string& name, const Model& m) {
   std::vector<std::string> keys = rateControllerKeys(name);
-  keys.erase(std::remove(keys.begin(), keys.end(), "goal"), keys.end());
+  for (const char* k : {"goal", "kw"}) keys.erase(std::remove(keys.begin(), keys.end(), k), keys.end());
   keys.push_back("controller");
   f.allowOnly(keys);
   SweepLaw l;
@@ -271,7 +318,7 @@ const std::vector<std::string>& rateControllerNames() {
 }
 
 std::vector<std::string> rateControllerKeys(const std::string& name) {
-  if (name == "far_transpose") return {"goal", "kv", "ramp_time"};
+  if (name == "far_transpose") return {"goal", "kv", "kw", "ramp_time"};
   if (name == "rns_pinv") return {"goal", "gain", "path_time", "damping", "posture_gain", "posture_deg"};
   if (name == "split_ptp") return {"goal", "kp", "ramp_time", "attitude_joints"};
   if (name == "joint_pd_quintic") return {"goal", "gain", "joints", "attitude_joints"};
@@ -279,46 +326,106 @@ std::vector<std::string> rateControllerKeys(const std::string& name) {
   return {"goal", "gain", "joints"};  // rns_joint_ptp
 }
 
+namespace {
+
+// The phase's law: @p l, or, when its goal has an orientation, the pose law PoseLaw with
+// l's parameters (@p copy) and the pose target.
+template <typename PoseLaw, typename Law, typename Copy>
+void setTargetLaw(const Field& f, const Model& m, const Law& l, TorquePhase& ph, std::vector<std::string>& notes,
+                  Copy copy) {
+  Eigen::Matrix3d R;
+  if (!readOrientation(f["goal"], R, ph.orientation_tolerance)) {
+    ph.rate_law = makeLaw(l);
+    return;
+  }
+  PoseLaw p;
+  copy(p);
+  p.target = poseTarget(l.target, R);
+  if constexpr (std::is_same_v<PoseLaw, PoseRnsPinvLaw>)
+    poseTaskDimension(f, m, true, l.damping, notes, ph.name);
+  else
+    poseTaskDimension(f, m, false, 0, notes, ph.name);
+  ph.pose_law = makeLaw(p);
+}
+
+void farTransposePhase(const Field& f, const Model& m, TorquePhase& ph, std::vector<std::string>& notes) {
+  FarTransposeLaw l = farTransposeKeys(f);
+  l.target = readGoal(f["goal"], true, ph.goal_tolerance, m);
+  const bool pose = f["goal"].has("orientation_rpy_deg") || f["goal"].has("quaternion");
+  if (f.has("kw") && !pose) f["kw"].fail("kw is the orientation gain of a goal with an orientation");
+  setTargetLaw<PoseFarTransposeLaw>(f, m, l, ph, notes, [&](PoseFarTransposeLaw& p) {
+    p.K_v.setZero();
+    p.K_v.topLeftCorner<3, 3>() = l.K_v;
+    p.K_v.bottomRightCorner<3, 3>() = gain3(f, "kw", l.K_v.diagonal().mean());
+    p.ramp_time = l.ramp_time;
+  });
+}
+
+void rnsPinvPhase(const Field& f, const Model& m, TorquePhase& ph, std::vector<std::string>& notes) {
+  RnsPinvLaw l;
+  l.target = readGoal(f["goal"], false, ph.goal_tolerance, m);
+  l.gain = numberKey(f, "rns_pinv", "gain", false);
+  l.path_time = f.has("path_time") ? f["path_time"].positive() : ph.duration;
+  l.damping = numberKey(f, "rns_pinv", "damping", false);
+  l.posture_gain = numberKey(f, "rns_pinv", "posture_gain", false);
+  if (f.has("posture_deg")) {
+    l.posture = f["posture_deg"].vector(m.nj());
+    for (int k = 0; k < m.nj(); ++k) l.posture(k) *= planUnitToSI(m, k);
+  }
+  setTargetLaw<PoseRnsPinvLaw>(f, m, l, ph, notes, [&](PoseRnsPinvLaw& p) {
+    p.path_time = l.path_time;
+    p.gain = l.gain;
+    p.damping = l.damping;
+    p.posture = l.posture;
+    p.posture_gain = l.posture_gain;
+  });
+}
+
+void splitPtpPhase(const Field& f, const Model& m, const Eigen::VectorXd& theta_start, TorquePhase& ph,
+                   std::vector<std::string>& notes, std::string& note) {
+  SplitPtpLaw l = splitPtpKeys(f, m, theta_start, &note);
+  l.target = readGoal(f["goal"], true, ph.goal_tolerance, m);
+  setTargetLaw<PoseSplitPtpLaw>(f, m, l, ph, notes, [&](PoseSplitPtpLaw& p) {
+    p.attitude_joints = l.attitude_joints;
+    p.K_p = l.K_p;
+    p.ramp_time = l.ramp_time;
+  });
+}
+
+// joint_pd_quintic, rw_attitude: PD + quintic on `joints` (the attitude joints by eq. 7)
+void jointQuinticPhase(const Field& f, const std::string& name, const Model& m, const Eigen::VectorXd& theta_start,
+                       TorquePhase& ph, std::string& note) {
+  JointQuinticLaw l;
+  l.gain = numberKey(f, name, "gain", true);
+  if (f.has("attitude_joints")) l.attitude_joints = attitudeJoints(f, m, theta_start, l.attitude_joints, &note);
+  if (name == "rw_attitude") wheelAttitude(f, m, ph);
+  l.joints = controlledJoints(f, m, l.attitude_joints);
+  l.goal = jointGoal(f, m, l.joints);
+  l.duration = ph.duration;
+  ph.goal = fullGoal(m, l.joints, l.goal);
+  if (name == "rw_attitude") {
+    RwAttitudeLaw r;
+    static_cast<JointQuinticLaw&>(r) = l;
+    ph.rate_law = makeLaw(r);
+  } else {
+    ph.rate_law = makeLaw(l);
+  }
+}
+
+}  // namespace
+
 void parseRatePhase(const Field& f, const std::string& name, const Model& m, const Eigen::VectorXd& theta_start,
                     TorquePhase& ph, std::vector<std::string>& notes) {
   std::string note;
   ph.law = TorquePhase::Law::Rate;
   if (name == "far_transpose") {
-    FarTransposeLaw l = farTransposeKeys(f);
-    l.target = readGoal(f["goal"], true, ph.goal_tolerance, m);
-    ph.rate_law = makeLaw(l);
+    farTransposePhase(f, m, ph, notes);
   } else if (name == "rns_pinv") {
-    RnsPinvLaw l;
-    l.target = readGoal(f["goal"], false, ph.goal_tolerance, m);
-    l.gain = numberKey(f, name, "gain", false);
-    l.path_time = f.has("path_time") ? f["path_time"].positive() : ph.duration;
-    l.damping = numberKey(f, name, "damping", false);
-    l.posture_gain = numberKey(f, name, "posture_gain", false);
-    if (f.has("posture_deg")) {
-      l.posture = f["posture_deg"].vector(m.nj());
-      for (int k = 0; k < m.nj(); ++k) l.posture(k) *= planUnitToSI(m, k);
-    }
-    ph.rate_law = makeLaw(l);
+    rnsPinvPhase(f, m, ph, notes);
   } else if (name == "split_ptp") {
-    SplitPtpLaw l = splitPtpKeys(f, m, theta_start, &note);
-    l.target = readGoal(f["goal"], true, ph.goal_tolerance, m);
-    ph.rate_law = makeLaw(l);
+    splitPtpPhase(f, m, theta_start, ph, notes, note);
   } else if (name == "joint_pd_quintic" || name == "rw_attitude") {
-    JointQuinticLaw l;
-    l.gain = numberKey(f, name, "gain", true);
-    if (f.has("attitude_joints")) l.attitude_joints = attitudeJoints(f, m, theta_start, l.attitude_joints, &note);
-    if (name == "rw_attitude") wheelAttitude(f, m, ph);
-    l.joints = controlledJoints(f, m, l.attitude_joints);
-    l.goal = jointGoal(f, m, l.joints);
-    l.duration = ph.duration;
-    ph.goal = fullGoal(m, l.joints, l.goal);
-    if (name == "rw_attitude") {
-      RwAttitudeLaw r;
-      static_cast<JointQuinticLaw&>(r) = l;
-      ph.rate_law = makeLaw(r);
-    } else {
-      ph.rate_law = makeLaw(l);
-    }
+    jointQuinticPhase(f, name, m, theta_start, ph, note);
   } else {
     RnsJointPtpLaw l;
     l.gain = numberKey(f, name, "gain", true);

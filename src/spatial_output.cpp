@@ -39,9 +39,9 @@ TrajectoryColumns::TrajectoryColumns(const Model& m, const std::vector<TorquePha
                         "P_drift_Ns", "L_drift_Nms", "energy_J", "quat_norm_error"})
     names_.push_back(c);
   // rate-law phases with an end-effector target (empty elsewhere)
-  for (const char* c : {"ee_error_m", "sigma_min_m"}) names_.push_back(c);
+  for (const char* c : {"ee_error_m", "sigma_min_m", "ee_orientation_error_deg"}) names_.push_back(c);
   empty_if_nan_.assign(names_.size(), 0);
-  empty_if_nan_[names_.size() - 2] = empty_if_nan_[names_.size() - 1] = 1;
+  for (size_t i = names_.size() - 3; i < names_.size(); ++i) empty_if_nan_[i] = 1;
   for (const TorquePhase& p : phases) phase_fields_.push_back(csvField(p.name));
 }
 
@@ -77,6 +77,7 @@ void TrajectoryColumns::values(const Sample& s, double* o) {
   *o++ = s.quaternion_norm - 1;
   *o++ = s.ee_error;
   *o++ = s.sigma_min;
+  *o++ = s.ee_orientation_error * kRad2Deg;
 }
 
 void TrajectoryColumns::formatRow(const double* v, std::string& o) const {
@@ -127,7 +128,9 @@ std::string formatReport(const Plan& plan, const SimResult& r) {
   }
   for (const PhaseReport& p : r.phases) {
     if (!p.goal_reached)
-      o << "goal: phase '" << p.name << "' ended " << num(p.final_ee_error, 4) << " m from its end-effector target"
+      o << "goal: phase '" << p.name << "' ended " << num(p.final_ee_error, 4) << " m"
+        << (std::isnan(p.final_orientation_error) ? "" : " and " + num(p.final_orientation_error * kRad2Deg, 4) + " deg")
+        << " from its end-effector target"
         << (p.stalled ? " (stalled: the law's drive |J^T dx| = " + num(p.final_drive, 3) +
                             " m^2 has vanished there; J has lost rank, sigma_min " + num(p.min_sigma, 3) + " m)"
                       : "")
@@ -162,7 +165,8 @@ std::string reportJson(const Plan& plan, const SimResult& r, const std::string& 
       << ", \"momentum_scale_Nms\": " << n(p.momentum_scale) << ", \"max_com_drift_m\": " << n(p.max_com_drift)
       << ", \"max_energy_drift_J\": " << n(p.max_energy_drift) << ", \"max_quaternion_norm_error\": "
       << n(p.max_quaternion_norm_error) << ", \"final_joint_error\": " << n(p.final_joint_error)
-      << ", \"final_ee_error_m\": " << n(p.final_ee_error) << ", \"goal_reached\": " << (p.goal_reached ? "true" : "false")
+      << ", \"final_ee_error_m\": " << n(p.final_ee_error)
+      << ", \"final_orientation_error_deg\": " << n(p.final_orientation_error * kRad2Deg) << ", \"goal_reached\": " << (p.goal_reached ? "true" : "false")
       << ", \"stalled\": " << (p.stalled ? "true" : "false") << ", \"final_drive_m2\": " << n(p.final_drive)
       << ", \"min_sigma_m\": " << n(p.min_sigma) << ", \"peak_joint_rate_deg_s\": " << n(p.peak_joint_rate * 180 / M_PI)
       << ", \"peak_wheel_torque_Nm\": " << n(p.peak_wheel_torque) << ", \"peak_wheel_momentum_Nms\": " << n(p.peak_wheel_momentum)

@@ -2,6 +2,7 @@
 #include "rnsim/sim/spatial_simulator.hpp"
 
 #include <chrono>
+#include <type_traits>
 
 #include "output_grid.hpp"
 #include "rnsim/control/quintic.hpp"
@@ -27,6 +28,23 @@ struct Layout {
   int size() const { return wheels() + nw; }
 };
 
+// A phase law of task dimension D (3: position, 6: pose) with its terms and scratch, in
+// double (the kinematic command, the samples) and in Dual (the servo's feed-forward).
+template <int D>
+struct LawSlot {
+  std::shared_ptr<const RateLawTpl<D>> law;
+  TaskTermsTpl<double, D> terms;
+  TaskWorkspaceTpl<double, D> ws;
+  TaskTermsTpl<DualD, D> dterms;
+  TaskWorkspaceTpl<DualD, D> dws;
+  void resize(int n) {
+    terms = TaskTermsTpl<double, D>(n);
+    ws = TaskWorkspaceTpl<double, D>(n);
+    dterms = TaskTermsTpl<DualD, D>(n);
+    dws = TaskWorkspaceTpl<DualD, D>(n);
+  }
+};
+
 }  // namespace
 
 struct Simulator::Impl {
@@ -44,15 +62,13 @@ struct Simulator::Impl {
   // its time derivative along the motion), the servo's joint accelerations and the base's
   std::unique_ptr<ModelTpl<DualD>> dmodel;
   std::unique_ptr<DataTpl<DualD>> ddata;
-  SpatialTermsTpl<DualD> dterms;
-  LawWorkspaceTpl<DualD> dws;
+  LawSlot<3> pos;   // position laws (TorquePhase::rate_law)
+  LawSlot<6> pose;  // pose laws (TorquePhase::pose_law)
   VectorXdual dcmd, sd;
   PhaseState law_state;
   Eigen::VectorXd cmd, ff, acc, rd;
   Eigen::Vector3d dwb = Eigen::Vector3d::Zero();
   // kinematic mode: the command in double, the base rate from the conserved momentum L0
-  SpatialTerms kterms;
-  LawWorkspace kws;
   Eigen::Vector3d L0 = Eigen::Vector3d::Zero(), wb_kin = Eigen::Vector3d::Zero();
   // three-axis wheel attitude control: the attitude held, the wheel axes (3 x nw)
   Eigen::Matrix3d R_hold = Eigen::Matrix3d::Identity();
@@ -75,12 +91,10 @@ struct Simulator::Impl {
     tau_w = Eigen::VectorXd::Zero(L.nw);
     tau_full = Eigen::VectorXd::Zero(model.nv());
     tau_r = rd = Eigen::VectorXd::Zero(model.nr());
-    dterms = SpatialTermsTpl<DualD>(L.n);
-    dws = LawWorkspaceTpl<DualD>(L.n);
+    pos.resize(L.n);
+    pose.resize(L.n);
     dcmd = VectorXdual::Zero(L.n);
     sd = VectorXdual::Zero(4 + L.n);
-    kterms = SpatialTerms(L.n);
-    kws = LawWorkspace(L.n);
     h_null = h_kin = Eigen::VectorXd::Zero(L.nw);
     A.resize(3, L.nw);
     for (int k = 0; k < L.nw; ++k) A.col(k) = model.wheels[k].axis;
@@ -96,7 +110,30 @@ struct Simulator::Impl {
   void setKinematicVelocities(double t, Eigen::VectorXd& y);
   void idealWheelTorques(double t, const Eigen::Ref<const Eigen::VectorXd>& y);
   void startLaw(const TorquePhase& ph, const Eigen::Ref<const Eigen::VectorXd>& y);
-  SpatialTerms terms(const Eigen::Ref<const Eigen::VectorXd>& y, TaskFrame frame);
+  /// Calls f(slot) with the phase law's slot (pose or position law).
+  template <typename F>
+  void withLaw(const TorquePhase& ph, F&& f) {
+    if (ph.pose_law) {
+      pose.law = ph.pose_law;
+      f(pose);
+    } else {
+      pos.law = ph.rate_law;
+      f(pos);
+    }
+  }
+  /// The slot's double terms at state y (reduced formulation) in @p frame.
+  template <int D>
+  const TaskTermsTpl<double, D>& terms(LawSlot<D>& slot, const Eigen::Ref<const Eigen::VectorXd>& y, TaskFrame frame) {
+    computeFloatingBaseTerms(model, *data, y.head(4 + L.n), g, frame, slot.terms);
+    return slot.terms;
+  }
+  /// The slot's Dual terms at the positions sd (seeded), the law's command into dcmd.
+  template <int D>
+  void dualRates(LawSlot<D>& slot, double t) {
+    const Eigen::Matrix<DualD, 3, 1> gd(DualD(g(0)), DualD(g(1)), DualD(g(2)));
+    computeFloatingBaseTerms(*dmodel, *ddata, sd, gd, slot.law->taskFrame(), slot.dterms);
+    slot.law->rates(slot.dterms, law_state, DualD(t - t0, 1.0), slot.dws, dcmd);
+  }
   void evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> yd);
   void state(const Eigen::Ref<const Eigen::VectorXd>& y);  // data.q, data.vfull and the kinematics at y
   Sample sample(double t, const Eigen::Ref<const Eigen::VectorXd>& y);
@@ -117,9 +154,9 @@ void Simulator::Impl::checkPhase(const TorquePhase& ph) const {
     RNSIM_CHECK_ARGUMENT_SIZE("spatial::Simulator", "kp", ph.kp.size(), L.n);
     RNSIM_CHECK_ARGUMENT_SIZE("spatial::Simulator", "kd", ph.kd.size(), L.n);
   } else {
-    if (!ph.rate_law) throw ModelError(at + "a rate-law phase needs its law");
+    if (!ph.rate_law == !ph.pose_law) throw ModelError(at + "a rate-law phase needs one law (rate_law or pose_law)");
     if (L.full)
-      throw ModelError(at + "the rate law '" + ph.rate_law->kind() +
+      throw ModelError(at + "the rate law '" + ph.controllerName() +
                        "' needs the reduced formulation (simulation.formulation: reduced)");
     if (!(opt.servo_time_constant > 0)) throw ModelError(at + "servo_time_constant must be > 0 s");
     if (ph.wheel_attitude) allocateWheelTorques(A, Eigen::Vector3d::Zero(), Eigen::VectorXd(L.nw));  // the axes span 3-D
@@ -143,13 +180,6 @@ void Simulator::Impl::state(const Eigen::Ref<const Eigen::VectorXd>& y) {
   }
 }
 
-// The terms at state y (reduced formulation) in @p frame.
-SpatialTerms Simulator::Impl::terms(const Eigen::Ref<const Eigen::VectorXd>& y, TaskFrame frame) {
-  SpatialTerms t(L.n);
-  computeFloatingBaseTerms(model, *data, y.head(4 + L.n), g, frame, t);
-  return t;
-}
-
 // A rate-law phase at (t, y): the command and its exact time derivative from one Dual pass
 // of the law (positions seeded with their rates), the servo's joint accelerations acc, and
 // from the angular rows of the reduced equations the base's dwb and the joint torques tau.
@@ -162,9 +192,7 @@ void Simulator::Impl::rateServo(double t, const Eigen::Ref<const Eigen::VectorXd
   const Eigen::Vector4d qd = quaternionRate<double>(y.segment<4>(L.quat()), wb, opt.quaternion_gain);
   for (int i = 0; i < 4; ++i) sd(i) = DualD(y(L.quat() + i), qd(i));
   for (int k = 0; k < n; ++k) sd(4 + k) = DualD(y(L.theta() + k), thd(k));
-  const Eigen::Matrix<DualD, 3, 1> gd(DualD(g(0)), DualD(g(1)), DualD(g(2)));
-  computeFloatingBaseTerms(*dmodel, *ddata, sd, gd, ph.rate_law->taskFrame(), dterms);
-  ph.rate_law->rates(dterms, law_state, DualD(t - t0, 1.0), dws, dcmd);
+  withLaw(ph, [&](auto& slot) { dualRates(slot, t); });
   for (int k = 0; k < n; ++k) {
     cmd(k) = dcmd(k).v;
     ff(k) = dcmd(k).d;
@@ -199,15 +227,19 @@ void Simulator::Impl::wheelAttitude(const Eigen::Ref<const Eigen::VectorXd>& y) 
   nb = wheelBaseMoment(model, wb, h, tau_w);
 }
 
-// Kinematic mode, a rate-law phase at (t, y): the command kterms -> kcmd (in cmd) exactly as
+// Kinematic mode, a rate-law phase at (t, y): the command (in cmd) exactly as
 // the joint rates, and the base rate that keeps the angular momentum at L0:
 // H~_w w_b = R_b^T L0 - H~_wm theta_dot - sum_k h_k a_k (base axes).
 void Simulator::Impl::kinematicRates(double t, const Eigen::Ref<const Eigen::VectorXd>& y) {
   const TorquePhase& ph = *phase;
-  computeFloatingBaseTerms(model, *data, y.head(4 + L.n), g, ph.rate_law->taskFrame(), kterms);
-  ph.rate_law->rates(kterms, law_state, t - t0, kws, cmd);
+  Eigen::Matrix3d Hw;
   Eigen::Vector3d rhs = data->R[0].transpose() * L0;
-  rhs.noalias() -= kterms.Hwm * cmd;
+  withLaw(ph, [&](auto& slot) {
+    const auto& tt = terms(slot, y, slot.law->taskFrame());
+    slot.law->rates(tt, law_state, t - t0, slot.ws, cmd);
+    rhs.noalias() -= tt.Hwm * cmd;
+    Hw = tt.Hw;
+  });
   tau.setZero();
   if (ph.wheel_attitude) {  // ideal wheels: the base is held (w_b = 0), the wheels take the momentum
     wb_kin.setZero();
@@ -216,7 +248,7 @@ void Simulator::Impl::kinematicRates(double t, const Eigen::Ref<const Eigen::Vec
     return;
   }
   for (int k = 0; k < L.nw; ++k) rhs -= y(L.wheels() + k) * model.wheels[k].axis;
-  wb_kin = kterms.Hw.ldlt().solve(rhs);
+  wb_kin = Hw.ldlt().solve(rhs);
 }
 
 // Kinematic mode, a wheel-held phase: the ideal wheels' torques tau_w = dh/dt. With the
@@ -228,12 +260,12 @@ void Simulator::Impl::idealWheelTorques(double t, const Eigen::Ref<const Eigen::
   const TorquePhase& ph = *phase;
   for (int i = 0; i < 4; ++i) sd(i) = DualD(y(L.quat() + i), 0.0);
   for (int k = 0; k < L.n; ++k) sd(4 + k) = DualD(y(L.theta() + k), cmd(k));
-  const Eigen::Matrix<DualD, 3, 1> gd(DualD(g(0)), DualD(g(1)), DualD(g(2)));
-  computeFloatingBaseTerms(*dmodel, *ddata, sd, gd, ph.rate_law->taskFrame(), dterms);
-  ph.rate_law->rates(dterms, law_state, DualD(t - t0, 1.0), dws, dcmd);
   Eigen::Vector3d dm = Eigen::Vector3d::Zero();  // d/dt(H~_wm theta_dot)
-  for (int i = 0; i < 3; ++i)
-    for (int k = 0; k < L.n; ++k) dm(i) += (dterms.Hwm(i, k) * dcmd(k)).d;
+  withLaw(ph, [&](auto& slot) {
+    dualRates(slot, t);
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < L.n; ++k) dm(i) += (slot.dterms.Hwm(i, k) * dcmd(k)).d;
+  });
   allocateWheelTorques(A, Eigen::Vector3d(-dm), tau_w);
 }
 
@@ -341,13 +373,19 @@ Sample Simulator::Impl::sample(double t, const Eigen::Ref<const Eigen::VectorXd>
   return s;
 }
 
-// A rate-law phase with an end-effector target: the error and the task Jacobian's sigma_min.
+// A rate-law phase with an end-effector target: the error (position; pose laws also the
+// orientation's angle) and the task Jacobian's sigma_min.
 void Simulator::Impl::taskFigures(const Eigen::Ref<const Eigen::VectorXd>& y, Sample& s) {
-  if (!phase || phase->law != TorquePhase::Law::Rate || !phase->rate_law->target()) return;
-  const auto* target = phase->rate_law->target();
-  const SpatialTerms tt = terms(y, target->frame);
-  s.ee_error = target->error(tt).norm();
-  s.sigma_min = smallestSingularValue3(phase->rate_law->taskJacobian(tt, kws));
+  if (!phase || !phase->hasTarget()) return;
+  withLaw(*phase, [&](auto& slot) {
+    constexpr int D = std::decay_t<decltype(slot.terms)>::kTaskDim;
+    const auto* target = slot.law->target();
+    const auto& tt = terms(slot, y, target->frame);
+    const Eigen::Matrix<double, D, 1> e = target->error(tt);
+    s.ee_error = e.template head<3>().norm();
+    if constexpr (D == 6) s.ee_orientation_error = e.template tail<3>().norm();
+    s.sigma_min = smallestSingularValue<D>(slot.law->taskJacobian(tt, slot.ws));
+  });
 }
 
 // The payload joins the body of its frame; v' = H'^-1 H v keeps the generalized momentum.
@@ -381,7 +419,8 @@ void Simulator::Impl::begin(const TorquePhase& ph, double t, Eigen::VectorXd& y)
 // What the phase's law records at its start: the PD reference's start, the rate law's state.
 void Simulator::Impl::startLaw(const TorquePhase& ph, const Eigen::Ref<const Eigen::VectorXd>& y) {
   theta_start = y.segment(L.theta(), L.n);
-  if (ph.law == TorquePhase::Law::Rate) law_state = ph.rate_law->begin(terms(y, ph.rate_law->taskFrame()));
+  if (ph.law == TorquePhase::Law::Rate)
+    withLaw(ph, [&](auto& slot) { law_state = slot.law->begin(terms(slot, y, slot.law->taskFrame())); });
   R_hold = quaternionToMatrix<double>(y.segment<4>(L.quat()));
   if (ph.wheel_attitude && L.nw > 0) {  // the part of h the base does not feel (null space of A)
     Eigen::VectorXd hr(L.nw);
@@ -445,7 +484,7 @@ PhaseReport Simulator::Impl::runPhase(const TorquePhase& ph, int index, Integrat
                        [&] { return opt.stop_error > 0 && ee_error < opt.stop_error; });
   r.t_end = t;
   if (kinematic()) setKinematicVelocities(t, y);  // what the next phase (and a capture) starts from
-  if (ph.law == TorquePhase::Law::Rate && ph.rate_law->target()) finishTarget(ph, y, r);
+  if (ph.hasTarget()) finishTarget(ph, y, r);
   const IntegratorStats st1 = integ.stats();
   r.steps = st1.steps - st0.steps;
   r.rhs_evals = st1.rhs_evals - st0.rhs_evals;
@@ -453,17 +492,25 @@ PhaseReport Simulator::Impl::runPhase(const TorquePhase& ph, int index, Integrat
   return r;
 }
 
-// The end of a phase with an end-effector target: reached, or stalled (isStalled).
+// The end of a phase with an end-effector target: reached, or stalled (isStalled; pose
+// laws: on the whole error, metres and radians).
 void Simulator::Impl::finishTarget(const TorquePhase& ph, const Eigen::VectorXd& y, PhaseReport& r) {
-  const auto* target = ph.rate_law->target();
-  const SpatialTerms tt = terms(y, target->frame);
-  const Eigen::Vector3d dx = target->error(tt);
-  r.final_ee_error = dx.norm();
-  r.goal_reached = r.final_ee_error <= ph.goal_tolerance;
-  if (r.goal_reached) return;
-  const auto& J = ph.rate_law->taskJacobian(tt, kws);
-  r.final_drive = (J.transpose() * dx).norm();
-  r.stalled = isStalled(J, dx, ph.goal_tolerance, opt.stall_rel_tol);
+  withLaw(ph, [&](auto& slot) {
+    constexpr int D = std::decay_t<decltype(slot.terms)>::kTaskDim;
+    const auto* target = slot.law->target();
+    const auto& tt = terms(slot, y, target->frame);
+    const Eigen::Matrix<double, D, 1> dx = target->error(tt);
+    r.final_ee_error = dx.template head<3>().norm();
+    r.goal_reached = r.final_ee_error <= ph.goal_tolerance;
+    if constexpr (D == 6) {
+      r.final_orientation_error = dx.template tail<3>().norm();
+      r.goal_reached = r.goal_reached && r.final_orientation_error <= ph.orientation_tolerance;
+    }
+    if (r.goal_reached) return;
+    const auto& J = slot.law->taskJacobian(tt, slot.ws);
+    r.final_drive = (J.transpose() * dx).norm();
+    r.stalled = isStalled(J, dx, ph.goal_tolerance, opt.stall_rel_tol);
+  });
 }
 
 Simulator::Simulator(Model model, SimOptions options) : impl_(new Impl(std::move(model), std::move(options))) {}

@@ -54,6 +54,10 @@ bad_plan(sp_beyond_reach 3 "sp_beyond_reach.yaml:5:.*phases\\[0\\]\\.goal\\.ee: 
 bad_plan(sp_singular_attitude 3 "sp_singular_attitude.yaml:7:70: phases\\[0\\]\\.attitude_joints: the attitude joints' block of H~_wm is singular at the start posture .*best-conditioned joints there are \\[joint1, joint2, joint4\\]")
 bad_plan(sp_rank_deficient 3 "sp_rank_deficient.yaml:6:5: phases\\[0\\]: H~_wm has rank < 3 at the start posture")
 bad_plan(sp_posture_size 3 "sp_posture_size.yaml:.*phases\\[0\\]\\.posture_deg: expected 7 numbers")
+bad_plan(sp_pose_rns 3 "sp_pose_rns.yaml:9:11: phases\\[0\\]\\.goal: a pose goal .* dimension n - 3 = 4 \\(7 joints\\): eq\\. \\(4\\) cannot track it")
+bad_plan(sp_pose_both 3 "sp_pose_both.yaml:9:.*goal\\.quaternion: give orientation_rpy_deg or quaternion, not both")
+bad_plan(sp_pose_quat 3 "sp_pose_quat.yaml:9:.*goal\\.quaternion: must be a unit quaternion")
+bad_plan(sp_kw_position 3 "sp_kw_position.yaml:9:9: phases\\[0\\]\\.kw: kw is the orientation gain of a goal with an orientation")
 bad_plan(sp_dup_phase 3 "sp_dup_phase.yaml:5:12: phases\\[1\\]\\.name: duplicate phase name 'a'")
 bad_plan(sp_huge_output 3 "sp_huge_output.yaml:3:25: simulation\\.output_dt: the trajectory CSV would be about")
 cli_case(sp_mode_torque 3 "sat7_slew.yaml: phase 'slew': controller 'joint_pd' is torque-driven: it needs --mode dynamic" ${RNSIM} ${PLANS}/sat7_slew.yaml --mode kinematic -o out.csv)
@@ -73,12 +77,17 @@ add_test(NAME cli.sp_posture_task COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/ch
          ${CASES}/sp_posture_task.yaml rns_pinv)
 add_test(NAME cli.sp_posture_task_kinematic COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_reactionless3d.py ${RNSIM}
          ${CASES}/sp_posture_task.yaml --kinematic rns_pinv)
+# pose goals (position and orientation) on a 10-DOF arm: eqs. (4), (6), (8) with 6 x n Jacobians
+add_test(NAME cli.sp_pose COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_reactionless3d.py ${RNSIM}
+         ${CASES}/sp_pose.yaml rns_pinv far_transpose split_ptp)
+add_test(NAME cli.sp_pose_kinematic COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_reactionless3d.py ${RNSIM}
+         ${CASES}/sp_pose.yaml --kinematic rns_pinv far_transpose split_ptp)
 # the planar robot's task through the spatial laws reproduces the planar laws' CSV (both modes)
 add_test(NAME cli.planar_through_spatial COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_planar_spatial.py ${RNSIM}
          ${CASES}/planar_laws2d.yaml ${CASES}/planar_laws3d.yaml)
 set_tests_properties(cli.spatial_run cli.capture3d cli.ets7_zero_reaction cli.capture3d_kinematic
                      cli.ets7_zero_reaction_kinematic cli.planar_through_spatial cli.sp_posture_task
-                     cli.sp_posture_task_kinematic PROPERTIES LABELS cli)
+                     cli.sp_posture_task_kinematic cli.sp_pose cli.sp_pose_kinematic PROPERTIES LABELS cli)
 cli_case(check_bad 3 "unknown_key.yaml:10:5: .*unknown key 'kpp'" ${RNSIM} check ${CASES}/unknown_key.yaml)
 # exit 4: CVODE gives up (absurd max step)
 bad_plan(cvode_failure 4 "integration failed: phase 'ptp' .*CV_TOO_MUCH_WORK")

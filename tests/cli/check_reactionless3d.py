@@ -5,7 +5,7 @@ spatial plan (models/plans/capture3d.yaml, ets7_zero_reaction.yaml) with --stric
 controllers given, in every phase the base turns by less than 1e-6 deg (dynamic
 simulation: the servo of CONVENTIONS.md; with --kinematic the plan is run with
 simulation.mode: kinematic, and the bound is 1e-8 deg), every end-effector target is
-reached to 1 mm and every joint goal to 1e-6, a wheel-held phase (rw_attitude) never
+reached to 1 mm (a pose goal's orientation to 0.1 deg) and every joint goal to 1e-6, a wheel-held phase (rw_attitude) never
 saturates a wheel (kinematic: ideal wheels hold the base exactly, and their torques are
 dh/dt: central differences of the CSV's h), and
 from the CSV: the angular momentum stays
@@ -43,6 +43,7 @@ with tempfile.TemporaryDirectory() as d:
         assert p["goal_reached"], p
         assert p["final_joint_error"] is None or p["final_joint_error"] < 1e-6, p
         assert p["final_ee_error_m"] is None or p["final_ee_error_m"] <= 1e-3, p
+        assert p["final_orientation_error_deg"] is None or p["final_orientation_error_deg"] <= 0.1, p  # pose goals
         assert p["final_joint_error"] is not None or p["final_ee_error_m"] is not None, ("no goal", p)
     assert rep["constraints_ok"], rep
     rows = list(csv.DictReader(open(out_csv)))

@@ -29,12 +29,18 @@ typename DJ::Scalar smallestSingularValue(const Eigen::MatrixBase<DJ>& J) {
   return sqrt(lmin);
 }
 
-/// Smallest singular value of a 3 x k matrix (k >= 1, double): the square root of the
-/// smallest eigenvalue of the 3 x 3 Gram matrix J J^T (0 when the rank is below 3).
-inline double smallestSingularValue3(const Eigen::Ref<const Eigen::Matrix<double, 3, Eigen::Dynamic>>& J) {
-  const Eigen::Matrix3d A = J * J.transpose();
-  const double lmin = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(A, Eigen::EigenvaluesOnly).eigenvalues()(0);
+/// Smallest singular value of a D x k matrix (D fixed, k >= 1, double): the square root of
+/// the smallest eigenvalue of the D x D Gram matrix J J^T (0 when the rank is below D).
+template <int D>
+double smallestSingularValue(const Eigen::Ref<const Eigen::Matrix<double, D, Eigen::Dynamic>>& J) {
+  const Eigen::Matrix<double, D, D> A = J * J.transpose();
+  const double lmin =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, D, D>>(A, Eigen::EigenvaluesOnly).eigenvalues()(0);
   return lmin > 0 ? std::sqrt(lmin) : 0.0;
+}
+/// smallestSingularValue for 3 x k.
+inline double smallestSingularValue3(const Eigen::Ref<const Eigen::Matrix<double, 3, Eigen::Dynamic>>& J) {
+  return smallestSingularValue<3>(J);
 }
 
 /// Determinant of a 2 x 2 matrix (e.g. J^_v23 of the paper's 3R arm).

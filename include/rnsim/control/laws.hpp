@@ -32,6 +32,7 @@
 #include "rnsim/control/split.hpp"
 #include "rnsim/control/terms.hpp"
 #include "rnsim/control/workspace.hpp"
+#include "rnsim/spatial/rotation.hpp"
 
 namespace rnsim {
 
@@ -39,21 +40,44 @@ namespace rnsim {
 /// (start posture of the controlled joints, start point of a path, or empty).
 using PhaseState = Eigen::VectorXd;
 
+/// The rotation vector e of R_des R^T (axis times angle, [rad], in the frame of both): the
+/// shortest rotation taking R to R_des, so that an angular velocity along e turns R towards
+/// R_des (dR/dt = [w]x R).
+template <typename Scalar>
+Eigen::Matrix<Scalar, 3, 1> orientationError(const Eigen::Matrix3d& R_des, const Eigen::Matrix<Scalar, 3, 3>& R) {
+  const Eigen::Matrix<Scalar, 3, 3> Rd = R_des.template cast<Scalar>();
+  return spatial::matrixToRotationVector<Scalar>((Rd * R.transpose()).eval());
+}
+
 /// An end-effector target of dimension D, in the inertial frame or in frame {A} (which
-/// moves with the base: its origin is joint 1, its axes the base axes).
+/// moves with the base: its origin is joint 1, its axes the base axes). D = 6 (pose):
+/// position = [point [m]; rotation vector of the desired orientation [rad]].
 template <int D>
 struct EndEffectorTargetTpl {
   using Frame = TaskFrame;  ///< EndEffectorTarget::Frame::A reads as before
   TaskFrame frame = TaskFrame::Inertial;
-  Eigen::Matrix<double, D, 1> position = Eigen::Matrix<double, D, 1>::Zero();  ///< [m], in @c frame
+  Eigen::Matrix<double, D, 1> position = Eigen::Matrix<double, D, 1>::Zero();  ///< [m] (and [rad]), in @c frame
 
-  /// Error x_des - x_e in the target's own frame, from terms filled in that frame.
+  /// Pose targets: the desired orientation (from the rotation vector position.tail(3)).
+  Eigen::Matrix3d orientation() const {
+    static_assert(D == 6, "orientation(): pose targets only");
+    return spatial::rotationVectorToMatrix<double>(position.template tail<3>());
+  }
+  /// Error x_des - x_e in the target's own frame, from terms filled in that frame; for pose
+  /// targets [x_des - x_e; orientationError(R_des, R_e)].
   template <typename Scalar>
   Eigen::Matrix<Scalar, D, 1> error(const TaskTermsTpl<Scalar, D>& terms) const {
     if (terms.frame != frame)
       throw ControlError(std::string("end-effector target in frame ") + taskFrameName(frame) +
                          " evaluated with terms in frame " + taskFrameName(terms.frame));
-    return position.template cast<Scalar>() - terms.x;
+    if constexpr (D == 6) {
+      Eigen::Matrix<Scalar, 6, 1> e;
+      e.template head<3>() = position.template head<3>().template cast<Scalar>() - terms.x.template head<3>();
+      e.template tail<3>() = orientationError<Scalar>(orientation(), terms.R);
+      return e;
+    } else {
+      return position.template cast<Scalar>() - terms.x;
+    }
   }
 };
 using EndEffectorTarget = EndEffectorTargetTpl<2>;
@@ -216,9 +240,7 @@ struct RnsPinvLawTpl {
     const int n = terms.nj();
     if (start.size() != D + n) throw ControlError("rns_pinv law evaluated without the phase state begin() returns");
     const auto& J = farTaskJacobian(terms, ws);
-    Eigen::Matrix<Scalar, D, 1> p, v, a;
-    quinticTrajectory(start.template head<D>(), target.position, path_time, t, p, v, a);
-    const Eigen::Matrix<Scalar, D, 1> ve = v + Scalar(gain) * (p - terms.x);
+    const Eigen::Matrix<Scalar, D, 1> ve = pathVelocity(terms, start, t);
     dtheta.resize(n);
     rnsPinvRates(J, ve, Scalar(damping), dtheta);
     if (posture_gain > 0) {
@@ -234,6 +256,31 @@ struct RnsPinvLawTpl {
   const Eigen::Matrix<double, D, Eigen::Dynamic>& taskJacobian(const TaskTermsTpl<double, D>& terms,
                                                                TaskWorkspaceTpl<double, D>& ws) const {
     return farTaskJacobian(terms, ws);
+  }
+  /// The commanded task velocity v_path + K (x_path - x_e). Pose tasks: the position as
+  /// above, the orientation along the slerp R_path = exp(s(t) e0) R_0 (e0 the rotation
+  /// vector of R_des R_0^T, s the quintic blend 0 -> 1) with angular velocity ds/dt e0,
+  /// plus K orientationError(R_path, R_e).
+  template <typename Scalar>
+  Eigen::Matrix<Scalar, D, 1> pathVelocity(const TaskTermsTpl<Scalar, D>& terms, const PhaseState& start,
+                                           const Scalar& t) const {
+    constexpr int P = D == 6 ? 3 : D;  // the point's dimension
+    Eigen::Matrix<Scalar, P, 1> p, v, a;
+    quinticTrajectory(start.template head<P>(), target.position.template head<P>(), path_time, t, p, v, a);
+    Eigen::Matrix<Scalar, D, 1> ve;
+    ve.template head<P>() = v + Scalar(gain) * (p - terms.x.template head<P>());
+    if constexpr (D == 6) {
+      const Eigen::Matrix3d R0 = spatial::rotationVectorToMatrix<double>(start.template segment<3>(3));
+      const Eigen::Vector3d e0 = orientationError<double>(target.orientation(), R0);
+      Eigen::Matrix<Scalar, 1, 1> sp, sv, sa;
+      quinticTrajectory(Eigen::Matrix<double, 1, 1>::Zero(), Eigen::Matrix<double, 1, 1>::Ones(), path_time, t, sp,
+                        sv, sa);
+      const Eigen::Matrix<Scalar, 3, 1> es = e0.template cast<Scalar>() * sp(0);
+      const Eigen::Matrix<Scalar, 3, 3> Rpath = spatial::rotationVectorToMatrix<Scalar>(es) * R0.template cast<Scalar>();
+      ve.template tail<3>() = e0.template cast<Scalar>() * sv(0) +
+                              Scalar(gain) * spatial::matrixToRotationVector<Scalar>((Rpath * terms.R.transpose()).eval());
+    }
+    return ve;
   }
 };
 
@@ -333,6 +380,13 @@ using FarTransposeLaw = FarTransposeLawTpl<3>;
 using RnsPinvLaw = RnsPinvLawTpl<3>;
 using SplitPtpLaw = SplitPtpLawTpl<3>;
 using RnsJointPtpLaw = RnsJointPtpLawTpl<3>;
+/// Pose tasks (task dimension 6: position and orientation, J_FAR 6 x n): eqs. (4), (6), (8).
+using PoseTarget = EndEffectorTargetTpl<6>;
+template <typename Scalar>
+using PoseWorkspaceTpl = rnsim::LawWorkspaceTpl<Scalar, 6, 3>;
+using PoseFarTransposeLaw = FarTransposeLawTpl<6>;
+using PoseRnsPinvLaw = RnsPinvLawTpl<6>;
+using PoseSplitPtpLaw = SplitPtpLawTpl<6>;
 }  // namespace spatial
 
 }  // namespace rnsim

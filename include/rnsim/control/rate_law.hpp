@@ -17,7 +17,7 @@ namespace rnsim {
 using DualD = Dual<double>;
 using VectorXdual = Eigen::Matrix<DualD, Eigen::Dynamic, 1>;
 
-/// A joint-rate law of task dimension D (2 planar, 3 spatial), type-erased. Pure: every
+/// A joint-rate law of task dimension D (2 planar, 3 spatial position, 6 spatial pose), type-erased. Pure: every
 /// method is const; what a phase needs to remember lives in the PhaseState that begin()
 /// returns.
 template <int D>
@@ -55,6 +55,8 @@ using RateLaw = RateLawTpl<2>;
 namespace spatial {
 /// The spatial laws' interface (position tasks).
 using RateLaw = RateLawTpl<3>;
+/// The spatial pose laws' interface (position and orientation tasks, J_FAR 6 x n).
+using PoseRateLaw = RateLawTpl<6>;
 }  // namespace spatial
 
 namespace detail {

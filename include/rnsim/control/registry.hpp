@@ -41,6 +41,7 @@ struct ParamSpec {
 
 /// Default goal tolerances: end-effector goals [m], joint goals [deg] (plan units).
 constexpr double kDefaultEndEffectorTolerance = 1e-3;
+constexpr double kDefaultOrientationToleranceDeg = 0.1;  ///< spatial pose goals [deg]
 constexpr double kDefaultJointToleranceDeg = 0.1;
 
 /// What kind of `goal` mapping a controller takes.

@@ -86,7 +86,7 @@ void farJacobian(const Eigen::MatrixBase<DJ>& Jv, const Eigen::MatrixBase<DP>& P
   const_cast<Eigen::MatrixBase<DO>&>(J_out).noalias() = Jv * P;
 }
 
-/// Damped least-squares inverse applied to a task vector (D = 2 or 3, fixed at compile
+/// Damped least-squares inverse applied to a task vector (D = 2, 3 or 6, fixed at compile
 /// time): J^T (J J^T + lambda^2 I)^-1 v. With lambda = 0 and J of full row rank this is
 /// pinv(J) v. The D x D system is solved by an LDL^T factorisation (Cholesky without
 /// square roots: backward stable for the symmetric positive semi-definite J J^T + lambda^2 I,
@@ -98,7 +98,7 @@ void dampedPinvApply(const Eigen::MatrixBase<DJ>& J, const Eigen::MatrixBase<DV>
                      typename DJ::Scalar lambda, const Eigen::MatrixBase<DO>& out_) {
   using Scalar = typename DJ::Scalar;
   constexpr int D = DJ::RowsAtCompileTime;
-  static_assert(D == 2 || D == 3, "dampedPinvApply: the task dimension must be 2 or 3 at compile time");
+  static_assert(D >= 1, "dampedPinvApply: the task dimension must be fixed at compile time");
   auto& out = const_cast<Eigen::MatrixBase<DO>&>(out_);
   RNSIM_CHECK_ARGUMENT_SIZE("dampedPinvApply", "v", v.size(), D);
   Eigen::Matrix<Scalar, D, D> A = J * J.transpose();

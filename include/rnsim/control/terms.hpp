@@ -24,7 +24,9 @@ inline const char* taskFrameName(TaskFrame f) { return f == TaskFrame::A ? "A" :
 
 /// The floating-base terms every reactionless law needs, at one state.
 /// @tparam RotDim rotational dimension of the base: 1 (planar), 3 (spatial).
-/// @tparam TaskDim dimension of the task point: 2 (planar), 3 (spatial position).
+/// @tparam TaskDim dimension of the task: 2 (planar point), 3 (spatial position), 6
+/// (spatial pose: x = [position; rotation vector of R], J = [J_v; J_w], the angular rows
+/// giving the end-effector's angular velocity in @c frame with the base attitude held).
 /// Sizes are fixed at construction (n joints); filling them does not allocate.
 template <typename Scalar, int RotDim, int TaskDim = (RotDim == 1 ? 2 : 3)>
 struct FloatingBaseTermsTpl {
@@ -42,20 +44,23 @@ struct FloatingBaseTermsTpl {
   TaskFrame frame = TaskFrame::Inertial;  ///< frame of x and J
   TaskVector x;          ///< task point (end-effector) in @c frame [m]
   TaskJacobian J;        ///< dx/dtheta in @c frame with the base attitude held (TaskDim x n)
+  Eigen::Matrix<Scalar, 3, 3> R;  ///< pose tasks (TaskDim 6): the end-effector's orientation in @c frame
 
   /// Allocates the terms for @p n joints (all zero).
   explicit FloatingBaseTermsTpl(int n = 0)
       : theta(VectorX::Zero(n)), Hw(RotMatrix::Zero()), Hwm(Coupling::Zero(RotDim, n)),
-        x(TaskVector::Zero()), J(TaskJacobian::Zero(TaskDim, n)) {}
+        x(TaskVector::Zero()), J(TaskJacobian::Zero(TaskDim, n)), R(Eigen::Matrix<Scalar, 3, 3>::Identity()) {}
   /// Number of joints n.
   int nj() const { return static_cast<int>(theta.size()); }
 };
 
 /// Rotational dimension of the base for a task of dimension @p TaskDim (the laws are
-/// templated on the task dimension): 1 for planar (2), 3 for spatial position tasks (3).
+/// templated on the task dimension): 1 for planar (2), 3 for spatial position (3) and
+/// pose (6) tasks.
 template <int TaskDim>
 constexpr int rotDimOfTask() {
-  static_assert(TaskDim == 2 || TaskDim == 3, "task dimension 2 (planar) or 3 (spatial position)");
+  static_assert(TaskDim == 2 || TaskDim == 3 || TaskDim == 6,
+                "task dimension 2 (planar), 3 (spatial position) or 6 (spatial pose)");
   return TaskDim == 2 ? 1 : 3;
 }
 
@@ -72,5 +77,10 @@ using PlanarTerms = PlanarTermsTpl<double>;
 template <typename Scalar>
 using SpatialTermsTpl = FloatingBaseTermsTpl<Scalar, 3, 3>;
 using SpatialTerms = SpatialTermsTpl<double>;
+
+/// Spatial pose terms (rotational dimension 3, task dimension 6: position and orientation).
+template <typename Scalar>
+using PoseTermsTpl = FloatingBaseTermsTpl<Scalar, 3, 6>;
+using PoseTerms = PoseTermsTpl<double>;
 
 }  // namespace rnsim

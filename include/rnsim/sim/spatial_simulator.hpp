@@ -62,6 +62,9 @@ struct TorquePhase {
   Eigen::VectorXd wheel_torque;       ///< motor torque of each wheel (dim nw) [N m]; clipped at the wheel's limit
   Payload payload;                    ///< attached at the phase start (frame -1: none)
   std::shared_ptr<const RateLaw> rate_law;  ///< Rate: the law (control/laws.hpp, task dimension 3)
+  /// Rate, instead of rate_law: a pose law (task dimension 6: end-effector position and
+  /// orientation, control/laws.hpp's spatial::Pose* laws).
+  std::shared_ptr<const PoseRateLaw> pose_law;
   /// Rate, dynamic mode: the wheels hold the phase-start attitude by the three-axis law of
   /// control/wheel.hpp (feed-forward of the joints' reaction, PD on the attitude error,
   /// pseudo-inverse allocation), each wheel saturated at its max_torque, and a wheel at its
@@ -71,10 +74,17 @@ struct TorquePhase {
   bool wheel_attitude = false;
   WheelAttitudeParams wheel_gains;
   double goal_tolerance = 1e-3;       ///< Rate with an end-effector target: reached within this [m]
+  double orientation_tolerance = 1e-3;  ///< pose_law: and the orientation within this [rad]
   /// Controller name for reports ("torque", "joint_pd" or the rate law's kind).
   std::string controllerName() const {
-    return law == Law::OpenLoop ? "torque" : law == Law::JointPd ? "joint_pd" : rate_law ? rate_law->kind() : "rate";
+    return law == Law::OpenLoop ? "torque"
+           : law == Law::JointPd ? "joint_pd"
+           : rate_law            ? rate_law->kind()
+           : pose_law            ? pose_law->kind()
+                                 : "rate";
   }
+  /// Rate: the law's frame and whether it has an end-effector target (of either law).
+  bool hasTarget() const { return law == Law::Rate && (rate_law ? rate_law->target() != nullptr : pose_law && pose_law->target() != nullptr); }
 };
 
 /// Simulation settings.
@@ -124,6 +134,8 @@ struct Sample {
   /// singular value of the law's task Jacobian (J_FAR, J^ or J_v) [m]; NaN otherwise.
   double ee_error = std::numeric_limits<double>::quiet_NaN();
   double sigma_min = std::numeric_limits<double>::quiet_NaN();
+  /// Pose laws: the rotation angle from the end-effector's orientation to the target's [rad]; NaN otherwise.
+  double ee_orientation_error = std::numeric_limits<double>::quiet_NaN();
   double momentum_scale = 0;  ///< sum over bodies of |I w| + |m (c - g) x cdot| + sum |h_k| [N m s] (drift reference)
 };
 
@@ -140,7 +152,9 @@ struct PhaseReport {
   double max_quaternion_norm_error = 0;  ///< max ||q| - 1|
   double final_joint_error = std::numeric_limits<double>::quiet_NaN();  ///< joint goals: max |goal - theta| at the end
   double final_ee_error = std::numeric_limits<double>::quiet_NaN();     ///< Rate with a target: |x_des - x_e| at the end [m]
-  bool goal_reached = true;            ///< Rate with a target: final_ee_error <= goal_tolerance
+  /// Pose laws: the rotation angle from the end-effector's orientation to the target's at the end [rad].
+  double final_orientation_error = std::numeric_limits<double>::quiet_NaN();
+  bool goal_reached = true;            ///< Rate with a target: final_ee_error <= goal_tolerance (and the orientation's)
   /// Rate with a target not reached: the transposed-Jacobian drive |J^T dx| vanishes
   /// relative to |dx| at the end (isStalled with SimOptions::stall_rel_tol): the law is at
   /// an equilibrium short of its target. final_drive is |J^T dx| there [m^2].

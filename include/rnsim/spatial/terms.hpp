@@ -12,6 +12,8 @@ namespace rnsim::spatial {
 
 using rnsim::SpatialTerms;     // FloatingBaseTermsTpl<double, 3, 3>
 using rnsim::SpatialTermsTpl;
+using rnsim::PoseTerms;        // FloatingBaseTermsTpl<double, 3, 6>
+using rnsim::PoseTermsTpl;
 
 /// The body whose joint origin is frame {A}'s origin for frame @p frame: the first moving
 /// joint on the path from the base to the frame's body (CONVENTIONS.md's joint 1). Throws
@@ -41,11 +43,17 @@ int frameABody(const ModelTpl<Scalar>& model, int frame) {
 ///    its parent, fixed to the base), J =
 ///    R_b^T times the joint columns of the frame Jacobian: the arm's own Jacobian (frame
 ///    {A} moves with the base, so neither base translation nor attitude enter).
+///  - pose terms (PoseTermsTpl, TaskDim 6) also: R, the frame's orientation (inertial, or
+///    R_b^T R_e in {A}), x.tail(3) its rotation vector, and the angular rows of J: the
+///    joint columns of the frame Jacobian's angular rows (times R_b^T in {A}); the base
+///    translation does not turn the end-effector, so nothing is eliminated there.
 /// Leaves in @p data what reducedAngularTerms computes and data.J (the frame Jacobian).
 /// Allocation-free.
-template <typename Scalar, typename DS, typename DG>
+template <typename Scalar, int TaskDim, typename DS, typename DG>
 void computeFloatingBaseTerms(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const Eigen::MatrixBase<DS>& s,
-                              const Eigen::MatrixBase<DG>& g, TaskFrame frame, SpatialTermsTpl<Scalar>& terms) {
+                              const Eigen::MatrixBase<DG>& g, TaskFrame frame,
+                              FloatingBaseTermsTpl<Scalar, 3, TaskDim>& terms) {
+  static_assert(TaskDim == 3 || TaskDim == 6, "spatial terms: position (3) or pose (6) tasks");
   const int n = model.nj();
   RNSIM_CHECK_ARGUMENT_SIZE("spatial::computeFloatingBaseTerms", "terms (joints)", terms.nj(), n);
   reducedAngularTerms(model, data, s, g);  // checks the sizes of s and g
@@ -55,18 +63,33 @@ void computeFloatingBaseTerms(const ModelTpl<Scalar>& model, DataTpl<Scalar>& da
   terms.frame = frame;
   const int ee = model.ee_frame;
   frameJacobian(model, data, ee, data.J);
+  auto x = terms.x.template head<3>();
+  auto J = terms.J.template topRows<3>();
+  const Matrix3Tpl<Scalar>& R0 = data.R[0];
   if (frame == TaskFrame::Inertial) {
-    terms.x = framePosition(model, data, ee);
+    x = framePosition(model, data, ee);
     const Matrix3Tpl<Scalar> Jb = data.J.template block<3, 3>(0, 0) / data.mass;  // base translation columns / M
-    terms.J = data.J.block(0, 6, 3, n);
-    terms.J.noalias() -= Jb * data.H.block(0, 6, 3, n);  // P = 0: v_b = -H_v,theta theta_dot / M
+    J = data.J.block(0, 6, 3, n);
+    J.noalias() -= Jb * data.H.block(0, 6, 3, n);  // P = 0: v_b = -H_v,theta theta_dot / M
   } else {
     const BodyTpl<Scalar>& b = model.bodies[static_cast<size_t>(frameABody(model, ee))];
-    const Matrix3Tpl<Scalar>& R0 = data.R[0];
     // joint 1's origin on its parent (fixed to the base; a prismatic joint 1 moves its body's origin)
     const Vector3Tpl<Scalar> o1 = data.p[b.parent] + data.R[b.parent] * b.joint_origin;
-    terms.x.noalias() = R0.transpose() * (framePosition(model, data, ee) - data.base_position - o1);
-    terms.J.noalias() = R0.transpose() * data.J.block(0, 6, 3, n);
+    x.noalias() = R0.transpose() * (framePosition(model, data, ee) - data.base_position - o1);
+    J.noalias() = R0.transpose() * data.J.block(0, 6, 3, n);
+  }
+  if constexpr (TaskDim == 6) {
+    const FrameTpl<Scalar>& f = model.frames[static_cast<size_t>(ee)];
+    const Matrix3Tpl<Scalar> Re = data.R[f.body] * f.rotation;
+    auto Jw = terms.J.template bottomRows<3>();
+    if (frame == TaskFrame::Inertial) {
+      terms.R = Re;
+      Jw = data.J.block(3, 6, 3, n);
+    } else {
+      terms.R.noalias() = R0.transpose() * Re;
+      Jw.noalias() = R0.transpose() * data.J.block(3, 6, 3, n);
+    }
+    terms.x.template tail<3>() = matrixToRotationVector<Scalar>(terms.R);
   }
 }
 

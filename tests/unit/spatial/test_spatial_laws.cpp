@@ -4,11 +4,14 @@
 // P_RNS is symmetric and idempotent with the RNS of dimension n - 3; the stall sets of
 // eqs. (6) and (8) coincide (J_FAR^T dx = G (G^T G)^-1 J^^T dx); the Dual evaluation is
 // the derivative along the motion; integrating the laws keeps the base still; eq. (4)'s
-// secondary joint task stays in the part of the RNS the path leaves free; the
+// secondary joint task stays in the part of the RNS the path leaves free; pose tasks (6 x n
+// J_FAR: the angular rows against finite differences, every pose law reactionless and
+// Dual-evaluable at >= 200 states, eq. (4) reaching a pose on 10-joint chains); the
 // planar robot through the spatial laws gives the planar laws' rates.
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
 #include "random_tree.hpp"
@@ -420,3 +423,232 @@ TEST(SpatialLaws, PlanarRobotThroughTheSpatialLawsGivesThePlanarRates) {
 }
 
 }  // namespace
+
+// ---- pose tasks (task dimension 6: position and orientation) ----
+
+namespace {
+
+// R(theta) of the end-effector in frame f at s with one joint moved by h
+Eigen::Matrix3d poseAt(const sp::Model& m, sp::Data& d, Eigen::VectorXd s, int k, double h, TaskFrame f) {
+  s(4 + k) += h;
+  sp::PoseTerms t(m.nj());
+  sp::computeFloatingBaseTerms(m, d, s, Eigen::Vector3d::Zero(), f, t);
+  return t.R;
+}
+
+// A serial chain of n revolute joints with random axes on a 500 kg base (a random tree's
+// tool rarely hangs below 6 joints, and a 6-D task needs them).
+sp::Model randomChain(int n, unsigned seed) {
+  std::mt19937 g(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), mass(2.0, 20.0);
+  sp::ModelBuilder b("chain", "base", 500.0, Eigen::Vector3d(0.1, -0.05, 0.02), rnsim_test::randomInertia(g, 150.0));
+  for (int i = 1; i <= n; ++i) {
+    sp::BodySpec s;
+    s.name = "b" + std::to_string(i);
+    s.parent = i == 1 ? "base" : "b" + std::to_string(i - 1);
+    s.joint_name = "j" + std::to_string(i);
+    s.joint = rnsim::JointType::Revolute;
+    s.joint_origin = Eigen::Vector3d(u(g), u(g), 1.0) * 0.3;
+    s.axis = Eigen::Vector3d(u(g), u(g), u(g)).normalized();
+    s.mass = mass(g);
+    s.com = Eigen::Vector3d(u(g), u(g), u(g)) * 0.15;
+    s.inertia = rnsim_test::randomInertia(g, 0.05 * s.mass);
+    b.addBody(s);
+  }
+  b.addFrame("tool", "b" + std::to_string(n), Eigen::Vector3d(0.1, 0, 0.2), sp::rpyToMatrix<double>(0.3, -0.2, 1.0));
+  b.selectEndEffector("tool");
+  return b.build();
+}
+
+// Every pose law at a state, for that state's terms.
+std::vector<std::shared_ptr<const sp::PoseRateLaw>> poseLawsFor(const sp::PoseTerms& ti, const sp::PoseTerms& tA,
+                                                                std::mt19937& g) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  auto offset = [&](const Eigen::Matrix<double, 6, 1>& x) {  // 0.2 m and about 0.3 rad away
+    Eigen::Matrix<double, 6, 1> t;
+    t.head<3>() = x.head<3>() + 0.2 * Eigen::Vector3d(u(g), u(g), u(g));
+    const Eigen::Matrix3d R = sp::rotationVectorToMatrix<double>(Eigen::Vector3d(0.3 * u(g), 0.3 * u(g), 0.3 * u(g))) *
+                              sp::rotationVectorToMatrix<double>(x.tail<3>().eval());
+    t.tail<3>() = sp::matrixToRotationVector<double>(R);
+    return t;
+  };
+  std::vector<std::shared_ptr<const sp::PoseRateLaw>> laws;
+  sp::PoseFarTransposeLaw far;
+  far.target = {TaskFrame::Inertial, offset(ti.x)};
+  laws.push_back(rnsim::makeLaw(far));
+  far.target = {TaskFrame::A, offset(tA.x)};
+  laws.push_back(rnsim::makeLaw(far));
+  sp::PoseRnsPinvLaw pinv;
+  pinv.target = {TaskFrame::Inertial, offset(ti.x)};
+  pinv.damping = 0.05;
+  laws.push_back(rnsim::makeLaw(pinv));
+  sp::PoseSplitPtpLaw split;
+  split.attitude_joints = rnsim::bestAttitudeJoints<3>(ti.Hwm);
+  split.target = {TaskFrame::A, offset(tA.x)};
+  split.ramp_time = 0;
+  laws.push_back(rnsim::makeLaw(split));
+  return laws;
+}
+
+}  // namespace
+
+// The pose terms: the position rows are the position terms', R is the frame's orientation,
+// the angular rows match finite differences of R (base attitude held), in both frames.
+TEST(SpatialPose, TermsMatchThePositionTermsAndFiniteDifferences) {
+  double worst_rows = 0, worst_fd = 0;
+  for (unsigned r = 0; r < 8; ++r) {
+    const sp::Model m = randomRobot(r + 100);
+    sp::Data d(m);
+    const int n = m.nj();
+    const Eigen::VectorXd s = reducedPositions(m, 40 + r);
+    for (TaskFrame f : {TaskFrame::Inertial, TaskFrame::A}) {
+      sp::SpatialTerms t3(n);
+      sp::PoseTerms t6(n);
+      sp::computeFloatingBaseTerms(m, d, s, Eigen::Vector3d::Zero(), f, t3);
+      sp::computeFloatingBaseTerms(m, d, s, Eigen::Vector3d::Zero(), f, t6);
+      worst_rows = std::max({worst_rows, (t6.x.head<3>() - t3.x).norm(), (t6.J.topRows<3>() - t3.J).norm(),
+                             (sp::rotationVectorToMatrix<double>(t6.x.tail<3>().eval()) - t6.R).norm()});
+      for (int k = 0; k < n; ++k) {
+        const double h = 1e-6;
+        const Eigen::Matrix3d dR = poseAt(m, d, s, k, h, f) * poseAt(m, d, s, k, -h, f).transpose();
+        const Eigen::Vector3d fd = sp::matrixToRotationVector<double>(dR) / (2 * h);
+        worst_fd = std::max(worst_fd, (fd - t6.J.bottomRows<3>().col(k)).norm() / (1 + fd.norm()));
+      }
+    }
+  }
+  EXPECT_LT(worst_rows, 1e-13);
+  EXPECT_LT(worst_fd, 1e-8);
+  // the orientation error of a turn about z by 0.4 rad is 0.4 z
+  const Eigen::Matrix3d R = sp::rotationVectorToMatrix<double>(Eigen::Vector3d(0.1, -0.3, 0.2));
+  const Eigen::Matrix3d Rd = sp::rotationVectorToMatrix<double>(Eigen::Vector3d(0, 0, 0.4)) * R;
+  EXPECT_LT((rnsim::orientationError<double>(Rd, R) - Eigen::Vector3d(0, 0, 0.4)).norm(), 1e-15);
+}
+
+// Every pose law at >= 200 random states: reactionless (H~_wm theta_dot = 0), its Dual
+// evaluation the derivative along the motion, and the stall sets of (6) and (8) coincide.
+TEST(SpatialPose, PoseLawsAreReactionlessAndDualEvaluable) {
+  int states = 0;
+  double worst = 0, worst_dual = 0, worst_stall = 0;
+  std::mt19937 g(17);
+  for (unsigned r = 0; r < 10; ++r) {
+    const sp::Model m = randomRobot(r + 120);
+    const sp::ModelTpl<DualD> dm = m.cast<DualD>();
+    sp::Data d(m);
+    sp::DataTpl<DualD> dd(dm);
+    const int n = m.nj();
+    for (unsigned k = 0; k < 21; ++k, ++states) {
+      const Eigen::VectorXd s = reducedPositions(m, 5000 * r + k);
+      sp::PoseTerms ti(n), tA(n);
+      sp::computeFloatingBaseTerms(m, d, s, Eigen::Vector3d::Zero(), TaskFrame::Inertial, ti);
+      sp::computeFloatingBaseTerms(m, d, s, Eigen::Vector3d::Zero(), TaskFrame::A, tA);
+      sp::PoseWorkspaceTpl<double> ws(n);
+      const Eigen::VectorXd thd = Eigen::VectorXd::Random(n) * 0.3;
+      Eigen::Matrix<DualD, Eigen::Dynamic, 1> sd(4 + n);
+      for (int i = 0; i < 4; ++i) sd(i) = DualD(s(i), 0.0);  // base attitude held
+      for (int j = 0; j < n; ++j) sd(4 + j) = DualD(s(4 + j), thd(j));
+      for (const auto& law : poseLawsFor(ti, tA, g)) {
+        const TaskFrame f = law->taskFrame();
+        const sp::PoseTerms& t = f == TaskFrame::A ? tA : ti;
+        const rnsim::PhaseState st = law->begin(t);
+        Eigen::VectorXd dth(n);
+        law->rates(t, st, 0.7, ws, dth);
+        ASSERT_GT(dth.norm(), 0) << law->kind();
+        const double e = (ti.Hwm * dth).norm() / (ti.Hwm.norm() * dth.norm());
+        EXPECT_LT(e, 1e-10) << law->kind() << " robot " << r << " state " << k;
+        worst = std::max(worst, e);
+        if (k % 5) continue;  // the Dual check at every fifth state
+        sp::PoseTermsTpl<DualD> dt(n);
+        sp::computeFloatingBaseTerms(dm, dd, sd, Eigen::Matrix<DualD, 3, 1>::Zero(), f, dt);
+        sp::PoseWorkspaceTpl<DualD> dws(n);
+        rnsim::VectorXdual dcmd(n);
+        law->rates(dt, st, DualD(0.7, 1.0), dws, dcmd);
+        const double h = 1e-6;
+        Eigen::VectorXd sp_ = s, sm = s, cp(n), cm(n);
+        sp_.tail(n) += h * thd;
+        sm.tail(n) -= h * thd;
+        sp::PoseTerms tp(n), tm(n);
+        sp::computeFloatingBaseTerms(m, d, sp_, Eigen::Vector3d::Zero(), f, tp);
+        sp::computeFloatingBaseTerms(m, d, sm, Eigen::Vector3d::Zero(), f, tm);
+        law->rates(tp, st, 0.7 + h, ws, cp);
+        law->rates(tm, st, 0.7 - h, ws, cm);
+        Eigen::VectorXd an(n);
+        for (int j = 0; j < n; ++j) an(j) = dcmd(j).d;
+        worst_dual = std::max(worst_dual, ((cp - cm) / (2 * h) - an).norm() / (1 + an.norm()));
+      }
+      sp::PoseSplitPtpLaw split;
+      split.attitude_joints = rnsim::bestAttitudeJoints<3>(tA.Hwm);
+      const Eigen::Matrix<double, 6, Eigen::Dynamic> Jhat = split.taskJacobian(tA, ws);
+      const Eigen::MatrixXd G = ws.G;
+      sp::PoseFarTransposeLaw far;
+      const Eigen::Matrix<double, 6, Eigen::Dynamic> Jfar = far.taskJacobian(tA, ws);
+      const Eigen::Matrix<double, 6, 1> dx = Eigen::Matrix<double, 6, 1>::Random();
+      const Eigen::VectorXd lhs = Jfar.transpose() * dx;
+      const Eigen::VectorXd rhs = G * (G.transpose() * G).ldlt().solve(Jhat.transpose() * dx);
+      worst_stall = std::max(worst_stall, (lhs - rhs).norm() / (lhs.norm() + 1e-300));
+    }
+  }
+  EXPECT_GE(states, 200);
+  EXPECT_LT(worst_dual, 1e-6);
+  EXPECT_LT(worst_stall, 1e-9);
+  RecordProperty("worst_relative_reaction", rnsim_test::sci(worst));
+  RecordProperty("worst_dual", rnsim_test::sci(worst_dual));
+}
+
+// Eq. (4) with a pose task on a 10-joint robot (RNS of dimension 7 >= 6): integrated with
+// zero angular momentum (RK4), the end-effector reaches the target position and
+// orientation along the straight line and the slerp while the base does not turn.
+TEST(SpatialPose, ResolvedRatesReachAPoseWithoutTurningTheBase) {
+  int robots = 0;
+  for (unsigned seed = 0; robots < 3 && seed < 50; ++seed) {
+    const sp::Model m = randomChain(10, 7000 + seed);
+    sp::Data d(m);
+    const int n = m.nj();
+    const Eigen::VectorXd s0 = reducedPositions(m, 9 + seed);
+    sp::PoseTerms t(n);
+    sp::computeFloatingBaseTerms(m, d, s0, Eigen::Vector3d::Zero(), TaskFrame::Inertial, t);
+    sp::PoseRnsPinvLaw law;
+    law.path_time = 1.0;
+    sp::PoseWorkspaceTpl<double> ws(n);
+    {  // well-conditioned starts of the 6 x n J_FAR only
+      const Eigen::Matrix<double, 6, Eigen::Dynamic> J = law.taskJacobian(t, ws);
+      const Eigen::Matrix<double, 6, 6> A = J * J.transpose();
+      const auto ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>>(A, Eigen::EigenvaluesOnly).eigenvalues();
+      if (!(ev(0) > 1e-3 * ev(5))) continue;
+    }
+    ++robots;
+    const Eigen::Matrix3d Rd = sp::rotationVectorToMatrix<double>(Eigen::Vector3d(0.08, -0.05, 0.06)) * t.R;
+    law.target.position << t.x.head<3>() + Eigen::Vector3d(0.02, -0.01, 0.015), sp::matrixToRotationVector<double>(Rd);
+    const rnsim::PhaseState st = law.begin(t);
+    Eigen::VectorXd dth(n), s = s0;
+    Eigen::Vector3d wb;
+    double worst_w = 0;
+    auto deriv = [&](double time, const Eigen::VectorXd& y) {
+      sp::computeFloatingBaseTerms(m, d, y, Eigen::Vector3d::Zero(), TaskFrame::Inertial, t);
+      law.rates(t, st, time, ws, dth);
+      wb = -t.Hw.ldlt().solve(t.Hwm * dth);
+      worst_w = std::max(worst_w, wb.norm());
+      return dth;
+    };
+    const double dt = 2e-3;
+    for (int step = 0; step < 750; ++step) {  // 1.5 s: the path and 0.5 s of hold (joints only: w_b ~ 0)
+      const double t0 = step * dt;
+      const Eigen::VectorXd k1 = deriv(t0, s);
+      Eigen::VectorXd y = s;
+      y.tail(n) += 0.5 * dt * k1;
+      const Eigen::VectorXd k2 = deriv(t0 + 0.5 * dt, y);
+      y = s;
+      y.tail(n) += 0.5 * dt * k2;
+      const Eigen::VectorXd k3 = deriv(t0 + 0.5 * dt, y);
+      y = s;
+      y.tail(n) += dt * k3;
+      const Eigen::VectorXd k4 = deriv(t0 + dt, y);
+      s.tail(n) += dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+    }
+    sp::computeFloatingBaseTerms(m, d, s, Eigen::Vector3d::Zero(), TaskFrame::Inertial, t);
+    const Eigen::Matrix<double, 6, 1> e = law.target.error(t);
+    EXPECT_LT(e.head<3>().norm(), 1e-6) << "seed " << seed;
+    EXPECT_LT(e.tail<3>().norm(), 1e-6) << "seed " << seed;
+    EXPECT_LT(worst_w, 1e-10) << "seed " << seed;  // the base never turns: attitude held exactly
+  }
+  EXPECT_EQ(robots, 3);
+}

@@ -1,0 +1,9 @@
+# bad: orientation_rpy_deg and quaternion in one goal
+name: sp_pose_both
+model: {urdf: chain10.urdf}
+initial: {joints_deg: [0, 30, 10, -60, 20, 40, -20, 30, 10, 20]}
+phases:
+  - name: ptp
+    duration: 5
+    controller: far_transpose
+    goal: {ee: [0.35, -0.1, 2.0], orientation_rpy_deg: [0, 45, 0], quaternion: [0, 0, 0, 1], frame: A}
