@@ -38,10 +38,11 @@ TrajectoryColumns::TrajectoryColumns(const Model& m, const std::vector<TorquePha
   for (const char* c : {"com_x_m", "com_y_m", "com_z_m", "P_x_Ns", "P_y_Ns", "P_z_Ns", "L_x_Nms", "L_y_Nms", "L_z_Nms",
                         "P_drift_Ns", "L_drift_Nms", "energy_J", "quat_norm_error"})
     names_.push_back(c);
-  // rate-law phases with an end-effector target (empty elsewhere)
-  for (const char* c : {"ee_error_m", "sigma_min_m", "ee_orientation_error_deg"}) names_.push_back(c);
+  // rate-law phases with an end-effector target (empty elsewhere; the target inertial)
+  for (const char* c : {"ee_error_m", "sigma_min_m", "ee_orientation_error_deg", "target_x_m", "target_y_m", "target_z_m"})
+    names_.push_back(c);
   empty_if_nan_.assign(names_.size(), 0);
-  for (size_t i = names_.size() - 3; i < names_.size(); ++i) empty_if_nan_[i] = 1;
+  for (size_t i = names_.size() - 6; i < names_.size(); ++i) empty_if_nan_[i] = 1;
   for (const TorquePhase& p : phases) phase_fields_.push_back(csvField(p.name));
 }
 
@@ -78,6 +79,7 @@ void TrajectoryColumns::values(const Sample& s, double* o) {
   *o++ = s.ee_error;
   *o++ = s.sigma_min;
   *o++ = s.ee_orientation_error * kRad2Deg;
+  for (int i = 0; i < 3; ++i) *o++ = s.target(i);
 }
 
 void TrajectoryColumns::formatRow(const double* v, std::string& o) const {
@@ -137,7 +139,8 @@ std::string formatReport(const Plan& plan, const SimResult& r) {
         << "\n";
     if (!std::isnan(p.min_sigma))
       o << "task: phase '" << p.name << "': smallest singular value of the law's Jacobian " << num(p.min_sigma, 3)
-        << " m, peak joint rate " << num(p.peak_joint_rate * 180 / M_PI, 3) << " deg/s\n";
+        << " m, manipulability " << num(p.min_manipulability, 3) << " (minima), peak joint rate "
+        << num(p.peak_joint_rate * 180 / M_PI, 3) << " deg/s\n";
   }
   for (const PhaseReport& p : r.phases)
     if (p.wheel_momentum_exceeded)
@@ -154,6 +157,7 @@ std::string reportJson(const Plan& plan, const SimResult& r, const std::string& 
   auto n = [](double v) { return jsonNum(v); };
   std::ostringstream o;
   o << "{\n  \"rnsim_version\": " << q(RNSIM_VERSION_STRING) << ",\n  \"plan\": " << q(plan.name) << ",\n  \"backend\": \"spatial\""
+    << ",\n  \"end_effector\": " << q(plan.model.frames[static_cast<size_t>(plan.model.ee_frame)].name)
     << ",\n  \"formulation\": " << q(formulationName(plan.options.formulation)) << ",\n  \"mode\": "
     << q(simModeName(plan.options.mode)) << ",\n  \"csv\": " << (csv_path.empty() ? "null" : q(csv_path))
     << ",\n  \"phases\": [";
@@ -168,7 +172,8 @@ std::string reportJson(const Plan& plan, const SimResult& r, const std::string& 
       << ", \"final_ee_error_m\": " << n(p.final_ee_error)
       << ", \"final_orientation_error_deg\": " << n(p.final_orientation_error * kRad2Deg) << ", \"goal_reached\": " << (p.goal_reached ? "true" : "false")
       << ", \"stalled\": " << (p.stalled ? "true" : "false") << ", \"final_drive_m2\": " << n(p.final_drive)
-      << ", \"min_sigma_m\": " << n(p.min_sigma) << ", \"peak_joint_rate_deg_s\": " << n(p.peak_joint_rate * 180 / M_PI)
+      << ", \"min_sigma_m\": " << n(p.min_sigma) << ", \"min_manipulability\": " << n(p.min_manipulability)
+      << ", \"peak_joint_rate_deg_s\": " << n(p.peak_joint_rate * 180 / M_PI)
       << ", \"peak_wheel_torque_Nm\": " << n(p.peak_wheel_torque) << ", \"peak_wheel_momentum_Nms\": " << n(p.peak_wheel_momentum)
       << ", \"wheel_momentum_exceeded\": " << (p.wheel_momentum_exceeded ? "true" : "false")
       << ", \"wheel_saturation_time_s\": " << n(p.wheel_saturation_time) << ", \"steps\": " << p.steps

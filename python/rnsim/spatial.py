@@ -22,6 +22,8 @@ from ._rnsim.spatial import (  # noqa: F401  (the public API)
     Data,
     FloatingBaseTerms,
     Law,
+    PoseLaw,
+    PoseTerms,
     Model,
     Phase,
     Plan,
@@ -73,8 +75,8 @@ __all__ = [
     "forward_dynamics_aba", "wheel_base_moment", "com", "com_jacobian", "centroidal_momentum",
     "kinetic_energy", "frame_placement", "frame_jacobian", "reduced_angular_terms", "reduced_dynamics", "reduced_forward_dynamics",
     "reduced_forward_dynamics_aba", "generalized_jacobian",
-    "FloatingBaseTerms", "floating_base_terms", "rns_projector", "best_attitude_joints", "split_joint_map",
-    "Law", "far_transpose_law", "rns_pinv_law", "split_ptp_law", "rns_joint_ptp_law",
+    "FloatingBaseTerms", "PoseTerms", "floating_base_terms", "rns_projector", "best_attitude_joints", "split_joint_map",
+    "Law", "PoseLaw", "far_transpose_law", "rns_pinv_law", "split_ptp_law", "rns_joint_ptp_law",
     "Plan", "Phase", "load_plan", "plan_from_dict", "run",
 ]
 

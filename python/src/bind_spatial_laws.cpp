@@ -1,5 +1,5 @@
-// rnsim.spatial: the reactionless laws for spatial robots (end-effector position tasks,
-// three attitude joints) and their building blocks, under the planar module's names.
+// rnsim.spatial: the reactionless laws for spatial robots (end-effector position or pose
+// tasks, three attitude joints) and their building blocks, under the planar module's names.
 #include <limits>
 #include <optional>
 
@@ -21,9 +21,12 @@ rnsim::TaskFrame frameFrom(const std::string& f) {
   throw py::value_error("frame must be 'inertial' or 'A', got '" + f + "'");
 }
 
-sp::SpatialTerms terms(const sp::Model& m, sp::Data& d, const Eigen::VectorXd& s, const V3& com, rnsim::TaskFrame f) {
+// The position (D = 3) or pose (D = 6) terms at s.
+template <int D = 3>
+rnsim::TaskTermsTpl<double, D> terms(const sp::Model& m, sp::Data& d, const Eigen::VectorXd& s, const V3& com,
+                                     rnsim::TaskFrame f) {
   checkSize("floating_base_terms", "s", s.size(), 4 + m.nj());
-  sp::SpatialTerms t(m.nj());
+  rnsim::TaskTermsTpl<double, D> t(m.nj());
   sp::computeFloatingBaseTerms(m, d, s, com, f, t);
   return t;
 }
@@ -39,32 +42,54 @@ std::array<int, 3> attitudeFrom(const std::array<int, 3>& joints, int n) {
   return a;
 }
 
-struct SpatialLawHandle {
-  std::shared_ptr<const sp::RateLaw> law;
+// A law of task dimension D (3: position, 6: pose) for Python.
+template <int D>
+struct LawHandleTpl {
+  std::shared_ptr<const rnsim::RateLawTpl<D>> law;
 };
+using SpatialLawHandle = LawHandleTpl<3>;
+using PoseLawHandle = LawHandleTpl<6>;
+
+// FloatingBaseTerms (D = 3) and PoseTerms (D = 6).
+template <int D>
+void bindTermsClass(py::module_& m, const char* name, const char* doc) {
+  using T = rnsim::TaskTermsTpl<double, D>;
+  auto c = py::class_<T>(m, name, doc)
+               .def_readonly("theta", &T::theta, "joint positions [rad, m]")
+               .def_readonly("Hw", &T::Hw, "H~_w (3 x 3) [kg m^2], base axes")
+               .def_property_readonly(
+                   "Hwm", [](const T& t) { return Eigen::MatrixXd(t.Hwm); }, "H~_wm (3 x nj), base axes")
+               .def_readonly("x", &T::x,
+                             D == 6 ? "[end-effector position [m]; rotation vector of R [rad]] in `frame`"
+                                    : "end-effector position [m] in `frame`")
+               .def_property_readonly(
+                   "J", [](const T& t) { return Eigen::MatrixXd(t.J); },
+                   D == 6 ? "[J_v; J_w] (6 x nj): the end-effector's velocity and angular velocity per joint rate"
+                          : "d x / d theta (3 x nj)")
+               .def_property_readonly(
+                   "frame", [](const T& t) { return rnsim::taskFrameName(t.frame); }, "'inertial' or 'A'");
+  if constexpr (D == 6) c.def_readonly("R", &T::R, "the end-effector's orientation in `frame`");
+}
 
 void bindTermsAndBlocks(py::module_& m) {
-  py::class_<sp::SpatialTerms>(m, "FloatingBaseTerms",
-                               "What every reactionless law reads at one state of a spatial robot: H~_w (Hw, 3 x 3), "
-                               "H~_wm (Hwm, 3 x nj), the end-effector position x and its Jacobian J (3 x nj, base "
-                               "attitude held) in `frame`.")
-      .def_readonly("theta", &sp::SpatialTerms::theta, "joint positions [rad, m]")
-      .def_readonly("Hw", &sp::SpatialTerms::Hw, "H~_w (3 x 3) [kg m^2], base axes")
-      .def_property_readonly(
-          "Hwm", [](const sp::SpatialTerms& t) { return Eigen::MatrixXd(t.Hwm); }, "H~_wm (3 x nj), base axes")
-      .def_readonly("x", &sp::SpatialTerms::x, "end-effector position [m] in `frame`")
-      .def_property_readonly(
-          "J", [](const sp::SpatialTerms& t) { return Eigen::MatrixXd(t.J); }, "d x / d theta (3 x nj)")
-      .def_property_readonly(
-          "frame", [](const sp::SpatialTerms& t) { return rnsim::taskFrameName(t.frame); }, "'inertial' or 'A'");
+  bindTermsClass<3>(m, "FloatingBaseTerms",
+                    "What every reactionless law reads at one state of a spatial robot: H~_w (Hw, 3 x 3), H~_wm (Hwm, "
+                    "3 x nj), the end-effector position x and its Jacobian J (3 x nj, base attitude held) in `frame`.");
+  bindTermsClass<6>(m, "PoseTerms",
+                    "FloatingBaseTerms of a pose task: x = [position; rotation vector], J (6 x nj) with the angular "
+                    "rows, R the end-effector's orientation, in `frame`.");
   m.def(
       "floating_base_terms",
-      [](const sp::Model& mo, sp::Data& d, const Eigen::VectorXd& s, const V3& com, const std::string& frame) {
-        return terms(mo, d, s, com, frameFrom(frame));
+      [](const sp::Model& mo, sp::Data& d, const Eigen::VectorXd& s, const V3& com, const std::string& frame,
+         bool pose) -> py::object {
+        if (pose) return py::cast(terms<6>(mo, d, s, com, frameFrom(frame)));
+        return py::cast(terms<3>(mo, d, s, com, frameFrom(frame)));
       },
       py::arg("model"), py::arg("data"), py::arg("s"), py::arg("com") = V3::Zero(), py::arg("frame") = "inertial",
+      py::arg("pose") = false,
       "The floating-base terms at s = [quaternion (x, y, z, w), theta] with the system CoM at com and zero linear "
-      "momentum; the end-effector point in frame 'inertial' or 'A' (joint 1's origin, base axes).");
+      "momentum; the end-effector point in frame 'inertial' or 'A' (joint 1's origin, base axes); pose=True: "
+      "PoseTerms (position and orientation, the 6 x nj Jacobian).");
   m.def(
       "rns_projector",
       [](const Eigen::MatrixXd& Hwm) {
@@ -101,22 +126,30 @@ void bindTermsAndBlocks(py::module_& m) {
       "theta_free_dot + g_w w_b keeps H~_w w_b + H~_wm theta_dot = 0.");
 }
 
-SpatialLawHandle handle(std::shared_ptr<const sp::RateLaw> l) { return {std::move(l)}; }
+template <int D>
+LawHandleTpl<D> handle(std::shared_ptr<const rnsim::RateLawTpl<D>> l) {
+  return {std::move(l)};
+}
 
-void bindLaws(py::module_& m) {
-  py::class_<SpatialLawHandle>(m, "Law", "A reactionless joint-rate law for a spatial robot. Pure: the phase's memory "
-                                         "is the phase state of begin().")
-      .def_property_readonly("kind", [](const SpatialLawHandle& h) { return h.law->kind(); }, "controller name")
+// Law (D = 3) and PoseLaw (D = 6): the same methods.
+template <int D>
+void bindLawClass(py::module_& m, const char* name, const char* doc) {
+  using H = LawHandleTpl<D>;
+  using T = rnsim::TaskTermsTpl<double, D>;
+  using WS = rnsim::TaskWorkspaceTpl<double, D>;
+  const std::string repr = std::string("<rnsim.spatial.") + name + " '";
+  py::class_<H>(m, name, doc)
+      .def_property_readonly("kind", [](const H& h) { return h.law->kind(); }, "controller name")
       .def_property_readonly(
-          "task_frame", [](const SpatialLawHandle& h) { return rnsim::taskFrameName(h.law->taskFrame()); },
+          "task_frame", [](const H& h) { return rnsim::taskFrameName(h.law->taskFrame()); },
           "frame of the terms the law reads: 'inertial' or 'A'")
       .def(
-          "begin", [](const SpatialLawHandle& h, const sp::SpatialTerms& t) { return h.law->begin(t); },
-          py::arg("terms"), "the phase state the law records at a phase start")
+          "begin", [](const H& h, const T& t) { return h.law->begin(t); }, py::arg("terms"),
+          "the phase state the law records at a phase start")
       .def(
           "rates_from_terms",
-          [](const SpatialLawHandle& h, const sp::SpatialTerms& t, const rnsim::PhaseState& st, double time) {
-            sp::LawWorkspace ws(t.nj());
+          [](const H& h, const T& t, const rnsim::PhaseState& st, double time) {
+            WS ws(t.nj());
             Eigen::VectorXd out(t.nj());
             h.law->rates(t, st, time, ws, out);
             return out;
@@ -124,11 +157,11 @@ void bindLaws(py::module_& m) {
           py::arg("terms"), py::arg("phase_state"), py::arg("t"), "joint rates [rad/s, m/s] at phase time t [s]")
       .def(
           "rates",
-          [](const SpatialLawHandle& h, const sp::Model& mo, sp::Data& d, const Eigen::VectorXd& s, double time,
+          [](const H& h, const sp::Model& mo, sp::Data& d, const Eigen::VectorXd& s, double time,
              std::optional<rnsim::PhaseState> st, const V3& com) {
-            const sp::SpatialTerms t = terms(mo, d, s, com, h.law->taskFrame());
+            const T t = terms<D>(mo, d, s, com, h.law->taskFrame());
             const rnsim::PhaseState state = st ? *st : h.law->begin(t);
-            sp::LawWorkspace ws(mo.nj());
+            WS ws(mo.nj());
             Eigen::VectorXd out(mo.nj());
             h.law->rates(t, state, time, ws, out);
             return out;
@@ -138,27 +171,56 @@ void bindLaws(py::module_& m) {
           "Joint rates at s = [quaternion, theta] and phase time t; without phase_state the phase starts at s.")
       .def(
           "task_jacobian",
-          [](const SpatialLawHandle& h, const sp::SpatialTerms& t) {
-            sp::LawWorkspace ws(t.nj());
+          [](const H& h, const T& t) {
+            WS ws(t.nj());
             return Eigen::MatrixXd(h.law->taskJacobian(t, ws));
           },
           py::arg("terms"), "the law's task Jacobian (J^ for split_ptp, J_FAR otherwise)")
-      .def("__repr__", [](const SpatialLawHandle& h) { return "<rnsim.spatial.Law '" + h.law->kind() + "'>"; });
+      .def("__repr__", [repr](const H& h) { return repr + h.law->kind() + "'>"; });
+}
+
+// A position law, or with an orientation (3 x 3, in the target's frame) its pose version.
+template <typename PoseLaw, typename Law, typename Copy>
+py::object lawOrPose(const Law& l, const std::optional<Eigen::Matrix3d>& orientation, Copy copy) {
+  if (!orientation) return py::cast(handle(rnsim::makeLaw(l)));
+  const Eigen::Matrix3d& R = *orientation;
+  if (!((R.transpose() * R - Eigen::Matrix3d::Identity()).norm() < 1e-9 && R.determinant() > 0))
+    throw py::value_error("orientation must be a rotation matrix (orthonormal, det +1)");
+  PoseLaw p;
+  copy(p);
+  p.target.frame = l.target.frame;
+  p.target.position << l.target.position, sp::matrixToRotationVector<double>(R);
+  return py::cast(handle(rnsim::makeLaw(p)));
+}
+
+void bindLaws(py::module_& m) {
+  bindLawClass<3>(m, "Law", "A reactionless joint-rate law for a spatial robot (a position task). Pure: the phase's "
+                            "memory is the phase state of begin().");
+  bindLawClass<6>(m, "PoseLaw", "A reactionless joint-rate law with a pose task (position and orientation, 6 x nj "
+                                "J_FAR; it reads PoseTerms). Pure, as Law.");
   m.def(
       "far_transpose_law",
-      [](const V3& target, const std::string& frame, const V3& K_v, double ramp_time) {
+      [](const V3& target, const std::string& frame, const V3& K_v, double ramp_time,
+         std::optional<Eigen::Matrix3d> orientation, const V3& K_w) {
         sp::FarTransposeLaw l;
         l.target = {frameFrom(frame), target};
         l.K_v = K_v.asDiagonal();
         l.ramp_time = ramp_time;
-        return handle(rnsim::makeLaw(l));
+        return lawOrPose<sp::PoseFarTransposeLaw>(l, orientation, [&](sp::PoseFarTransposeLaw& p) {
+          p.K_v.setZero();
+          p.K_v.diagonal() << K_v, K_w;
+          p.ramp_time = ramp_time;
+        });
       },
       py::arg("target"), py::arg("frame") = "inertial", py::arg("K_v") = V3::Constant(10.0), py::arg("ramp_time") = 0.0,
-      "Eq. (6): theta_dot = alpha(t) J_FAR^T K_v (x_des - x_e), K_v diagonal [m^-2 s^-1].");
+      py::arg("orientation") = py::none(), py::arg("K_w") = V3::Constant(10.0),
+      "Eq. (6): theta_dot = alpha(t) J_FAR^T K_v (x_des - x_e), K_v diagonal [m^-2 s^-1]. With orientation (3 x 3, "
+      "in the target's frame) a PoseLaw on [position error; rotation vector of R_des R^T], K_w its diagonal "
+      "orientation gain.");
   m.def(
       "rns_pinv_law",
       [](const V3& target, double path_time, double gain, double damping, std::optional<Eigen::VectorXd> posture,
-         double posture_gain) {
+         double posture_gain, std::optional<Eigen::Matrix3d> orientation) {
         sp::RnsPinvLaw l;
         l.target = {rnsim::TaskFrame::Inertial, target};
         l.path_time = path_time;
@@ -166,28 +228,40 @@ void bindLaws(py::module_& m) {
         l.damping = damping;
         if (posture) l.posture = *posture;
         l.posture_gain = posture_gain;
-        return handle(rnsim::makeLaw(l));
+        return lawOrPose<sp::PoseRnsPinvLaw>(l, orientation, [&](sp::PoseRnsPinvLaw& p) {
+          p.path_time = l.path_time;
+          p.gain = l.gain;
+          p.damping = l.damping;
+          p.posture = l.posture;
+          p.posture_gain = l.posture_gain;
+        });
       },
       py::arg("target"), py::arg("path_time") = 1.0, py::arg("gain") = 5.0, py::arg("damping") = 0.0,
-      py::arg("posture") = py::none(), py::arg("posture_gain") = 0.0,
+      py::arg("posture") = py::none(), py::arg("posture_gain") = 0.0, py::arg("orientation") = py::none(),
       "Eq. (4): damped least-squares resolved rates of J_FAR along a straight line (quintic timing) to an inertial "
       "target; with posture_gain > 0 [1/s] a secondary task drives the joints towards posture [rad, m] (None: the "
-      "phase-start posture) in the part of the reaction null space the path leaves free.");
+      "phase-start posture) in the part of the reaction null space the path leaves free. With orientation (3 x 3, "
+      "inertial) a PoseLaw: the orientation follows a slerp with the same timing.");
   m.def(
       "split_ptp_law",
-      [](const V3& target, const std::string& frame, const std::array<int, 3>& joints, double K_p, double ramp_time) {
+      [](const V3& target, const std::string& frame, const std::array<int, 3>& joints, double K_p, double ramp_time,
+         std::optional<Eigen::Matrix3d> orientation) {
         sp::SplitPtpLaw l;
         l.target = {frameFrom(frame), target};
         // nj is not known here: the law checks the joints against the terms when it runs
         l.attitude_joints = attitudeFrom(joints, std::numeric_limits<int>::max());
         l.K_p = K_p;
         l.ramp_time = ramp_time;
-        return handle(rnsim::makeLaw(l));
+        return lawOrPose<sp::PoseSplitPtpLaw>(l, orientation, [&](sp::PoseSplitPtpLaw& p) {
+          p.attitude_joints = l.attitude_joints;
+          p.K_p = K_p;
+          p.ramp_time = ramp_time;
+        });
       },
       py::arg("target"), py::arg("frame") = "inertial", py::arg("attitude_joints") = std::array<int, 3>{1, 2, 3},
-      py::arg("K_p") = 10.0, py::arg("ramp_time") = 2.0,
+      py::arg("K_p") = 10.0, py::arg("ramp_time") = 2.0, py::arg("orientation") = py::none(),
       "Eq. (8): the free joints follow alpha(t) K_p J^^T dx_e, the three attitude joints (1-based) keep the base "
-      "still by eq. (7).");
+      "still by eq. (7). With orientation (3 x 3, in the target's frame) a PoseLaw.");
   m.def(
       "rns_joint_ptp_law",
       [](const Eigen::VectorXd& goal, double gain) {

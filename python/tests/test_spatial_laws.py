@@ -95,6 +95,36 @@ def test_secondary_task_uses_the_free_part_of_the_rns():
         sp.rns_pinv_law(t.x, posture=np.zeros(3), posture_gain=1.0).rates(m, d, s, 0.0)
 
 
+def test_pose_laws():
+    """Goals with an orientation: PoseLaw on PoseTerms (6 x nj J_FAR) for the 10-joint test
+    arm, reactionless; eq. (4)'s slerp starts at rest; a non-rotation is refused."""
+    m = sp.load_urdf(str(ROOT / "tests/cli/cases/chain10.urdf"))
+    d = sp.Data(m)
+    s = np.r_[0, 0, 0, 1, np.radians([0, 30, 10, -60, 20, 40, -20, 30, 10, 20])]
+    q = np.r_[0, 0, 0, s]  # the base at the origin: its CoM there
+    t = sp.floating_base_terms(m, d, s, com=sp.com(m, d, q), pose=True)
+    assert isinstance(t, sp.PoseTerms) and t.J.shape == (6, 10) and t.x.shape == (6,)
+    R0, p0 = sp.frame_placement(m, d, q, "tool")
+    np.testing.assert_allclose(t.R, R0, atol=1e-14)
+    np.testing.assert_allclose(t.x[:3], p0, atol=1e-12)
+    np.testing.assert_allclose(sp.floating_base_terms(m, d, s, com=sp.com(m, d, q)).J, t.J[:3], atol=0)
+    Rd = sp.rotation_vector_to_matrix([0.1, -0.05, 0.2]) @ R0
+    s_com = sp.com(m, d, q)
+    laws = [sp.far_transpose_law(p0 + [0.05, 0, 0], orientation=Rd, K_w=[2, 2, 2]),
+            sp.rns_pinv_law(p0 + [0.05, 0, 0], orientation=Rd),
+            sp.split_ptp_law(p0 + [0.05, 0, 0], orientation=Rd, ramp_time=0)]
+    for law in laws:
+        assert isinstance(law, sp.PoseLaw) and law.task_jacobian(t).shape[0] == 6, law
+        rates = law.rates(m, d, s, 0.5, com=s_com)
+        assert np.linalg.norm(rates) > 0 and np.linalg.norm(t.Hwm @ rates) <= 1e-10 * np.linalg.norm(t.Hwm) * np.linalg.norm(rates)
+        np.testing.assert_allclose(law.rates_from_terms(t, law.begin(t), 0.5), rates, rtol=1e-14, atol=0)
+    np.testing.assert_allclose(laws[1].rates(m, d, s, 0.0, com=s_com), 0, atol=1e-12)  # the path starts at rest
+    assert repr(laws[0]) == "<rnsim.spatial.PoseLaw 'far_transpose'>"
+    assert isinstance(sp.far_transpose_law(p0), sp.Law)
+    with pytest.raises(ValueError, match="rotation matrix"):
+        sp.rns_pinv_law(p0, orientation=2 * np.eye(3))
+
+
 def test_reactionless_plan_runs_from_python():
     plan = sp.load_plan(str(ROOT / "models/plans/capture3d.yaml"))
     assert [ph.controller for ph in plan.phases] == ["joint_pd_quintic", "rw_attitude", "rns_pinv", "split_ptp"]

@@ -384,7 +384,13 @@ void Simulator::Impl::taskFigures(const Eigen::Ref<const Eigen::VectorXd>& y, Sa
     const Eigen::Matrix<double, D, 1> e = target->error(tt);
     s.ee_error = e.template head<3>().norm();
     if constexpr (D == 6) s.ee_orientation_error = e.template tail<3>().norm();
-    s.sigma_min = smallestSingularValue<D>(slot.law->taskJacobian(tt, slot.ws));
+    const Eigen::Vector3d p = target->position.template head<3>();
+    s.target = target->frame == TaskFrame::Inertial
+                   ? p
+                   : Eigen::Vector3d(data->base_position + frameAOrigin(model, *data, model.ee_frame) + data->R[0] * p);
+    const auto& J = slot.law->taskJacobian(tt, slot.ws);
+    s.sigma_min = smallestSingularValue<D>(J);
+    s.manipulability = manipulability<D>(J);
   });
 }
 
@@ -474,6 +480,8 @@ PhaseReport Simulator::Impl::runPhase(const TorquePhase& ph, int index, Integrat
         if (!std::isnan(ph.goal(j))) r.final_joint_error = std::max(r.final_joint_error, std::abs(ph.goal(j) - s.theta(j)));
     }
     if (!std::isnan(s.sigma_min)) r.min_sigma = std::isnan(r.min_sigma) ? s.sigma_min : std::min(r.min_sigma, s.sigma_min);
+    if (!std::isnan(s.manipulability))
+      r.min_manipulability = std::isnan(r.min_manipulability) ? s.manipulability : std::min(r.min_manipulability, s.manipulability);
     if (!std::isnan(s.ee_error)) ee_error = s.ee_error;
     for (int j = 0; j < L.n; ++j)
       if (model.bodies[model.dof_body[j]].joint == JointType::Revolute)

@@ -10,7 +10,8 @@ saturates a wheel (kinematic: ideal wheels hold the base exactly, and their torq
 dh/dt: central differences of the CSV's h), and
 from the CSV: the angular momentum stays
 at zero (relative to the momentum scale, through a capture too) and the base's roll,
-pitch and yaw stay at zero."""
+pitch and yaw stay at zero, and at each phase's end the CSV's target (inertial) is the
+report's distance from the end-effector."""
 import csv, json, os, subprocess, sys, tempfile
 
 rnsim, plan, controllers = sys.argv[1], sys.argv[2], sys.argv[3:]
@@ -53,6 +54,13 @@ with tempfile.TemporaryDirectory() as d:
     assert worst_L < 1e-8 * scale, (worst_L, scale)
     assert worst_rpy < max_turn, worst_rpy
     assert rep["mode"] == ("kinematic" if kinematic else "dynamic"), rep["mode"]
+    for p in rep["phases"]:  # the CSV's target (inertial, {A} targets where {A} is) is the goal the report measures
+        if p["final_ee_error_m"] is None:
+            continue
+        last = [row for row in rows if row["phase"] == p["name"]][-1]
+        ee = rep["end_effector"]
+        d = sum((float(last["target_%s_m" % a]) - float(last["%s_%s_m" % (ee, a)])) ** 2 for a in "xyz") ** 0.5
+        assert abs(d - p["final_ee_error_m"]) < 1e-9, (p["name"], d, p["final_ee_error_m"])
     wheels = [c[len("h_"):-len("_Nms")] for c in rows[0] if c.startswith("h_") and c.endswith("_Nms")]
     held = [p["name"] for p in rep["phases"] if p["controller"] == "rw_attitude"]
     if kinematic and wheels and held:  # the ideal wheels' torques are dh/dt (central differences of h)

@@ -38,6 +38,16 @@ double smallestSingularValue(const Eigen::Ref<const Eigen::Matrix<double, D, Eig
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, D, D>>(A, Eigen::EigenvaluesOnly).eigenvalues()(0);
   return lmin > 0 ? std::sqrt(lmin) : 0.0;
 }
+/// Yoshikawa's manipulability sqrt(det(J J^T)) of a D x k matrix (D fixed, double): the
+/// product of its singular values (0 when the rank is below D).
+template <int D>
+double manipulability(const Eigen::Ref<const Eigen::Matrix<double, D, Eigen::Dynamic>>& J) {
+  const Eigen::Matrix<double, D, D> A = J * J.transpose();
+  const auto ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, D, D>>(A, Eigen::EigenvaluesOnly).eigenvalues();
+  double w = 1;
+  for (int i = 0; i < D; ++i) w *= ev(i) > 0 ? ev(i) : 0.0;
+  return std::sqrt(w);
+}
 /// smallestSingularValue for 3 x k.
 inline double smallestSingularValue3(const Eigen::Ref<const Eigen::Matrix<double, 3, Eigen::Dynamic>>& J) {
   return smallestSingularValue<3>(J);

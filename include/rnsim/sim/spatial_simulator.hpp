@@ -134,8 +134,12 @@ struct Sample {
   /// singular value of the law's task Jacobian (J_FAR, J^ or J_v) [m]; NaN otherwise.
   double ee_error = std::numeric_limits<double>::quiet_NaN();
   double sigma_min = std::numeric_limits<double>::quiet_NaN();
+  double manipulability = std::numeric_limits<double>::quiet_NaN();  ///< sqrt(det(J J^T)) of that Jacobian
   /// Pose laws: the rotation angle from the end-effector's orientation to the target's [rad]; NaN otherwise.
   double ee_orientation_error = std::numeric_limits<double>::quiet_NaN();
+  /// The end-effector target's position in the inertial frame (a frame-{A} target where {A} is
+  /// at this sample) [m]; NaN without a target.
+  Eigen::Vector3d target = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   double momentum_scale = 0;  ///< sum over bodies of |I w| + |m (c - g) x cdot| + sum |h_k| [N m s] (drift reference)
 };
 
@@ -161,6 +165,7 @@ struct PhaseReport {
   bool stalled = false;
   double final_drive = 0;
   double min_sigma = std::numeric_limits<double>::quiet_NaN();  ///< min Sample::sigma_min over the phase [m]
+  double min_manipulability = std::numeric_limits<double>::quiet_NaN();  ///< min Sample::manipulability over the phase
   double peak_joint_rate = 0;          ///< max |theta_dot_k| over the revolute joints at the samples [rad/s]
   double peak_wheel_torque = 0;        ///< max |tau_k| [N m]
   double peak_wheel_momentum = 0;      ///< max |h_k| [N m s]

@@ -30,6 +30,16 @@ int frameABody(const ModelTpl<Scalar>& model, int frame) {
   return first;
 }
 
+/// Frame {A}'s origin for the end-effector frame @p frame: joint 1's origin on its parent
+/// (fixed to the base), relative to the base origin, inertial axes [m]; so a point ^A x of
+/// frame {A} is data.base_position + frameAOrigin + R_b ^A x. Requires forwardKinematics.
+template <typename Scalar>
+Vector3Tpl<Scalar> frameAOrigin(const ModelTpl<Scalar>& model, const DataTpl<Scalar>& data, int frame) {
+  const BodyTpl<Scalar>& b = model.bodies[static_cast<size_t>(frameABody(model, frame))];
+  // a prismatic joint 1 moves its body's origin, not the joint's origin on the parent
+  return data.p[b.parent] + data.R[b.parent] * b.joint_origin;
+}
+
 /// Fills @p terms at positions @p s = [quaternion (x, y, z, w), theta] (dim 4 + n) with the
 /// system CoM at @p g [m] (inertial frame) and zero linear momentum:
 ///  - H~_w (3 x 3) and H~_wm (3 x n): the angular rows of the reduced inertia, so that the
@@ -72,9 +82,7 @@ void computeFloatingBaseTerms(const ModelTpl<Scalar>& model, DataTpl<Scalar>& da
     J = data.J.block(0, 6, 3, n);
     J.noalias() -= Jb * data.H.block(0, 6, 3, n);  // P = 0: v_b = -H_v,theta theta_dot / M
   } else {
-    const BodyTpl<Scalar>& b = model.bodies[static_cast<size_t>(frameABody(model, ee))];
-    // joint 1's origin on its parent (fixed to the base; a prismatic joint 1 moves its body's origin)
-    const Vector3Tpl<Scalar> o1 = data.p[b.parent] + data.R[b.parent] * b.joint_origin;
+    const Vector3Tpl<Scalar> o1 = frameAOrigin(model, data, ee);
     x.noalias() = R0.transpose() * (framePosition(model, data, ee) - data.base_position - o1);
     J.noalias() = R0.transpose() * data.J.block(0, 6, 3, n);
   }

@@ -13,8 +13,10 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <Eigen/SVD>
 
 #include "random_tree.hpp"
+#include "rnsim/control/diagnostics.hpp"
 #include "rnsim/control/laws.hpp"
 #include "rnsim/control/rate_law.hpp"
 #include "rnsim/io/urdf.hpp"
@@ -651,4 +653,26 @@ TEST(SpatialPose, ResolvedRatesReachAPoseWithoutTurningTheBase) {
     EXPECT_LT(worst_w, 1e-10) << "seed " << seed;  // the base never turns: attitude held exactly
   }
   EXPECT_EQ(robots, 3);
+}
+
+// The report's task diagnostics: sigma_min and the manipulability are the smallest and the
+// product of the singular values (an SVD), and 0 when the Jacobian loses rank.
+TEST(SpatialDiagnostics, ManipulabilityIsTheProductOfTheSingularValues) {
+  std::mt19937 g(5);
+  std::normal_distribution<double> u;
+  for (int trial = 0; trial < 20; ++trial) {
+    Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, 9);
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 9; ++j) J(i, j) = u(g);
+    const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues();
+    EXPECT_NEAR(rnsim::manipulability<6>(J), sv.prod(), 1e-12 * sv.prod());
+    EXPECT_NEAR(rnsim::smallestSingularValue<6>(J), sv(5), 1e-10 * sv(0));
+    const Eigen::Matrix3Xd J3 = J.topRows<3>();
+    const Eigen::VectorXd s3 = Eigen::JacobiSVD<Eigen::MatrixXd>(J3).singularValues();
+    EXPECT_NEAR(rnsim::manipulability<3>(J3), s3.prod(), 1e-12 * s3.prod());
+  }
+  Eigen::Matrix3Xd flat = Eigen::Matrix3Xd::Random(3, 5);
+  flat.row(2).setZero();  // a planar robot's z row
+  EXPECT_EQ(rnsim::manipulability<3>(flat), 0.0);
+  EXPECT_EQ(rnsim::smallestSingularValue<3>(flat), 0.0);
 }
