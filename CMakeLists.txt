@@ -18,6 +18,7 @@ option(RNSIM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(RNSIM_BUILD_EXAMPLES "Build examples/cpp (and test examples/python)" ON)
 option(RNSIM_PYTHON "Build the Python package (pybind11; skipped with a note when pybind11 is not found)" ON)
 option(RNSIM_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang; see tools/fuzz)" OFF)
+option(RNSIM_UNITY_TESTS "Compile each unit-test executable as one translation unit (CI's sanitizer build: less CPU)" OFF)
 option(RNSIM_ARGUMENT_CHECKS "Check argument sizes of the public algorithms (rnsim/check.hpp)" ON)
 
 include(GNUInstallDirs)

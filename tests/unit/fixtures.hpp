@@ -40,6 +40,9 @@ inline rnsim::Model branchedModel() {
 /// One law of each PTP/joint kind for the paper's robot (not started: begin() is the
 /// caller's): split PTP and transposed FAR to {A} (-0.4, 0.5), rns_pinv along a path to
 /// (-1.2, 1.4) inertial, joint PD + quintic on joints 2, 3 with joint 1 split.
+/// The planar models the algorithm tests sweep: the paper's arm, a branched tree, a 6-link chain.
+inline std::vector<rnsim::Model> testModels() { return {paperModel(), branchedModel(), rnsim::planarChain(6)}; }
+
 inline std::vector<std::shared_ptr<const rnsim::RateLaw>> oneLawOfEachKind() {
   using namespace rnsim;
   std::vector<std::shared_ptr<const RateLaw>> laws;

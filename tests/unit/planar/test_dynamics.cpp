@@ -11,10 +11,6 @@ using rnsim_test::randomVector;
 
 namespace {
 
-std::vector<Model> models() {
-  return {rnsim_test::paperModel(), rnsim_test::branchedModel(), planarChain(6)};
-}
-
 // c_i = sum_jk (dH_ij/dq_k - 1/2 dH_jk/dq_i) qd_j qd_k, with dH/dq by central differences.
 Eigen::VectorXd christoffel(const Model& m, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
   const int nq = m.nq();
@@ -42,7 +38,7 @@ Eigen::VectorXd christoffel(const Model& m, const Eigen::VectorXd& q, const Eige
 
 TEST(Dynamics, MassMatrixSymmetricPositiveDefinite) {
   std::mt19937 rng(1);
-  for (const Model& m : models()) {
+  for (const Model& m : rnsim_test::testModels()) {
     Data d(m);
     for (int trial = 0; trial < 50; ++trial) {
       const Eigen::VectorXd q = randomVector(rng, m.nq(), -3, 3);
@@ -58,7 +54,7 @@ TEST(Dynamics, MassMatrixSymmetricPositiveDefinite) {
 
 TEST(Dynamics, KineticEnergyMatchesBodySum) {
   std::mt19937 rng(2);
-  for (const Model& m : models()) {
+  for (const Model& m : rnsim_test::testModels()) {
     Data d(m);
     for (int trial = 0; trial < 50; ++trial) {
       const Eigen::VectorXd q = randomVector(rng, m.nq(), -3, 3);
@@ -75,7 +71,7 @@ TEST(Dynamics, KineticEnergyMatchesBodySum) {
 
 TEST(Dynamics, NonlinearEffectsMatchChristoffelForm) {
   std::mt19937 rng(3);
-  for (const Model& m : models()) {
+  for (const Model& m : rnsim_test::testModels()) {
     Data d(m);
     for (int trial = 0; trial < 10; ++trial) {
       const Eigen::VectorXd q = randomVector(rng, m.nq(), -3, 3);
@@ -91,7 +87,7 @@ TEST(Dynamics, NonlinearEffectsMatchChristoffelForm) {
 
 TEST(Dynamics, PointJacobianMatchesFiniteDifferences) {
   std::mt19937 rng(4);
-  for (const Model& m : models()) {
+  for (const Model& m : rnsim_test::testModels()) {
     Data d(m);
     const Eigen::VectorXd q = randomVector(rng, m.nq(), -3, 3);
     forwardKinematics(m, d, q);
@@ -117,7 +113,7 @@ TEST(Dynamics, MomentaFromJacobiansAndMassMatrix) {
   // The base rows of H qdot are the linear momentum and the angular momentum about the
   // base origin: two independent computations of the same quantities.
   std::mt19937 rng(5);
-  for (const Model& m : models()) {
+  for (const Model& m : rnsim_test::testModels()) {
     Data d(m);
     const Eigen::VectorXd q = randomVector(rng, m.nq(), -3, 3);
     const Eigen::VectorXd qd = randomVector(rng, m.nq(), -1, 1);
@@ -139,7 +135,7 @@ TEST(Dynamics, MomentaFromJacobiansAndMassMatrix) {
 // along the computed motion. Q = d/dt(dT/dqd) - dT/dq must be [0, 0, tau_rw, tau_m].
 TEST(Dynamics, ForwardDynamicsSatisfiesLagrangeEquations) {
   std::mt19937 rng(6);
-  for (const Model& m : models()) {
+  for (const Model& m : rnsim_test::testModels()) {
     Data d(m);
     const int nq = m.nq();
     const Eigen::VectorXd q = randomVector(rng, nq, -3, 3);
@@ -181,7 +177,7 @@ TEST(Dynamics, ForwardDynamicsSatisfiesLagrangeEquations) {
 // with prismatic and fixed joints and on chains up to 48 links.
 TEST(Dynamics, ArticulatedBodyMatchesMassMatrixForwardDynamics) {
   std::mt19937 rng(61);
-  std::vector<Model> ms = models();
+  std::vector<Model> ms = rnsim_test::testModels();
   ms.push_back(planarChain(24));
   ms.push_back(planarChain(48));
   for (const Model& m : ms) {
@@ -201,7 +197,7 @@ TEST(Dynamics, ArticulatedBodyMatchesMassMatrixForwardDynamics) {
 // The O(n) base rows (what the laws use) against the full composite-rigid-body H.
 TEST(Dynamics, MassMatrixBaseRowsMatchFullMatrix) {
   std::mt19937 rng(63);
-  for (const Model& m : models()) {
+  for (const Model& m : rnsim_test::testModels()) {
     Data full(m), rows(m);
     for (int trial = 0; trial < 20; ++trial) {
       const Eigen::VectorXd q = randomVector(rng, m.nq(), -3, 3);

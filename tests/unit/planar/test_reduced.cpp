@@ -6,15 +6,9 @@
 using namespace rnsim;
 using rnsim_test::randomVector;
 
-namespace {
-std::vector<Model> models() {
-  return {rnsim_test::paperModel(), rnsim_test::branchedModel(), planarChain(6)};
-}
-}  // namespace
-
 TEST(Reduced, BaseRecoveredFromFixedCom) {
   std::mt19937 rng(11);
-  for (const Model& m : models()) {
+  for (const Model& m : rnsim_test::testModels()) {
     Data d(m);
     const Eigen::Vector2d com(0.3, -1.2);
     const Eigen::VectorXd r = randomVector(rng, m.nj() + 1, -3, 3);
@@ -28,7 +22,7 @@ TEST(Reduced, BaseRecoveredFromFixedCom) {
 
 TEST(Reduced, ZeroLinearMomentumAndAngularMomentumRow) {
   std::mt19937 rng(12);
-  for (const Model& m : models()) {
+  for (const Model& m : rnsim_test::testModels()) {
     Data d(m);
     const Eigen::VectorXd r = randomVector(rng, m.nj() + 1, -3, 3);
     const Eigen::VectorXd rd = randomVector(rng, m.nj() + 1, -1, 1);
@@ -47,7 +41,7 @@ TEST(Reduced, NonlinearTermsMatchChristoffelFormOfReducedInertia) {
   // c~ = S^T c is derived, not assumed: check it against the Christoffel symbols of
   // H~(r) itself, which depends on r only (Routh reduction with p = 0).
   std::mt19937 rng(13);
-  for (const Model& m : models()) {
+  for (const Model& m : rnsim_test::testModels()) {
     Data d(m);
     const int nr = m.nj() + 1;
     const Eigen::Vector2d com(0.0, 0.0);
@@ -76,7 +70,7 @@ TEST(Reduced, NonlinearTermsMatchChristoffelFormOfReducedInertia) {
 
 TEST(Reduced, ReducedForwardDynamicsMatchesFullForwardDynamics) {
   std::mt19937 rng(14);
-  for (const Model& m : models()) {
+  for (const Model& m : rnsim_test::testModels()) {
     Data d(m), f(m);
     const int nr = m.nj() + 1;
     const Eigen::VectorXd r = randomVector(rng, nr, -3, 3);
@@ -90,7 +84,7 @@ TEST(Reduced, ReducedForwardDynamicsMatchesFullForwardDynamics) {
 
 TEST(Reduced, EndEffectorJacobianWithTranslationEliminated) {
   std::mt19937 rng(15);
-  for (const Model& m : models()) {
+  for (const Model& m : rnsim_test::testModels()) {
     Data d(m);
     const int nr = m.nj() + 1;
     const Eigen::Vector2d com(0.4, 0.1);
@@ -134,7 +128,7 @@ TEST(Reduced, ClosedFormOneLinkOnBase) {
 // against the Schur complement + Cholesky of eq. (1).
 TEST(Reduced, ArticulatedBodyReducedDynamicsMatchesSchurComplement) {
   std::mt19937 rng(62);
-  std::vector<Model> ms = models();
+  std::vector<Model> ms = rnsim_test::testModels();
   ms.push_back(planarChain(48));
   for (const Model& m : ms) {
     Data d(m), a(m);
