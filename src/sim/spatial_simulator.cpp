@@ -32,7 +32,7 @@ struct Layout {
 // double (the kinematic command, the samples) and in Dual (the servo's feed-forward).
 template <int D>
 struct LawSlot {
-  std::shared_ptr<const RateLawTpl<D>> law;
+  const RateLawTpl<D>* law = nullptr;  // the current phase's (which owns it)
   TaskTermsTpl<double, D> terms;
   TaskWorkspaceTpl<double, D> ws;
   TaskTermsTpl<DualD, D> dterms;
@@ -114,10 +114,10 @@ struct Simulator::Impl {
   template <typename F>
   void withLaw(const TorquePhase& ph, F&& f) {
     if (ph.pose_law) {
-      pose.law = ph.pose_law;
+      pose.law = ph.pose_law.get();
       f(pose);
     } else {
-      pos.law = ph.rate_law;
+      pos.law = ph.rate_law.get();
       f(pos);
     }
   }
