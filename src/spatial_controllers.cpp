@@ -351,14 +351,13 @@ void setTargetLaw(const Field& f, const Model& m, const Law& l, TorquePhase& ph,
 void farTransposePhase(const Field& f, const Model& m, TorquePhase& ph, std::vector<std::string>& notes) {
   FarTransposeLaw l = farTransposeKeys(f);
   l.target = readGoal(f["goal"], true, ph.goal_tolerance, m);
-  const bool pose = f["goal"].has("orientation_rpy_deg") || f["goal"].has("quaternion");
-  if (f.has("kw") && !pose) f["kw"].fail("kw is the orientation gain of a goal with an orientation");
   setTargetLaw<PoseFarTransposeLaw>(f, m, l, ph, notes, [&](PoseFarTransposeLaw& p) {
     p.K_v.setZero();
     p.K_v.topLeftCorner<3, 3>() = l.K_v;
     p.K_v.bottomRightCorner<3, 3>() = gain3(f, "kw", l.K_v.diagonal().mean());
     p.ramp_time = l.ramp_time;
   });
+  if (f.has("kw") && !ph.pose_law) f["kw"].fail("kw is the orientation gain of a goal with an orientation");
 }
 
 void rnsPinvPhase(const Field& f, const Model& m, TorquePhase& ph, std::vector<std::string>& notes) {
