@@ -117,28 +117,43 @@ void BM_Rhs(benchmark::State& st) {
   st.SetLabel(st.range(0) == 0 ? "kinematic" : "dynamic");
 }
 
-// The capture plan end to end, CSV written to a temporary file; real-time factor reported.
+// The capture plan end to end; real-time factor reported. Args: mode (0 kinematic,
+// 1 dynamic); integrator variant (0: SUNDIALS' serial vector operations and fixed-point
+// iteration, the setting before issue 15; 1: rnsim's vector operations, fixed point; 2:
+// rnsim's vector operations and Newton, the plan's setting); CSV (1: written to a
+// temporary file, 0: samples discarded, as `--no-csv`).
 void BM_CapturePlan(benchmark::State& st) {
-  const bool kinematic = st.range(0) == 0;
+  const bool kinematic = st.range(0) == 0, csv = st.range(2) == 1;
+  const int variant = static_cast<int>(st.range(1));
   Plan plan = loadPlan(RNSIM_MODELS_DIR "/plans/capture.yaml");
   plan.options.mode = kinematic ? SimMode::Kinematic : SimMode::Dynamic;
+  IntegratorOptions& io = plan.options.integrator;
+  io.vector_ops = variant == 0 ? VectorOps::Serial : VectorOps::Rnsim;
+  io.nonlinear_solver = variant == 2 ? NonlinearSolver::Newton : NonlinearSolver::FixedPoint;
   long steps = 0, rhs = 0;
-  const std::string csv = "/tmp/rnsim_bench_capture." + std::to_string(::getpid()) + ".csv";
+  const std::string path = "/tmp/rnsim_bench_capture." + std::to_string(::getpid()) + ".csv";
   for (auto _ : st) {
-    AtomicFile f(csv);
-    CsvWriter w(f, plan.model, plan.phases);
     Simulator sim(plan.model, plan.options);
-    const SimResult r = sim.run(plan.theta0, plan.dtheta0, plan.phases, [&](const Sample& s) { w.write(s); });
-    f.commit();
-    steps = r.stats.steps;
-    rhs = r.stats.rhs_evals;
+    if (csv) {
+      AtomicFile f(path);
+      CsvWriter w(f, plan.model, plan.phases);
+      const SimResult r = sim.run(plan.theta0, plan.dtheta0, plan.phases, [&](const Sample& s) { w.write(s); });
+      f.commit();
+      steps = r.stats.steps;
+      rhs = r.stats.rhs_evals;
+    } else {
+      const SimResult r = sim.run(plan.theta0, plan.dtheta0, plan.phases, [](const Sample&) {});
+      steps = r.stats.steps;
+      rhs = r.stats.rhs_evals;
+    }
   }
-  std::remove(csv.c_str());
+  std::remove(path.c_str());
   st.counters["steps"] = static_cast<double>(steps);
   st.counters["rhs"] = static_cast<double>(rhs);
   st.counters["real_time_factor"] =
       benchmark::Counter(45.0 * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
-  st.SetLabel(kinematic ? "kinematic" : "dynamic");
+  static const char* const kVariant[] = {"serial-ops fixed-point", "rnsim-ops fixed-point", "rnsim-ops newton"};
+  st.SetLabel(std::string(kinematic ? "kinematic " : "dynamic ") + kVariant[variant] + (csv ? " csv" : " no-csv"));
 }
 
 }  // namespace
@@ -146,5 +161,9 @@ void BM_CapturePlan(benchmark::State& st) {
 BENCHMARK(BM_Law)->DenseRange(0, 3);
 BENCHMARK(BM_LawDual)->DenseRange(0, 3);
 BENCHMARK(BM_Rhs)->Arg(0)->Arg(1);
-BENCHMARK(BM_CapturePlan)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CapturePlan)
+    ->ArgsProduct({{1}, {0, 1, 2}, {1, 0}})
+    ->Args({0, 0, 1})
+    ->Args({0, 1, 1})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -14,6 +14,7 @@
 
 #include "rnsim/errors.hpp"
 #include "rnsim/sim/integrator.hpp"
+#include "sim/small_vector.hpp"
 
 namespace rnsim {
 
@@ -85,7 +86,7 @@ struct Integrator::Impl {
 
   long dq_rhs_evals = 0;  // rhs evaluations for the Jacobian (since the last CVodeInit)
 
-  // Dense difference-quotient Jacobian for BDF/Newton: the algorithm of CVODE's own
+  // Dense difference-quotient Jacobian for Newton iteration: the algorithm of CVODE's own
   // cvLsDenseDQJac (column j perturbed by max(sqrt(eps) |y_j|, minInc / ewt_j), minInc =
   // 1000 |h| eps N ||f||_wrms), written straight into the matrix columns. CVODE's version
   // allocates a vector wrapper on every call; this one allocates nothing.
@@ -144,7 +145,7 @@ struct Integrator::Impl {
     s.steps = v;
     checkGet(CVodeGetNumRhsEvals(mem, &v), "CVodeGetNumRhsEvals");
     s.rhs_evals = v;
-    if (opt.method == Method::Bdf) {
+    if (usesNewton(opt)) {
       s.rhs_evals += dq_rhs_evals;
       checkGet(CVodeGetNumJacEvals(mem, &v), "CVodeGetNumJacEvals");
       s.jacobian_evals = v;
@@ -179,6 +180,9 @@ Integrator::Integrator(int n, Rhs rhs, const IntegratorOptions& options) : impl_
   // fused vector operations: CVODE's predictor/corrector combine many vectors per step;
   // for small states the call overhead of one N_VLinearSum per pair dominates
   if (N_VEnableFusedOps_Serial(d.y, SUNTRUE) != 0) throw IntegrationError("N_VEnableFusedOps_Serial failed");
+  // rnsim's operations (sim/small_vector.hpp) replace the serial module's, bit-identical;
+  // CVODE clones this vector, so every vector it allocates carries them
+  if (options.vector_ops == VectorOps::Rnsim) detail::useSmallVectorOps(d.y);
   d.mem = CVodeCreate(options.method == Method::Adams ? CV_ADAMS : CV_BDF, d.ctx);
   if (!d.mem) throw IntegrationError("CVodeCreate failed");
 }
@@ -203,7 +207,7 @@ void Integrator::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0) {
     d.check("CVodeSStolerances", CVodeSStolerances(d.mem, d.opt.rtol, d.opt.atol), t0);
     d.check("CVodeSetMaxNumSteps", CVodeSetMaxNumSteps(d.mem, d.opt.max_num_steps), t0);
     if (d.opt.max_step > 0) d.check("CVodeSetMaxStep", CVodeSetMaxStep(d.mem, d.opt.max_step), t0);
-    if (d.opt.method == Method::Bdf) {
+    if (usesNewton(d.opt)) {  // CVodeCreate attached CVODE's Newton solver; it needs the linear solver
       d.A = SUNDenseMatrix(d.n, d.n, d.ctx);
       if (!d.A) throw IntegrationError("SUNDenseMatrix failed");
       d.LS = SUNLinSol_Dense(d.y, d.A, d.ctx);

@@ -229,7 +229,7 @@ std::string formatReport(const Plan& plan, const SimResult& r) {
   std::ostringstream o;
   const auto& io = plan.options.integrator;
   o << "rnsim " << RNSIM_VERSION_STRING << ": plan '" << plan.name << "' (" << plan.model.name << ", "
-    << simModeName(plan.options.mode) << " mode, " << methodName(io.method) << " rtol " << num(io.rtol) << " atol "
+    << simModeName(plan.options.mode) << " mode, " << integratorName(io) << " rtol " << num(io.rtol) << " atol "
     << num(io.atol) << ")\n";
   // name and controller columns as wide as their longest entry (at least 8 and 16)
   int wn = 8, wc = 16;

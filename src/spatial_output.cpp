@@ -103,7 +103,7 @@ std::string formatReport(const Plan& plan, const SimResult& r) {
   const auto& io = plan.options.integrator;
   o << "rnsim " << RNSIM_VERSION_STRING << ": plan '" << plan.name << "' (" << plan.model.name << ", spatial, "
     << formulationName(plan.options.formulation) << " formulation, " << simModeName(plan.options.mode) << " mode, "
-    << methodName(io.method) << " rtol " << num(io.rtol)
+    << integratorName(io) << " rtol " << num(io.rtol)
     << " atol " << num(io.atol) << ")\n";
   for (const std::string& n : plan.notes) o << "note: " << n << "\n";
   int wn = 8, wc = 10;

@@ -318,11 +318,14 @@ inline Model parseModel(const Field& mf, const std::string& source_path, std::st
   return loadModelAt(mf, [&] { return loadUrdf(urdf_out, uo); });
 }
 
-/// The `integrator` mapping {method, rtol, atol, max_step, max_num_steps} into @p o
+/// The `integrator` mapping {method, nonlinear_solver, rtol, atol, max_step, max_num_steps} into @p o
 /// (keys not given keep o's values).
 inline void parseIntegrator(const Field& s, IntegratorOptions& o) {
-  s.allowOnly({"method", "rtol", "atol", "max_step", "max_num_steps"});
+  s.allowOnly({"method", "nonlinear_solver", "rtol", "atol", "max_step", "max_num_steps"});
   if (s.has("method")) o.method = s["method"].choice({"adams", "bdf"}) == "adams" ? Method::Adams : Method::Bdf;
+  if (s.has("nonlinear_solver"))
+    o.nonlinear_solver = s["nonlinear_solver"].choice({"newton", "fixed_point"}) == "newton" ? NonlinearSolver::Newton
+                                                                                           : NonlinearSolver::FixedPoint;
   o.rtol = positiveOr(s, "rtol", o.rtol);
   if (s.has("rtol") && o.rtol >= 1) s["rtol"].fail("must be < 1, got " + s["rtol"].shown());
   o.atol = positiveOr(s, "atol", o.atol);

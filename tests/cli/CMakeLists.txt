@@ -31,6 +31,7 @@ bad_plan(urdf_nonplanar_forced 3 "urdf_nonplanar_forced.yaml:2:9: model\\.urdf: 
 bad_plan(target_unreachable 3 "target_unreachable.yaml:10:16: phases\\[0\\]\\.goal\\.ee: .*beyond the arm's reach")
 bad_plan(singular_start 3 "singular_start.yaml:4:15: initial\\.joints_deg: the start posture is singular")
 bad_plan(rtol_nonpositive 3 "rtol_nonpositive.yaml:6:20: integrator\\.rtol: must be > 0, got '0'")
+bad_plan(nonlinear_solver_unknown 3 "nonlinear_solver_unknown.yaml:6:47: integrator\\.nonlinear_solver: unknown value 'newtons'")
 bad_plan(torque_kinematic 3 "torque_kinematic.yaml:7:.*controller: 'torque' .*needs simulation\\.mode: dynamic")
 bad_plan(wrong_length 3 "wrong_length.yaml:4:15: initial\\.joints_deg: expected 3 numbers, got 2")
 cli_case(model_nonplanar 3 "nonplanar\\.urdf: joint 'joint2': axis" ${RNSIM} model --backend planar ${CASES}/nonplanar.urdf)

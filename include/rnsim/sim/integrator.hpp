@@ -12,9 +12,25 @@ namespace rnsim {
 
 /// Linear multistep family.
 enum class Method {
-  Adams,  ///< Adams-Moulton with fixed-point iteration (non-stiff; default)
-  Bdf     ///< BDF with Newton iteration and a dense direct linear solver (stiff); the Jacobian
-          ///< by difference quotients (CVODE's own algorithm, done allocation-free in rnsim)
+  Adams,  ///< Adams-Moulton (non-stiff; default), fixed-point iteration unless told otherwise
+  Bdf     ///< BDF (stiff), Newton iteration unless told otherwise
+};
+
+/// How CVODE solves each step's implicit corrector equation.
+enum class NonlinearSolver {
+  MethodDefault,  ///< fixed point for Adams, Newton for BDF
+  Newton,         ///< Newton with a dense direct linear solver; the Jacobian by difference
+                  ///< quotients (CVODE's algorithm, done allocation-free in rnsim). Lets Adams
+                  ///< take steps past the stability limit of fixed-point iteration on a
+                  ///< mildly stiff system (the dynamic mode's servo poles at -1/T_s)
+  FixedPoint      ///< functional iteration: no Jacobian, step size bounded by the stiffness
+};
+
+/// Who implements CVODE's vector operations (the same serial data layout either way).
+enum class VectorOps {
+  Rnsim,  ///< rnsim's, compiled with the project's flags (default): bit-identical results,
+          ///< without the overhead of Debian's unoptimised libsundials (BENCHMARKS.md)
+  Serial  ///< SUNDIALS' serial module as installed: the reference for tests and benchmarks
 };
 
 /// CVODE settings.
@@ -25,6 +41,8 @@ struct IntegratorOptions {
   double max_step = 0;         ///< largest step [s]; 0 = no limit
   double init_step = 0;        ///< first step [s]; 0 = CVODE's estimate
   long max_num_steps = 500000; ///< steps allowed between two outputs before CV_TOO_MUCH_WORK
+  NonlinearSolver nonlinear_solver = NonlinearSolver::MethodDefault;  ///< corrector iteration
+  VectorOps vector_ops = VectorOps::Rnsim;  ///< vector operations (results do not depend on it)
 };
 
 /// Cumulative CVODE counters (summed over every reset()).
@@ -33,7 +51,7 @@ struct IntegratorStats {
   long rhs_evals = 0;            ///< right-hand-side evaluations (incl. for Jacobians)
   long error_test_failures = 0;  ///< local error test failures
   long nonlinear_failures = 0;   ///< nonlinear solver convergence failures
-  long jacobian_evals = 0;       ///< dense Jacobian evaluations (BDF only)
+  long jacobian_evals = 0;       ///< dense Jacobian evaluations (Newton iteration only)
   double last_step = 0;          ///< size of the last internal step [s]
 };
 
@@ -77,5 +95,21 @@ class Integrator {
 
 /// "adams" or "bdf".
 inline const char* methodName(Method m) { return m == Method::Adams ? "adams" : "bdf"; }
+
+/// Whether @p o integrates with Newton iteration (its own choice, else the method's default).
+inline bool usesNewton(const IntegratorOptions& o) {
+  return o.nonlinear_solver == NonlinearSolver::MethodDefault ? o.method == Method::Bdf
+                                                              : o.nonlinear_solver == NonlinearSolver::Newton;
+}
+
+/// "newton" or "fixed_point": the nonlinear solver @p o actually uses.
+inline const char* nonlinearSolverName(const IntegratorOptions& o) { return usesNewton(o) ? "newton" : "fixed_point"; }
+
+/// The method as reports print it: "adams", "bdf", or with a solver that is not the
+/// method's default, "adams+newton" / "bdf+fixed_point".
+inline std::string integratorName(const IntegratorOptions& o) {
+  const bool default_solver = usesNewton(o) == (o.method == Method::Bdf);
+  return std::string(methodName(o.method)) + (default_solver ? "" : std::string("+") + nonlinearSolverName(o));
+}
 
 }  // namespace rnsim

@@ -2,6 +2,9 @@
 // two formulations, the generalized Jacobian along a real motion, a closed-form case.
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include "fixtures.hpp"
 #include "rnsim/sim/integrator.hpp"
 #include "rnsim/sim/systems.hpp"
@@ -215,4 +218,100 @@ TEST(Integration, ErrorsCarryFlagNameAndTime) {
   Eigen::VectorXd z = Eigen::VectorXd::Ones(3);
   bad.reset(0, z);
   EXPECT_THROW(bad.advance(1.0, z), ControlError);
+}
+
+namespace {
+
+struct Trajectory {
+  std::vector<Eigen::VectorXd> y;
+  IntegratorStats stats;
+};
+
+// The paper robot under a smooth torque and wheel profile, sampled every 0.5 s for 20 s,
+// restarted (CVodeReInit) at 10 s as a phase switch would.
+Trajectory torqueDrivenRun(IntegratorOptions opt) {
+  const Model m = rnsim_test::paperModel();
+  FullSystem sys(m, [](double t, const auto&, auto tau, double& trw) {
+    trw = 0.4 * std::sin(0.9 * t);
+    tau << 0.5 * std::cos(t), -0.3 * std::sin(0.5 * t), 0.2 * std::sin(2 * t);
+  });
+  Integrator integ = makeIntegrator(sys, opt);
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(sys.size());
+  y.segment(m.nq(), m.nq()) << 0.01, -0.02, 0.003, 0.05, -0.04, 0.02;
+  Trajectory out;
+  integ.reset(0, y);
+  for (int k = 1; k <= 40; ++k) {
+    if (k == 21) integ.reset(10, y);
+    integ.advance(0.5 * k, y);
+    out.y.push_back(y);
+  }
+  out.stats = integ.stats();
+  return out;
+}
+
+}  // namespace
+
+// rnsim's vector operations (src/sim/small_vector.cpp) replace SUNDIALS' serial ones with
+// the same arithmetic: every method and nonlinear solver gives bit-identical states and
+// identical step counts with either implementation.
+TEST(Integration, RnsimVectorOpsAreBitIdenticalToSerial) {
+  for (Method method : {Method::Adams, Method::Bdf})
+    for (NonlinearSolver nls : {NonlinearSolver::FixedPoint, NonlinearSolver::Newton}) {
+      IntegratorOptions opt;
+      opt.method = method;
+      opt.nonlinear_solver = nls;
+      opt.rtol = 1e-10;
+      opt.atol = 1e-12;
+      opt.vector_ops = VectorOps::Serial;
+      const Trajectory ref = torqueDrivenRun(opt);
+      opt.vector_ops = VectorOps::Rnsim;
+      const Trajectory got = torqueDrivenRun(opt);
+      const std::string what = integratorName(opt);
+      ASSERT_EQ(got.y.size(), ref.y.size());
+      for (size_t k = 0; k < ref.y.size(); ++k)
+        ASSERT_TRUE((got.y[k].array() == ref.y[k].array()).all()) << what << " sample " << k;
+      EXPECT_GT(ref.stats.steps, 100) << what;
+      EXPECT_EQ(got.stats.steps, ref.stats.steps) << what;
+      EXPECT_EQ(got.stats.rhs_evals, ref.stats.rhs_evals) << what;
+      EXPECT_EQ(got.stats.error_test_failures, ref.stats.error_test_failures) << what;
+      EXPECT_EQ(got.stats.jacobian_evals > 0, usesNewton(opt)) << what;
+    }
+}
+
+// nonlinear_solver: Newton lets Adams step past the fixed-point iteration's stability
+// limit on a stiff system. y' = -k (y - cos t) with k = 1000 has the exact solution
+// y = (k^2 cos t + k sin t) / (k^2 + 1) + C e^{-k t}; both solvers must reach it, and
+// fixed-point iteration needs steps of order 1/k where Newton does not.
+TEST(Integration, AdamsNewtonStepsPastTheFixedPointLimit) {
+  const double k = 1000;
+  auto run = [&](NonlinearSolver nls) {
+    IntegratorOptions opt;
+    opt.nonlinear_solver = nls;
+    opt.rtol = 1e-8;
+    opt.atol = 1e-10;
+    Integrator integ(1, [k](double t, const auto& y, auto yd) { yd(0) = -k * (y(0) - std::cos(t)); }, opt);
+    Eigen::VectorXd y(1);
+    y(0) = 0;
+    integ.reset(0, y);
+    integ.advance(5, y);
+    const double exact = (k * k * std::cos(5.0) + k * std::sin(5.0)) / (k * k + 1);
+    EXPECT_NEAR(y(0), exact, 1e-7) << nonlinearSolverName(opt);
+    return integ.stats();
+  };
+  const IntegratorStats fp = run(NonlinearSolver::FixedPoint), newton = run(NonlinearSolver::Newton);
+  EXPECT_EQ(fp.jacobian_evals, 0);
+  EXPECT_GT(newton.jacobian_evals, 0);
+  EXPECT_LT(3 * newton.steps, fp.steps) << "fixed point " << fp.steps << " steps, Newton " << newton.steps;
+}
+
+TEST(Integration, IntegratorNamesTheSolverOnlyWhenNotTheDefault) {
+  IntegratorOptions o;
+  EXPECT_EQ(integratorName(o), "adams");
+  o.nonlinear_solver = NonlinearSolver::Newton;
+  EXPECT_EQ(integratorName(o), "adams+newton");
+  o.method = Method::Bdf;
+  EXPECT_EQ(integratorName(o), "bdf");
+  o.nonlinear_solver = NonlinearSolver::FixedPoint;
+  EXPECT_EQ(integratorName(o), "bdf+fixed_point");
+  EXPECT_FALSE(usesNewton(o));
 }
