@@ -77,15 +77,19 @@ std::string csvHeaderLine(const std::vector<std::string>& names) {
 
 void formatCsvRow(const double* v, int n, const std::vector<std::string>& phase_fields, const unsigned char* empty_if_nan,
                   std::string& o) {
-  o.clear();
-  appendNumber(o, v[0]);
-  o += ',';
-  o += phase_fields[static_cast<size_t>(v[1])];
+  const std::string& phase = phase_fields[static_cast<size_t>(v[1])];
+  // one resize to the longest possible row, the numbers written straight into it
+  o.resize(static_cast<size_t>(n) * (kMaxNumberChars + 1) + phase.size() + 1);
+  char* const begin = &o[0];
+  char* p = writeNumber(begin, v[0]);
+  *p++ = ',';
+  p = std::copy(phase.begin(), phase.end(), p);
   for (int i = 2; i < n; ++i) {
-    o += ',';
-    if (!(empty_if_nan && empty_if_nan[i] && std::isnan(v[i]))) appendNumber(o, v[i]);
+    *p++ = ',';
+    if (!(empty_if_nan && empty_if_nan[i] && std::isnan(v[i]))) p = writeNumber(p, v[i]);
   }
-  o += '\n';
+  *p++ = '\n';
+  o.resize(static_cast<size_t>(p - begin));
 }
 
 std::string TrajectoryColumns::header() const { return csvHeaderLine(names_); }
@@ -150,77 +154,151 @@ struct PowersOfTen {
 };
 const PowersOfTen kPow10;
 
-void appendToChars(std::string& out, double v) {
-  char buf[40];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 10);
-  out.append(buf, r.ptr);
+char* writeToChars(char* p, double v) {
+  return std::to_chars(p, p + kMaxNumberChars, v, std::chars_format::general, 10).ptr;
 }
 
-}  // namespace
+// 10^k for k = 0..22 (exact: 10^22 < 2^74).
+struct ExactPowersOfTen {
+  unsigned __int128 p[23];
+  ExactPowersOfTen() {
+    p[0] = 1;
+    for (int k = 1; k < 23; ++k) p[k] = p[k - 1] * 10;
+  }
+};
+const ExactPowersOfTen kExactPow10;
 
-// Fast path: the 10 significant digits are round(|v| 10^(9-e)) computed in long double
-// (relative error ~1e-19, so the integer is right unless the fraction is within 1e-8 of
-// one half); a near-tie, 0, non-finite values and extreme exponents go to std::to_chars.
-// The text follows %g: trailing zeros dropped, exponent form for e < -4 or e >= 10.
-// tests/unit/io checks it against std::to_chars on millions of values.
-void appendNumber(std::string& out, double v) {
-  const double a = std::fabs(v);
-  if (!(a >= 1e-300 && a <= 1e300)) return appendToChars(out, v);  // 0, subnormal, huge, nan, inf
-  std::uint64_t bits;
-  std::memcpy(&bits, &a, sizeof bits);
-  const int e2 = static_cast<int>((bits >> 52) & 0x7ff) - 1023;  // a in [2^e2, 2^(e2+1))
-  int e = static_cast<int>(std::floor(e2 * 0.30102999566398120));  // decimal exponent, +-1
+// The 10 significant digits of a = M 2^q (M the 53-bit significand, q < 0) for a decimal
+// exponent e with 9 - e in [0, 22]: m = round(M 10^(9-e) 2^q), computed exactly in 128-bit
+// integers (M 10^22 < 2^127). Adjusts e when the estimate was one off. Returns false on
+// an exact tie of the 11th digit (printf rounds it to even; left to std::to_chars) or when
+// e leaves the exact range.
+bool exactDigits(std::uint64_t M, int q, int& e, std::uint64_t& m) {
+  for (int tries = 0; tries < 3; ++tries) {
+    const int k = 9 - e;
+    if (k < 0 || k > 22 || q >= 0 || q < -127) return false;
+    const unsigned __int128 P = static_cast<unsigned __int128>(M) * kExactPow10.p[k];
+    const int s = -q;
+    const unsigned __int128 floor_v = P >> s;
+    if (floor_v >= 10000000000ULL) {  // e estimated one too small
+      ++e;
+      continue;
+    }
+    if (floor_v < 1000000000ULL) {  // one too large
+      --e;
+      continue;
+    }
+    const unsigned __int128 rem = P - (floor_v << s), half = static_cast<unsigned __int128>(1) << (s - 1);
+    if (rem == half) return false;
+    m = static_cast<std::uint64_t>(floor_v) + (rem > half ? 1 : 0);
+    return true;
+  }
+  return false;
+}
+
+// The long-double path (exponents outside the exact range): round(|v| 10^(9-e)) with a
+// relative error ~1e-19, so the integer is right unless the fraction is within 1e-8 of
+// one half (then false: std::to_chars decides).
+bool longDoubleDigits(double a, int& e, std::uint64_t& m) {
   const long double al = a;
   if (al >= kPow10(e + 1)) ++e;
   if (al < kPow10(e)) --e;
   const long double x = al * kPow10(9 - e);  // in [1e9, 1e10)
   const auto ip = static_cast<std::uint64_t>(x);
   const long double frac = x - static_cast<long double>(ip);
-  if (frac > 0.5L - 1e-8L && frac < 0.5L + 1e-8L) return appendToChars(out, v);  // near a tie: exact algorithm
-  std::uint64_t m = ip + (frac > 0.5L ? 1 : 0);
+  if (frac > 0.5L - 1e-8L && frac < 0.5L + 1e-8L) return false;  // near a tie: exact algorithm
+  m = ip + (frac > 0.5L ? 1 : 0);
+  return true;
+}
+
+// "00" .. "99": two digits per table lookup.
+struct DigitPairs {
+  char c[200];
+  DigitPairs() {
+    for (int i = 0; i < 100; ++i) {
+      c[2 * i] = static_cast<char>('0' + i / 10);
+      c[2 * i + 1] = static_cast<char>('0' + i % 10);
+    }
+  }
+};
+const DigitPairs kPairs;
+
+// The five decimal digits of x < 100000 at d.
+inline void fiveDigits(std::uint32_t x, char* d) {
+  const std::uint32_t top = x / 10000, r = x % 10000;
+  d[0] = static_cast<char>('0' + top);
+  std::memcpy(d + 1, kPairs.c + 2 * (r / 100), 2);
+  std::memcpy(d + 3, kPairs.c + 2 * (r % 100), 2);
+}
+
+// The text of %g for the 10 digits of m (1e9 <= m <= 1e10) and exponent e. The digits
+// are moved in fixed 16-byte blocks (one SIMD move each, no memcpy call) that may write
+// past the text's end; the caller's buffer has room (kMaxNumberChars).
+char* writeDigits(char* p, bool negative, std::uint64_t m, int e) {
   if (m >= 10000000000ULL) {  // rounded up to 10^10
     m /= 10;
     ++e;
   }
-  if (m < 1000000000ULL) return appendToChars(out, v);  // exponent estimate off: not expected
-  char d[10];
-  std::uint32_t hi = static_cast<std::uint32_t>(m / 100000), lo = static_cast<std::uint32_t>(m % 100000);
-  for (int i = 4; i >= 0; --i) {
-    d[5 + i] = static_cast<char>('0' + lo % 10);
-    lo /= 10;
-    d[i] = static_cast<char>('0' + hi % 10);
-    hi /= 10;
-  }
+  char d[32] = {};
+  fiveDigits(static_cast<std::uint32_t>(m / 100000), d);
+  fiveDigits(static_cast<std::uint32_t>(m % 100000), d + 5);
   int nd = 10;  // significant digits without trailing zeros
   while (nd > 1 && d[nd - 1] == '0') --nd;
-  char buf[32];
-  char* p = buf;
-  if (v < 0) *p++ = '-';
-  if (e < -4 || e >= 10) {
-    *p++ = d[0];
-    if (nd > 1) {
-      *p++ = '.';
-      for (int i = 1; i < nd; ++i) *p++ = d[i];
-    }
+  if (negative) *p++ = '-';
+  if (e < -4 || e >= 10) {  // d.ddde+XX
+    p[0] = d[0];
+    p[1] = '.';
+    std::memcpy(p + 2, d + 1, 16);
+    p += nd > 1 ? nd + 1 : 1;
     *p++ = 'e';
     *p++ = e < 0 ? '-' : '+';
     const int ae = e < 0 ? -e : e;
     if (ae >= 100) *p++ = static_cast<char>('0' + ae / 100);
-    *p++ = static_cast<char>('0' + ae / 10 % 10);
-    *p++ = static_cast<char>('0' + ae % 10);
-  } else if (e >= 0) {
-    for (int i = 0; i <= e; ++i) *p++ = d[i];  // integer part (e + 1 <= 10 digits)
-    if (nd > e + 1) {
-      *p++ = '.';
-      for (int i = e + 1; i < nd; ++i) *p++ = d[i];
-    }
-  } else {  // 0.000ddd
-    *p++ = '0';
-    *p++ = '.';
-    for (int i = 0; i < -e - 1; ++i) *p++ = '0';
-    for (int i = 0; i < nd; ++i) *p++ = d[i];
+    std::memcpy(p, kPairs.c + 2 * (ae % 100), 2);
+    return p + 2;
   }
-  out.append(buf, p);
+  if (e >= 0) {  // ddd.ddd (e + 1 <= 10 integer digits)
+    std::memcpy(p, d, 16);
+    p[e + 1] = '.';
+    std::memcpy(p + e + 2, d + e + 1, 16);
+    return p + (nd > e + 1 ? nd + 1 : e + 1);
+  }
+  std::memcpy(p, "0.0000", 6);  // 0.000ddd (e = -1 .. -4)
+  p += 1 - e;
+  std::memcpy(p, d, 16);
+  return p + nd;
+}
+
+}  // namespace
+
+// The 10 significant digits exactly in 128-bit integers for 1e-13 <= |v| < 1e10 (the
+// values of a trajectory), else in long double with a tie guard; exact ties of the 11th
+// digit, 0, non-finite values and extreme exponents go to std::to_chars. The text follows
+// %g: trailing zeros dropped, exponent form for e < -4 or e >= 10. tests/unit/io checks it
+// against printf on millions of values.
+char* writeNumber(char* p, double v) {
+  const double a = std::fabs(v);
+  if (a == 0) {  // "0" or "-0"
+    if (std::signbit(v)) *p++ = '-';
+    *p++ = '0';
+    return p;
+  }
+  if (!(a >= 1e-300 && a <= 1e300)) return writeToChars(p, v);  // subnormal, huge, nan, inf
+  std::uint64_t bits;
+  std::memcpy(&bits, &a, sizeof bits);
+  const int e2 = static_cast<int>((bits >> 52) & 0x7ff) - 1023;  // a in [2^e2, 2^(e2+1))
+  int e = (e2 * 78913) >> 18;  // floor(e2 log10 2) (as in Ryu): the decimal exponent, +-1
+  std::uint64_t m = 0;
+  const std::uint64_t M = (bits & ((1ULL << 52) - 1)) | (1ULL << 52);
+  int ee = e;
+  if (exactDigits(M, e2 - 52, ee, m)) return writeDigits(p, v < 0, m, ee);
+  if (!longDoubleDigits(a, e, m) || m < 1000000000ULL) return writeToChars(p, v);
+  return writeDigits(p, v < 0, m, e);
+}
+
+void appendNumber(std::string& out, double v) {
+  char buf[kMaxNumberChars];
+  out.append(buf, writeNumber(buf, v));
 }
 
 

@@ -13,9 +13,10 @@ void setupRun(CLI::App& app, std::function<int()>& action) {
   CLI::App* run = app.add_subcommand("run", "Simulate a phase plan: CSV trajectory and per-phase report");
   run->add_option("plan", opt->plan, "Phase plan (YAML, see docs/plan.md)")->required();
   run->add_option("-o,--output", opt->csv,
-                  "Trajectory CSV to write (default: next to the plan, PLAN.csv; - for standard output). An existing "
-                  "regular file is replaced atomically; a device, FIFO, directory, symbolic link or an input of the "
-                  "run never is (exit 6)");
+                  "Trajectory CSV to write (default: next to the plan, PLAN.csv; - for standard output). A path "
+                  "ending in .npy writes a NumPy structured array instead: numpy.load(path)['t_s'], one field per "
+                  "CSV column, full precision. An existing regular file is replaced atomically; a device, FIFO, "
+                  "directory, symbolic link or an input of the run never is (exit 6)");
   run->add_option("--report-json", opt->json, "Also write the per-phase report as JSON to this file");
   run->add_option("--mode", opt->mode, "Override simulation.mode of the plan (kinematic: rate-law phases only)")->check(CLI::IsMember({"kinematic", "dynamic"}));
   run->add_flag("--strict", opt->strict, "Exit 5 if a task constraint is violated or a phase goal is missed");
@@ -34,19 +35,15 @@ void setupRun(CLI::App& app, std::function<int()>& action) {
       rnsim::protectInput(opt->plan);  // no output may replace an input of the run
       rnsim::protectInput(plan.urdf_path);
       const std::string csv_path = opt->csv.empty() ? plan.defaultCsvPath() : opt->csv;
-      std::unique_ptr<rnsim::AtomicFile> csv_file;
-      std::unique_ptr<rnsim::CsvWriter> csv;
-      if (!opt->no_csv) {
-        csv_file = std::make_unique<rnsim::AtomicFile>(csv_path);
-        csv = std::make_unique<rnsim::CsvWriter>(*csv_file, plan.model, plan.phases);
-      }
+      std::unique_ptr<TrajectoryFile<rnsim::TrajectoryColumns, rnsim::CsvWriter>> csv;
+      if (!opt->no_csv) csv = std::make_unique<TrajectoryFile<rnsim::TrajectoryColumns, rnsim::CsvWriter>>(csv_path, plan.model, plan.phases);
       std::unique_ptr<rnsim::AtomicFile> json_file;
       if (!opt->json.empty()) json_file = std::make_unique<rnsim::AtomicFile>(opt->json);
       rnsim::Simulator sim(plan.model, plan.options);
       const rnsim::SimResult res = sim.run(plan.theta0, plan.dtheta0, plan.phases, [&](const rnsim::Sample& s) {
         if (csv) csv->write(s);
       });
-      if (csv_file) csv_file->commit();
+      if (csv) csv->commit();
       if (json_file) {
         json_file->write(rnsim::reportJson(plan, res, opt->no_csv ? "" : csv_path));
         json_file->commit();
@@ -54,7 +51,7 @@ void setupRun(CLI::App& app, std::function<int()>& action) {
       if (!opt->quiet) {  // to stderr when an output goes to standard output
         std::ostream& rep = (csv && csv_path == "-") || opt->json == "-" ? std::cerr : std::cout;
         rep << rnsim::formatReport(plan, res);
-        if (csv) rep << "csv: " << csv_path << " (" << csv->rows() << " rows)\n";
+        if (csv) rep << csv->summary() << "\n";
         if (json_file) rep << "json: " << opt->json << "\n";
       }
       bool failed = !res.constraints_ok();

@@ -22,18 +22,15 @@ int runSpatialPlan(const RunOptions& opt) {
   rnsim::protectInput(plan.urdf_path);
   if (!plan.wheels_path.empty()) rnsim::protectInput(plan.wheels_path);
   const std::string csv_path = opt.csv.empty() ? plan.defaultCsvPath() : opt.csv;
-  std::unique_ptr<rnsim::AtomicFile> csv_file, json_file;
-  std::unique_ptr<sp::CsvWriter> csv;
-  if (!opt.no_csv) {
-    csv_file = std::make_unique<rnsim::AtomicFile>(csv_path);
-    csv = std::make_unique<sp::CsvWriter>(*csv_file, plan.model, plan.phases);
-  }
+  std::unique_ptr<rnsim::AtomicFile> json_file;
+  std::unique_ptr<TrajectoryFile<sp::TrajectoryColumns, sp::CsvWriter>> csv;
+  if (!opt.no_csv) csv = std::make_unique<TrajectoryFile<sp::TrajectoryColumns, sp::CsvWriter>>(csv_path, plan.model, plan.phases);
   if (!opt.json.empty()) json_file = std::make_unique<rnsim::AtomicFile>(opt.json);
   sp::Simulator sim(plan.model, plan.options);
   const sp::SimResult res = sim.run(plan.initial, plan.phases, [&](const sp::Sample& s) {
     if (csv) csv->write(s);
   });
-  if (csv_file) csv_file->commit();
+  if (csv) csv->commit();
   if (json_file) {
     json_file->write(sp::reportJson(plan, res, opt.no_csv ? "" : csv_path));
     json_file->commit();
@@ -41,7 +38,7 @@ int runSpatialPlan(const RunOptions& opt) {
   if (!opt.quiet) {
     std::ostream& rep = (csv && csv_path == "-") || opt.json == "-" ? std::cerr : std::cout;
     rep << sp::formatReport(plan, res);
-    if (csv) rep << "csv: " << csv_path << " (" << csv->rows() << " rows)\n";
+    if (csv) rep << csv->summary() << "\n";
     if (json_file) rep << "json: " << opt.json << "\n";
   }
   bool wheel = false, goal = false;

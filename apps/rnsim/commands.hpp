@@ -4,9 +4,13 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <iostream>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "rnsim/errors.hpp"
+#include "rnsim/io/atomic_file.hpp"
+#include "rnsim/io/npy.hpp"
 
 namespace rnsim_cli {
 
@@ -58,6 +62,48 @@ inline int guarded(const std::function<int()>& body) {
 struct RunOptions {
   std::string plan, csv, json, mode;
   bool strict = false, quiet = false, no_csv = false;
+};
+
+/// The trajectory file of `rnsim run`: CSV (@p Csv, e.g. rnsim::CsvWriter), or a NumPy
+/// `.npy` file when the path ends in ".npy" (the same @p Columns, unformatted). Written
+/// atomically: nothing appears at the path unless commit() is reached.
+template <class Columns, class Csv>
+class TrajectoryFile {
+ public:
+  template <class Model, class Phases>
+  TrajectoryFile(const std::string& path, const Model& model, const Phases& phases) : file_(path) {
+    if (!rnsim::isNpyPath(path)) {
+      csv_.emplace(file_, model, phases);
+      return;
+    }
+    columns_.emplace(model, phases);
+    row_.resize(static_cast<size_t>(columns_->size()));
+    std::vector<std::string> names;
+    for (const auto& p : phases) names.push_back(p.name);
+    npy_.emplace(file_, columns_->names(), names);
+  }
+  template <class Sample>
+  void write(const Sample& s) {
+    if (csv_) return csv_->write(s);
+    columns_->values(s, row_.data());
+    npy_->writeValues(row_.data());
+  }
+  void commit() {
+    if (npy_) npy_->finish();
+    file_.commit();
+  }
+  /// "csv: PATH (N rows)" or "npy: ...", for the report.
+  std::string summary() const {
+    return std::string(npy_ ? "npy: " : "csv: ") + file_.path() + " (" + std::to_string(npy_ ? npy_->rows() : csv_->rows()) +
+           " rows)";
+  }
+
+ private:
+  rnsim::AtomicFile file_;
+  std::optional<Csv> csv_;
+  std::optional<Columns> columns_;
+  std::vector<double> row_;
+  std::optional<rnsim::NpyWriter> npy_;
 };
 
 /// `rnsim run` for a spatial plan (cmd_run_spatial.cpp).

@@ -21,6 +21,7 @@
 #include "rnsim/joint.hpp"
 #include "rnsim/io/atomic_file.hpp"
 #include "rnsim/io/format.hpp"
+#include "rnsim/io/npy.hpp"
 #include "rnsim/io/output.hpp"
 #include "rnsim/io/plan.hpp"
 #include "rnsim/io/spatial_output.hpp"

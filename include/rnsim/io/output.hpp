@@ -78,6 +78,13 @@ void formatCsvRow(const double* v, int n, const std::vector<std::string>& phase_
 /// of a run). NaN/inf as "nan"/"inf".
 void appendNumber(std::string& out, double v);
 
+/// The longest text appendNumber writes ("-1.234567891e-308": 17 characters), rounded up.
+constexpr int kMaxNumberChars = 32;
+
+/// appendNumber into a buffer: writes at most kMaxNumberChars characters at @p p and
+/// returns the end of the text.
+char* writeNumber(char* p, double v);
+
 /// @p v as a JSON number (12 significant digits), "null" if not finite.
 std::string jsonNum(double v);
 
