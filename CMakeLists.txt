@@ -68,7 +68,7 @@ target_link_libraries(rnsim_urdf PUBLIC rnsim_core PRIVATE urdfdom::urdfdom_mode
 set_target_properties(rnsim_urdf PROPERTIES EXPORT_NAME urdf POSITION_INDEPENDENT_CODE ON)
 
 # --- CVODE integration (SUNDIALS stays private) ---
-add_library(rnsim_cvode src/integrator.cpp src/sim/small_vector.cpp)
+add_library(rnsim_cvode src/integrator.cpp src/sim/small_vector.cpp src/sim/dense_lu.cpp)
 add_library(rnsim::cvode ALIAS rnsim_cvode)
 target_link_libraries(rnsim_cvode PUBLIC rnsim_core
   PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared

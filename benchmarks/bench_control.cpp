@@ -118,9 +118,9 @@ void BM_Rhs(benchmark::State& st) {
 }
 
 // The capture plan end to end; real-time factor reported. Args: mode (0 kinematic,
-// 1 dynamic); integrator variant (0: SUNDIALS' serial vector operations and fixed-point
-// iteration, the setting before issue 15; 1: rnsim's vector operations, fixed point; 2:
-// rnsim's vector operations and Newton, the plan's setting); CSV (1: written to a
+// 1 dynamic); integrator variant (0: SUNDIALS' kernels (Kernels::Sundials) and fixed-point
+// iteration, the setting before issue 15; 1: rnsim's kernels, fixed point; 2: rnsim's
+// kernels and Newton, the plan's setting); CSV (1: written to a
 // temporary file, 0: samples discarded, as `--no-csv`).
 void BM_CapturePlan(benchmark::State& st) {
   const bool kinematic = st.range(0) == 0, csv = st.range(2) == 1;
@@ -128,7 +128,7 @@ void BM_CapturePlan(benchmark::State& st) {
   Plan plan = loadPlan(RNSIM_MODELS_DIR "/plans/capture.yaml");
   plan.options.mode = kinematic ? SimMode::Kinematic : SimMode::Dynamic;
   IntegratorOptions& io = plan.options.integrator;
-  io.vector_ops = variant == 0 ? VectorOps::Serial : VectorOps::Rnsim;
+  io.kernels = variant == 0 ? Kernels::Sundials : Kernels::Rnsim;
   io.nonlinear_solver = variant == 2 ? NonlinearSolver::Newton : NonlinearSolver::FixedPoint;
   long steps = 0, rhs = 0;
   const std::string path = "/tmp/rnsim_bench_capture." + std::to_string(::getpid()) + ".csv";
@@ -152,7 +152,7 @@ void BM_CapturePlan(benchmark::State& st) {
   st.counters["rhs"] = static_cast<double>(rhs);
   st.counters["real_time_factor"] =
       benchmark::Counter(45.0 * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
-  static const char* const kVariant[] = {"serial-ops fixed-point", "rnsim-ops fixed-point", "rnsim-ops newton"};
+  static const char* const kVariant[] = {"sundials-kernels fixed-point", "rnsim-kernels fixed-point", "rnsim-kernels newton"};
   st.SetLabel(std::string(kinematic ? "kinematic " : "dynamic ") + kVariant[variant] + (csv ? " csv" : " no-csv"));
 }
 

@@ -14,6 +14,7 @@
 
 #include "rnsim/errors.hpp"
 #include "rnsim/sim/integrator.hpp"
+#include "sim/dense_lu.hpp"
 #include "sim/small_vector.hpp"
 
 namespace rnsim {
@@ -182,7 +183,7 @@ Integrator::Integrator(int n, Rhs rhs, const IntegratorOptions& options) : impl_
   if (N_VEnableFusedOps_Serial(d.y, SUNTRUE) != 0) throw IntegrationError("N_VEnableFusedOps_Serial failed");
   // rnsim's operations (sim/small_vector.hpp) replace the serial module's, bit-identical;
   // CVODE clones this vector, so every vector it allocates carries them
-  if (options.vector_ops == VectorOps::Rnsim) detail::useSmallVectorOps(d.y);
+  if (options.kernels == Kernels::Rnsim) detail::useSmallVectorOps(d.y);
   d.mem = CVodeCreate(options.method == Method::Adams ? CV_ADAMS : CV_BDF, d.ctx);
   if (!d.mem) throw IntegrationError("CVodeCreate failed");
 }
@@ -210,8 +211,10 @@ void Integrator::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0) {
     if (usesNewton(d.opt)) {  // CVodeCreate attached CVODE's Newton solver; it needs the linear solver
       d.A = SUNDenseMatrix(d.n, d.n, d.ctx);
       if (!d.A) throw IntegrationError("SUNDenseMatrix failed");
-      d.LS = SUNLinSol_Dense(d.y, d.A, d.ctx);
-      if (!d.LS) throw IntegrationError("SUNLinSol_Dense failed");
+      const bool own = d.opt.kernels == Kernels::Rnsim;  // rnsim's LU (sim/dense_lu.hpp), bit-identical
+      if (own) detail::useDenseMatrixOps(d.A);
+      d.LS = own ? detail::newDenseLuSolver(d.n, d.ctx) : SUNLinSol_Dense(d.y, d.A, d.ctx);
+      if (!d.LS) throw IntegrationError(own ? "rnsim's dense LU solver: allocation failed" : "SUNLinSol_Dense failed");
       d.check("CVodeSetLinearSolver", CVodeSetLinearSolver(d.mem, d.LS, d.A), t0);
       d.check("CVodeSetJacFn", CVodeSetJacFn(d.mem, &Impl::jac), t0);
     } else {

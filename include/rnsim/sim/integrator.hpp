@@ -26,11 +26,14 @@ enum class NonlinearSolver {
   FixedPoint      ///< functional iteration: no Jacobian, step size bounded by the stiffness
 };
 
-/// Who implements CVODE's vector operations (the same serial data layout either way).
-enum class VectorOps {
-  Rnsim,  ///< rnsim's, compiled with the project's flags (default): bit-identical results,
-          ///< without the overhead of Debian's unoptimised libsundials (BENCHMARKS.md)
-  Serial  ///< SUNDIALS' serial module as installed: the reference for tests and benchmarks
+/// Whose numerical kernels CVODE runs on: its vector operations (the same serial data
+/// layout either way) and the dense LU of Newton iteration.
+enum class Kernels {
+  Rnsim,    ///< rnsim's, compiled with the project's flags (default): the same operations in
+            ///< the same order, so bit-identical results, without the overhead of Debian's
+            ///< unoptimised libsundials (BENCHMARKS.md)
+  Sundials  ///< SUNDIALS' serial vector and SUNLinSol_Dense as installed: the reference for
+            ///< tests and benchmarks
 };
 
 /// CVODE settings.
@@ -42,7 +45,7 @@ struct IntegratorOptions {
   double init_step = 0;        ///< first step [s]; 0 = CVODE's estimate
   long max_num_steps = 500000; ///< steps allowed between two outputs before CV_TOO_MUCH_WORK
   NonlinearSolver nonlinear_solver = NonlinearSolver::MethodDefault;  ///< corrector iteration
-  VectorOps vector_ops = VectorOps::Rnsim;  ///< vector operations (results do not depend on it)
+  Kernels kernels = Kernels::Rnsim;  ///< vector operations and dense LU (results do not depend on it)
 };
 
 /// Cumulative CVODE counters (summed over every reset()).

@@ -251,10 +251,10 @@ Trajectory torqueDrivenRun(IntegratorOptions opt) {
 
 }  // namespace
 
-// rnsim's vector operations (src/sim/small_vector.cpp) replace SUNDIALS' serial ones with
-// the same arithmetic: every method and nonlinear solver gives bit-identical states and
-// identical step counts with either implementation.
-TEST(Integration, RnsimVectorOpsAreBitIdenticalToSerial) {
+// rnsim's vector operations (src/sim/small_vector.cpp) and dense LU (dense_lu.cpp) replace
+// SUNDIALS' serial vector and SUNLinSol_Dense with the same arithmetic: every method and
+// nonlinear solver gives bit-identical states and identical step counts with either.
+TEST(Integration, RnsimKernelsAreBitIdenticalToSundials) {
   for (Method method : {Method::Adams, Method::Bdf})
     for (NonlinearSolver nls : {NonlinearSolver::FixedPoint, NonlinearSolver::Newton}) {
       IntegratorOptions opt;
@@ -262,9 +262,9 @@ TEST(Integration, RnsimVectorOpsAreBitIdenticalToSerial) {
       opt.nonlinear_solver = nls;
       opt.rtol = 1e-10;
       opt.atol = 1e-12;
-      opt.vector_ops = VectorOps::Serial;
+      opt.kernels = Kernels::Sundials;
       const Trajectory ref = torqueDrivenRun(opt);
-      opt.vector_ops = VectorOps::Rnsim;
+      opt.kernels = Kernels::Rnsim;
       const Trajectory got = torqueDrivenRun(opt);
       const std::string what = integratorName(opt);
       ASSERT_EQ(got.y.size(), ref.y.size());
@@ -276,6 +276,42 @@ TEST(Integration, RnsimVectorOpsAreBitIdenticalToSerial) {
       EXPECT_EQ(got.stats.error_test_failures, ref.stats.error_test_failures) << what;
       EXPECT_EQ(got.stats.jacobian_evals > 0, usesNewton(opt)) << what;
     }
+}
+
+// The same with row pivoting in the LU: y1' = -y1, y2' = k (y1 - y2) (k = 1000, stiff) has
+// the Newton matrix [[1 + g, 0], [-g k, 1 + g k]] (g = gamma h), whose first column pivots
+// on its second row once g (k - 1) > 1, i.e. at every step longer than ~1/k, which BDF
+// takes once the fast mode has decayed.
+TEST(Integration, RnsimDenseLuIsBitIdenticalWithPivoting) {
+  const double k = 1000;
+  auto run = [k](Kernels kernels) {
+    IntegratorOptions opt;
+    opt.method = Method::Bdf;
+    opt.rtol = 1e-9;
+    opt.atol = 1e-12;
+    opt.kernels = kernels;
+    Integrator integ(2, [k](double, const auto& y, auto yd) {
+      yd(0) = -y(0);
+      yd(1) = k * (y(0) - y(1));
+    }, opt);
+    Eigen::VectorXd y(2);
+    y << 1, 0;
+    integ.reset(0, y);
+    std::vector<Eigen::VectorXd> out;
+    for (int i = 1; i <= 20; ++i) {
+      integ.advance(0.5 * i, y);
+      out.push_back(y);
+    }
+    return std::make_pair(out, integ.stats());
+  };
+  const auto ref = run(Kernels::Sundials), got = run(Kernels::Rnsim);
+  for (size_t i = 0; i < ref.first.size(); ++i)
+    ASSERT_TRUE((got.first[i].array() == ref.first[i].array()).all()) << "sample " << i;
+  EXPECT_EQ(got.second.steps, ref.second.steps);
+  EXPECT_GT(ref.second.jacobian_evals, 0);
+  // the exact solution y1 = e^-t, y2 = k / (k - 1) (e^-t - e^-kt): right, not just repeatable
+  EXPECT_NEAR(ref.first[1](0), std::exp(-1.0), 1e-7);
+  EXPECT_NEAR(ref.first[1](1), k / (k - 1) * std::exp(-1.0), 1e-7);
 }
 
 // nonlinear_solver: Newton lets Adams step past the fixed-point iteration's stability
