@@ -60,6 +60,9 @@ CaseResult runCase(const SweepSpec& spec, const SweepCase& c) {
   ph[0].law = makePtpLaw(sl, target, spec.model);
   SimOptions opt = spec.options;
   opt.stop_error = spec.tolerance;  // a reached case ends at the first sample within tolerance
+  opt.stall_stop_window = spec.stall_stop_window;  // a stalled one, once StallWatch says so
+  opt.lean_samples = true;                         // the row below needs no torques, no L_total
+  opt.stall_stop_after = sl.params.spec && sl.params.spec->param("ramp_time") ? sl.params.number("ramp_time") : 0;
   try {
     Simulator sim(spec.model, opt);
     bool first = true;

@@ -436,8 +436,8 @@ SweepPlan loadSweepString(const std::string& yaml, const std::string& path) {
   const YAML::Node root = parseYaml(yaml, path);
   const Field top(path, root, "", root.Mark());
   if (!root.IsMap()) top.fail("a sweep must be a mapping with keys model, laws, starts, targets, ...");
-  top.allowOnly({"name", "model", "mode", "integrator", "time_limit", "tolerance", "sample_dt", "laws", "starts",
-                 "targets"});
+  top.allowOnly({"name", "model", "mode", "integrator", "time_limit", "tolerance", "sample_dt", "stall_stop_window",
+                 "laws", "starts", "targets"});
   SweepPlan sp;
   sp.path = path;
   sp.fingerprint = fnv1a(yaml);  // loadSweep adds the URDF's text
@@ -445,6 +445,8 @@ SweepPlan loadSweepString(const std::string& yaml, const std::string& path) {
   spec.name = top.has("name") ? top["name"].text() : fs::path(path).stem().string();
   const Field mf = top["model"];
   if (mf.node().IsMap() && modelBackend(mf, path) == Backend::Spatial) {
+    if (top.has("stall_stop_window"))
+      top["stall_stop_window"].fail("ending stalled cases early is implemented for planar sweeps only (yet)");
     loadSpatialSweep(top, sp);
   } else {
     spec.model = parseModel(mf, path, sp.urdf_path);
@@ -454,6 +456,7 @@ SweepPlan loadSweepString(const std::string& yaml, const std::string& path) {
       mf["urdf"].fail(e.what());
     }
     parseSweepSettings(top, spec);
+    spec.stall_stop_window = nonNegativeOr(top, "stall_stop_window", spec.stall_stop_window);
     spec.laws = parseSweepLaws(top["laws"], spec.model);
     sp.starts = parseStarts(top["starts"], spec.model);
     sp.targets = parseTargets(top["targets"], TargetSpace{2, std::max(spec.r_ex, 0.0), spec.reach});

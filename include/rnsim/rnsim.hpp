@@ -42,6 +42,7 @@
 #include "rnsim/sim/simulator.hpp"
 #include "rnsim/sim/spatial_simulator.hpp"
 #include "rnsim/sim/spatial_sweep.hpp"
+#include "rnsim/sim/stall_watch.hpp"
 #include "rnsim/sim/sweep.hpp"
 #include "rnsim/sim/systems.hpp"
 #include "rnsim/spatial.hpp"

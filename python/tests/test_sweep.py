@@ -60,7 +60,13 @@ def test_the_gil_is_released_during_a_sweep():
     """Another Python thread runs while C++ simulates (with the GIL held it would not)."""
     done = threading.Event()
     result = []
-    t = threading.Thread(target=lambda: (result.append(rnsim.sweep(SMALL, jobs=1)), done.set()))
+    # 400 cases: long enough (~0.2 s) for the loop below to tick many times
+    spec = {"model": {"urdf": str(MODELS / "paper_3r.urdf")}, "time_limit": 30,
+            "laws": [{"controller": "split_ptp"}, {"controller": "far_transpose", "kv": 10}],
+            "starts": {"random": {"count": 40, "seed": 7}, "exclude": {"joint": 3, "min_abs_deg": 10, "max_abs_deg": 170}},
+            "targets": [{"random": {"count": 3, "seed": 2, "region": "inside"}},
+                        {"random": {"count": 2, "seed": 3, "region": "between"}}]}
+    t = threading.Thread(target=lambda: (result.append(rnsim.sweep(spec, jobs=1)), done.set()))
     t0 = time.monotonic()
     t.start()
     ticks = 0
@@ -70,7 +76,7 @@ def test_the_gil_is_released_during_a_sweep():
     elapsed_ms = 1000 * (time.monotonic() - t0)
     t.join()
     # with the GIL held for the whole sweep this loop would barely tick at all
-    assert len(result[0]) == 40 and ticks >= 0.25 * elapsed_ms and ticks >= 20, (ticks, elapsed_ms)
+    assert len(result[0]) == 400 and ticks >= 0.25 * elapsed_ms and ticks >= 20, (ticks, elapsed_ms)
 
 
 def test_a_spatial_sweep_through_the_same_api(tmp_path):

@@ -88,9 +88,10 @@ void PhaseEquations::kinematicRhs(double tp, const Eigen::Ref<const Eigen::Vecto
   o.wb = (L0 - o.h - terms_.Hwm.dot(cmd_)) / mw_;
   rd_(0) = o.wb;
   rd_.tail(n_) = cmd_;
-  if (phase_->wheel || sample)  // cmd is known: only the Dual pass for its derivative
+  const bool full_sample = sample && !opt_.lean_samples;  // a lean sample has no torques, no L_total
+  if (phase_->wheel || full_sample)  // cmd is known: only the Dual pass for its derivative
     command(tp, phi, theta, true, o.wb, cmd_, true);
-  if (sample) reducedDynamics(model_, *data_, r_, rd_, com);
+  if (full_sample) reducedDynamics(model_, *data_, r_, rd_, com);
   if (phase_->wheel) {
     const double cw = angularRowFromDual(ddata_->Ht, rd_, mw_, mwm_);
     wheel(wheelFeedForward(mwm_, cw, dd_), phi, o.wb, o);
@@ -101,7 +102,7 @@ void PhaseEquations::kinematicRhs(double tp, const Eigen::Ref<const Eigen::Vecto
     ydot.segment(1, n_) = cmd_;
     ydot(layout.wheelMomentum()) = -o.tau_rw;
   }
-  if (sample) computedTorque(data_->Ht, data_->ct, o.tau_rw, dd_, tau_);
+  if (full_sample) computedTorque(data_->Ht, data_->ct, o.tau_rw, dd_, tau_);
 }
 
 void PhaseEquations::dynamicRhs(double tp, const Eigen::Ref<const Eigen::VectorXd>& y, double* yd, bool sample,
@@ -122,7 +123,7 @@ void PhaseEquations::dynamicRhs(double tp, const Eigen::Ref<const Eigen::VectorX
     servoAcceleration(cmd_, dd_, thd, opt_.servo_time_constant, accel_);
     if (phase_->wheel) wheel(wheelFeedForward(mwm_, cw, accel_), phi, o.wb, o);
     dwb = (o.tau_rw - cw - mwm_.dot(accel_)) / mw_;
-    if (sample) {
+    if (sample && !opt_.lean_samples) {
       reducedDynamics(model_, *data_, r_, rd_, com);
       computedTorque(data_->Ht, data_->ct, o.tau_rw, accel_, tau_);
     }
@@ -176,12 +177,14 @@ void PhaseEquations::fillSample(double t, const Eigen::Ref<const Eigen::VectorXd
     s.dtheta = cmd_;
   else
     s.dtheta = y.segment(layout.jointRates(), n_);
-  s.tau = tau_;
   s.tau_rw = o.tau_rw;
   s.saturated = o.saturated;
   s.h_w = o.h;
+  const bool lean = opt_.lean_samples && phase_->law;  // torque phases compute both anyway
+  s.tau = tau_;
+  if (lean) s.tau.setConstant(std::numeric_limits<double>::quiet_NaN());
   // from the full H~ of reducedDynamics (an independent path from the laws' terms)
-  s.L_total = data_->Ht.row(0).dot(rd_) + o.h;  // rd = [w_b, dtheta] in both modes here
+  s.L_total = lean ? std::numeric_limits<double>::quiet_NaN() : data_->Ht.row(0).dot(rd_) + o.h;  // rd = [w_b, dtheta]
   const EndEffectorTarget* tg = target();
   // the task terms in the target's frame (the command's terms are in the law's frame)
   const TaskFrame frame = phase_->law ? phase_->law->taskFrame() : tg ? tg->frame : TaskFrame::Inertial;
@@ -196,10 +199,21 @@ void PhaseEquations::fillSample(double t, const Eigen::Ref<const Eigen::VectorXd
   s.base = data_->q.head<2>();
   s.ee = data_->ee;
   s.ee_A = inertialToA(data_->ee, data_->origin.col(a_body_), phi);
-  s.sigma_min =
-      smallestSingularValue(phase_->law ? phase_->law->taskJacobian(terms_, ws_) : farTaskJacobian(terms_, ws_));
+  const Eigen::Matrix2Xd& J = phase_->law ? phase_->law->taskJacobian(terms_, ws_) : farTaskJacobian(terms_, ws_);
+  s.sigma_min = smallestSingularValue(J);
+  s.drive_ratio = std::numeric_limits<double>::quiet_NaN();
   if (tg) {
-    s.ee_error = tg->error(terms_).norm();
+    const Eigen::Vector2d dx = tg->error(terms_);
+    s.ee_error = dx.norm();
+    // |J^T dx| / (sqrt(trace J J^T) |dx|), column by column (no temporary of size n)
+    double drive2 = 0, trace = 0;
+    for (int k = 0; k < J.cols(); ++k) {
+      const double c = J.col(k).dot(dx);
+      drive2 += c * c;
+      trace += J.col(k).squaredNorm();
+    }
+    const double scale = std::sqrt(trace) * s.ee_error;
+    if (phase_->law && phase_->law->target() && scale > 0) s.drive_ratio = std::sqrt(drive2) / scale;
     s.target = tg->frame == TaskFrame::Inertial ? tg->position
                                                 : aToInertial(tg->position, data_->origin.col(a_body_), phi);
   } else {

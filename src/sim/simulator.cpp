@@ -2,6 +2,7 @@
 // capture, law state), the CVODE loop with samples on the output grid, and the
 // per-phase reports (src/sim/metrics.cpp). The equations are in src/sim/equations.cpp.
 #include "rnsim/sim/simulator.hpp"
+#include "rnsim/sim/stall_watch.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -120,9 +121,19 @@ PhaseReport Simulator::Impl::runPhase(const Phase& ph, int index, Integrator& in
     metrics.record(smp);
     if (on_sample) on_sample(smp);
   };
-  sim::integrateOnGrid(integ, t, t + ph.duration, k, opt.output_dt, y, record,
-                       [&] { return opt.stop_error > 0 && smp.ee_error < opt.stop_error; });
+  const bool watch = opt.stall_stop_window > 0 && ph.law && ph.law->target();
+  StallWatch stall(watch ? opt.stall_stop_window : 0, opt.stall_stop_after, ph.duration, ph.goal.tolerance,
+                   opt.stall_rel_tol, opt.output_dt);
+  const double t_phase = t;
+  bool stopped_stalled = false;
+  sim::integrateOnGrid(integ, t, t + ph.duration, k, opt.output_dt, y, record, [&] {
+    if (opt.stop_error > 0 && smp.ee_error < opt.stop_error) return true;
+    stopped_stalled = stall.update(smp.t - t_phase, smp.ee_error, smp.drive_ratio);
+    return stopped_stalled;
+  });
   PhaseReport rep = metrics.finish(smp, eq.terms(), eq.workspace(), opt.stall_rel_tol, opt.momentum_drift_tolerance);
+  rep.stopped_stalled = stopped_stalled;
+  if (stopped_stalled) rep.stalled = true;  // the watch applied the same test (a rounding apart at its bound)
   const IntegratorStats st1 = integ.stats();
   rep.steps = st1.steps - st0.steps;
   rep.rhs_evals = st1.rhs_evals - st0.rhs_evals;

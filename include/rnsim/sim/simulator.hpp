@@ -65,6 +65,16 @@ struct SimOptions {
   /// If > 0: a phase with an end-effector target ends early at the first sample whose
   /// error is below this [m] (sweeps stop a converged case there).
   double stop_error = 0;
+  /// If > 0: a phase with an end-effector target and a rate law ends early as stalled
+  /// once it has met the stall test for this long [s] without progress (StallWatch,
+  /// rnsim/sim/stall_watch.hpp; sweeps' `stall_stop_window`). 0: phases run to their end.
+  double stall_stop_window = 0;
+  /// Phase time before which StallWatch never ends a phase [s] (the law's ramp).
+  double stall_stop_after = 0;
+  /// Lean samples (sweeps): rate-law phases skip what only the trajectory output needs --
+  /// the joint torques and the total angular momentum (Sample::tau, L_total are NaN, so
+  /// the momentum-drift check and the effort limits see nothing); the rest is as usual.
+  bool lean_samples = false;
 };
 
 /// One output sample (inertial frame, SI units, radians).
@@ -87,6 +97,9 @@ struct Sample {
   /// terms whose sum L_total is (the drift check is relative to it).
   double L_scale = 0;
   double sigma_min = 0;  ///< smallest singular value of the phase's task Jacobian [m]
+  /// The law's drive ratio |J^T dx| / (sqrt(trace J J^T) |dx|) (its task Jacobian J and
+  /// error dx; the stall measure of isStalled); NaN without a rate law with a target.
+  double drive_ratio = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// A joint limit (URDF <limit> or the plan's joint_limits) exceeded in a phase.
@@ -111,6 +124,7 @@ struct PhaseReport {
   std::string error_unit;             ///< "m", "rad" or ""
   bool has_goal = false, goal_met = false, stalled = false;
   double final_drive = 0;             ///< |J^T dx_e| at the end (stall measure)
+  bool stopped_stalled = false;       ///< ended early by SimOptions::stall_stop_window
   double min_abs_last_joint_deg = 0;  ///< min |theta_n| wrapped to [-180, 180] (theta_3 for the paper) [deg]
   double min_sigma = 0;               ///< min smallest singular value [m]
   double momentum_drift = 0;          ///< max |L_total - L_total(0)| [N m s]

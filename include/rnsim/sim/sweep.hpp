@@ -84,6 +84,9 @@ struct SweepSpec {
   double time_limit = 60;           ///< [s]
   double tolerance = 1e-3;          ///< success: final error below this [m]
   double r_ex = 0, reach = 0;       ///< accessible radius and full reach [m] (filled by the parser)
+  /// SimOptions::stall_stop_window of every case [s] (0: each case runs to its time
+  /// limit unless it reaches); the wait before it is the law's ramp_time.
+  double stall_stop_window = 0;
 };
 
 /// Region of a target in frame {A} for the spec's R_ex and reach.
