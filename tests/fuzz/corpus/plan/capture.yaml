@@ -11,6 +11,8 @@ simulation:
   output_dt: 0.01                  # CSV sample period [s]
 integrator:
   method: adams
+  nonlinear_solver: newton         # the servo poles at -1/T_s make fixed-point iteration hold
+                                   # h at ~4 ms in Phase II; Newton: 3299 steps instead of 8402
   rtol: 1.0e-12                    # the attitude budget is 0.05 deg; 1e-12 keeps drift ~1e-8 deg
   atol: 1.0e-14
 constraints:                       # the paper's work constraints, checked in every phase
