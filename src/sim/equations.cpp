@@ -205,15 +205,7 @@ void PhaseEquations::fillSample(double t, const Eigen::Ref<const Eigen::VectorXd
   if (tg) {
     const Eigen::Vector2d dx = tg->error(terms_);
     s.ee_error = dx.norm();
-    // |J^T dx| / (sqrt(trace J J^T) |dx|), column by column (no temporary of size n)
-    double drive2 = 0, trace = 0;
-    for (int k = 0; k < J.cols(); ++k) {
-      const double c = J.col(k).dot(dx);
-      drive2 += c * c;
-      trace += J.col(k).squaredNorm();
-    }
-    const double scale = std::sqrt(trace) * s.ee_error;
-    if (phase_->law && phase_->law->target() && scale > 0) s.drive_ratio = std::sqrt(drive2) / scale;
+    if (phase_->law && phase_->law->target()) s.drive_ratio = driveRatio(J, dx);  // isStalled's measure
     s.target = tg->frame == TaskFrame::Inertial ? tg->position
                                                 : aToInertial(tg->position, data_->origin.col(a_body_), phi);
   } else {

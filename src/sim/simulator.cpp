@@ -133,7 +133,6 @@ PhaseReport Simulator::Impl::runPhase(const Phase& ph, int index, Integrator& in
   });
   PhaseReport rep = metrics.finish(smp, eq.terms(), eq.workspace(), opt.stall_rel_tol, opt.momentum_drift_tolerance);
   rep.stopped_stalled = stopped_stalled;
-  if (stopped_stalled) rep.stalled = true;  // the watch applied the same test (a rounding apart at its bound)
   const IntegratorStats st1 = integ.stats();
   rep.steps = st1.steps - st0.steps;
   rep.rhs_evals = st1.rhs_evals - st0.rhs_evals;

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <limits>
 
 #include "rnsim/planar/geometry.hpp"
 #include "rnsim/errors.hpp"
@@ -59,17 +60,30 @@ typename DJ::Scalar det2(const Eigen::MatrixBase<DJ>& J) {
   return J(0, 0) * J(1, 1) - J(0, 1) * J(1, 0);
 }
 
+/// The drive ratio of the transposed-Jacobian laws (6) and (8): |J^T dx| / (sigma |dx|)
+/// with sigma = sqrt(trace J J^T) (>= sigma_max(J)); 0 when J vanishes, NaN when dx does.
+/// Column by column: no temporary of J's width (allocation-free in the samples).
+template <typename DJ, typename DX>
+double driveRatio(const Eigen::MatrixBase<DJ>& J, const Eigen::MatrixBase<DX>& dx) {
+  double drive2 = 0, trace = 0;
+  for (Eigen::Index k = 0; k < J.cols(); ++k) {
+    const double c = static_cast<double>(J.col(k).dot(dx));
+    drive2 += c * c;
+    trace += static_cast<double>(J.col(k).squaredNorm());
+  }
+  const double e = static_cast<double>(dx.norm());
+  if (e == 0) return std::numeric_limits<double>::quiet_NaN();
+  return trace > 0 ? std::sqrt(drive2) / (std::sqrt(trace) * e) : 0.0;
+}
+
 /// Stall test for the transposed-Jacobian laws (6) and (8): the error @p dx is not small
 /// (|dx| > @p err_tol [m]) but the joint-space drive J^T dx vanishes relative to it,
 /// |J^T dx| <= @p rel_tol * sigma_max(J) * |dx|. Then the law is at an equilibrium short
 /// of its target (dx in the null space of J^T).
 template <typename DJ, typename DX>
 bool isStalled(const Eigen::MatrixBase<DJ>& J, const Eigen::MatrixBase<DX>& dx, double err_tol, double rel_tol) {
-  using std::sqrt;
-  const double e = static_cast<double>(dx.norm());
-  if (e <= err_tol) return false;
-  const double smax = static_cast<double>(sqrt((J * J.transpose()).trace()));
-  return static_cast<double>((J.transpose() * dx).norm()) <= rel_tol * smax * e;
+  if (static_cast<double>(dx.norm()) <= err_tol) return false;
+  return driveRatio(J, dx) <= rel_tol;
 }
 
 /// Accessible area of eq. (10) for a serial arm whose first joint on the path to the

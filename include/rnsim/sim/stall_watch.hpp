@@ -3,7 +3,7 @@
 ///
 /// The transposed-Jacobian laws (6) and (8) drive the error dx down at the rate
 /// d/dt (|dx|^2 / 2) = -k |J^T dx|^2 (k the law's gain, J its task Jacobian), so a case
-/// whose drive ratio rho = |J^T dx| / (sigma(J) |dx|) (sigma(J) = sqrt(trace J J^T)) is
+/// whose drive ratio rho = |J^T dx| / (sigma(J) |dx|) (sigma(J) = sqrt(trace J J^T); driveRatio) is
 /// small sits near an equilibrium short of its target; the end-of-phase test isStalled()
 /// classifies exactly that (rho <= stall_rel_tol with |dx| > tolerance). A case that will be
 /// classified stalled at its time limit spends most of its run there. StallWatch declares
