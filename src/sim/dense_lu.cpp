@@ -110,12 +110,6 @@ int freeSolver(SUNLinearSolver S) {
   return SUNLS_SUCCESS;
 }
 
-}  // namespace
-
-void useDenseMatrixOps(SUNMatrix A);
-
-namespace {
-
 // The dense matrix operations CVODE's linear-solver interface calls per Jacobian and per
 // setup (zero, copy J to its saved copy, form I - gamma J), as SUNMatrix_Dense does them.
 int matZero(SUNMatrix A) {
@@ -141,7 +135,7 @@ int matScaleAddI(realtype c, SUNMatrix A) {
   return SUNMAT_SUCCESS;
 }
 
-SUNMatrix matClone(SUNMatrix A) {  // CVODE's saved Jacobian: a clone, with these operations too
+SUNMatrix matClone(SUNMatrix A) {  // CVODE's saved Jacobian: a clone, with these operations too (dense_lu.hpp)
   SUNMatrix B = SUNDenseMatrix(SUNDenseMatrix_Rows(A), SUNDenseMatrix_Columns(A), A->sunctx);
   if (B) useDenseMatrixOps(B);
   return B;

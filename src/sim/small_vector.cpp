@@ -1,6 +1,7 @@
 // rnsim's N_Vector operations (see small_vector.hpp): plain loops over the serial content,
 // compiled with the project's flags. Each reproduces the arithmetic of the serial module
-// (bit-for-bit; test_small_vector.cpp), so switching vectors changes no result.
+// (bit-for-bit; test_integration compares whole integrations), so switching vectors
+// changes no result.
 #include "small_vector.hpp"
 
 #include <Eigen/Core>
@@ -288,12 +289,6 @@ void useSmallVectorOps(N_Vector v) {
   o->nvwsqrsumlocal = wsqrSumLocal;
   o->nvwsqrsummasklocal = wsqrSumMaskLocal;
   o->nvdotprodmultilocal = dotProdMulti;
-}
-
-N_Vector newSmallVector(sunindextype n, SUNContext ctx) {
-  N_Vector v = N_VNew_Serial(n, ctx);
-  if (v) useSmallVectorOps(v);
-  return v;
 }
 
 }  // namespace detail
