@@ -116,9 +116,12 @@ def test_plan_error_fields():
 
 
 def test_keyboard_interrupt_during_a_long_run():
-    d = {"model": {"urdf": str(MODELS / "paper_3r.urdf")}, "initial": {"joints_deg": [0, 30, 30]},
-         "simulation": {"mode": "dynamic"},
-         "phases": [{"name": "a", "controller": "hold", "duration": 3000}]}
+    # the arm moving freely for 10^5 s: ~14 s of CVODE steps (a 3000 s run at rest now takes
+    # under 0.5 s and raced the signal); sparse samples keep the memory small
+    d = {"model": {"urdf": str(MODELS / "paper_3r.urdf")},
+         "initial": {"joints_deg": [0, 30, 30], "rates_deg_s": [20, -30, 40]},
+         "simulation": {"mode": "dynamic", "output_dt": 10},
+         "phases": [{"name": "a", "controller": "hold", "duration": 100000}]}
     threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
     t0 = time.monotonic()
     with pytest.raises(KeyboardInterrupt):
