@@ -141,6 +141,13 @@ cli_case(sweep_unknown_key 3 "bad_sweep.yaml:5:29: laws\\[0\\]\\.kpp: unknown ke
 cli_case(sweep_bad_region 3 "bad_sweep_region.yaml:5:47: targets\\.random\\.region: unknown value 'middle'" ${RNSIM} sweep ${CASES}/bad_sweep_region.yaml -o out.csv)
 cli_case(sweep_missing_file 3 "nope.yaml: cannot open sweep file" ${RNSIM} sweep nope.yaml -o out.csv)
 cli_case(sweep_bad_shard 2 "usage error: --shard '4/3': need 1 <= K <= N" ${RNSIM} sweep ${CASES}/small_sweep.yaml --shard 4/3 -o out.csv)
+# The Slurm job-array recipe of docs/sweeps.md (examples/slurm) on a private single-node
+# Slurm started by the test; skipped, saying why, where Slurm and munge are not installed
+# (tools/setup --slurm installs them; .ci/run does) or not as root.
+if(NOT RNSIM_SANITIZE)
+  add_test(NAME slurm.job_array COMMAND ${PROJECT_SOURCE_DIR}/tests/slurm/job_array.sh ${RNSIM} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(slurm.job_array PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 420)
+endif()
 # The reliability issue's attacks (outputs, signals, sizes, malformed input), all clean.
 add_test(NAME cli.attacks COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/attack/attack.py ${RNSIM} ${PROJECT_SOURCE_DIR}/models)
 set_tests_properties(cli.attacks PROPERTIES LABELS cli)
