@@ -16,7 +16,7 @@ endfunction()
 
 rnsim_unit_test(test_model unit/planar/test_model.cpp unit/io/test_urdf.cpp unit/io/test_output.cpp
                 unit/io/test_plan.cpp)
-rnsim_unit_test(test_algorithm unit/planar/test_dynamics.cpp unit/planar/test_reduced.cpp)
+rnsim_unit_test(test_algorithm unit/planar/test_dynamics.cpp unit/planar/test_reduced.cpp unit/planar/test_serial_chain.cpp)
 # Allocation counting says nothing under AddressSanitizer (its allocator replaces malloc) and
 # this TU was the sanitizer build's longest (155 s of CPU): sanitized builds leave it out.
 if(NOT RNSIM_SANITIZE)

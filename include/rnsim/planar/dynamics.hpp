@@ -10,6 +10,7 @@
 #pragma once
 
 #include "rnsim/planar/kinematics.hpp"
+#include "rnsim/planar/serial_chain.hpp"
 
 namespace rnsim {
 
@@ -351,6 +352,12 @@ const typename DataTpl<Scalar>::VectorX& forwardDynamicsAba(const ModelTpl<Scala
                                                             const Eigen::MatrixBase<DT>& tau_m) {
   RNSIM_CHECK_ARGUMENT_SIZE("forwardDynamicsAba", "qd", qd.size(), model.nq());
   RNSIM_CHECK_ARGUMENT_SIZE("forwardDynamicsAba", "tau_m", tau_m.size(), model.nj());
+  if (detail::dispatchSerialChain(model, [&](auto n) {  // fixed-size kernel (serial_chain.hpp)
+        RNSIM_CHECK_DATA("forwardDynamicsAba", model, data);
+        RNSIM_CHECK_ARGUMENT_SIZE("forwardDynamicsAba", "q", q.size(), model.nq());
+        detail::serialChainForwardDynamics<decltype(n)::value>(model, data, q, qd, tau_rw, tau_m);
+      }))
+    return data.qdd;
   forwardKinematics(model, data, q);
   const Scalar w = qd(2);
   const auto o = data.origin.col(0);

@@ -71,6 +71,11 @@ struct ModelTpl {
   /// First moving body on the path from the base to the end-effector (its joint is the
   /// origin of frame {A}; joint 1 for the paper), -1 if there is none. Set by build().
   int first_ee_joint_body = -1;
+  /// n when bodies 1..n form one serial chain of revolute joints (body i's parent is body
+  /// i-1, joint i-1), 0 otherwise. Set by build(); selects the fixed-size articulated-body
+  /// kernels of serial_chain.hpp for n <= 6. The structure (parents, joint types) must not
+  /// be edited after build.
+  int serial_revolute_n = 0;
 
   /// The end-effector frame.
   const FrameTpl<Scalar>& endEffector() const { return frames[static_cast<size_t>(ee_frame)]; }
@@ -131,6 +136,7 @@ struct ModelTpl {
     for (const auto& f : frames) m.frames.push_back({f.name, f.body, f.offset.template cast<NewScalar>()});
     m.ee_frame = ee_frame;
     m.first_ee_joint_body = first_ee_joint_body;
+    m.serial_revolute_n = serial_revolute_n;
     m.bodies.reserve(bodies.size());
     for (const auto& b : bodies) {
       BodyTpl<NewScalar> c;

@@ -142,6 +142,10 @@ inline Model ModelBuilder::build() const {
   }
   for (int b = m.endEffector().body; b > 0; b = m.bodies[b].parent)
     if (m.bodies[b].joint != JointType::Fixed) m.first_ee_joint_body = b;
+  bool serial = m.nb() > 1;
+  for (int i = 1; i < m.nb(); ++i)
+    serial = serial && m.bodies[i].parent == i - 1 && m.bodies[i].joint == JointType::Revolute && m.bodies[i].dof == i - 1;
+  m.serial_revolute_n = serial ? m.nb() - 1 : 0;
   return m;
 }
 

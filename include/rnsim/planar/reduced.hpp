@@ -158,6 +158,11 @@ const typename DataTpl<Scalar>::VectorX& reducedForwardDynamicsAba(
   RNSIM_CHECK_ARGUMENT_SIZE("reducedForwardDynamicsAba", "rd", rd.size(), n + 1);
   RNSIM_CHECK_ARGUMENT_SIZE("reducedForwardDynamicsAba", "com", com.size(), 2);
   RNSIM_CHECK_ARGUMENT_SIZE("reducedForwardDynamicsAba", "tau_m", tau_m.size(), n);
+  if (detail::dispatchSerialChain(model, [&](auto k) {  // fixed-size kernel (serial_chain.hpp)
+        RNSIM_CHECK_DATA("reducedForwardDynamicsAba", model, data);
+        detail::serialChainReducedForwardDynamics<decltype(k)::value>(model, data, r, rd, com, tau_rw, tau_m);
+      }))
+    return data.rdd;
   data.q(0) = Scalar(0);
   data.q(1) = Scalar(0);
   data.q.tail(n + 1) = r;
