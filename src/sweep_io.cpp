@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "rnsim/io/format.hpp"
 #include "rnsim/io/output.hpp"
 #include "rnsim/io/sweep.hpp"
 #include "rnsim/io/urdf.hpp"
@@ -518,6 +519,29 @@ SweepPlan loadSweep(const std::string& path) {
 namespace {
 double unitToSI(const SweepPlan& p, size_t k) { return p.prismatic[k] ? 1.0 : kDeg; }
 }  // namespace
+
+bool isReferenceSetting(const SweepPlan& plan) {
+  const IntegratorOptions& i = plan.spec.options.integrator;
+  const IntegratorOptions ref = plan.backend == Backend::Spatial ? spatial::defaultSweepOptions().integrator
+                                                                 : defaultSweepOptions().integrator;
+  return i.method == ref.method && usesNewton(i) == usesNewton(ref) && i.rtol == ref.rtol && i.atol == ref.atol &&
+         i.max_step == ref.max_step && i.max_num_steps == ref.max_num_steps && plan.spec.stall_stop_window == 0;
+}
+
+std::string sweepSettingsLine(const SweepPlan& plan) {
+  const SimOptions& o = plan.spec.options;
+  std::string s = "settings: " + std::string(simModeName(o.mode)) + ", " + integratorName(o.integrator) +
+                  " rtol " + formatNumber(o.integrator.rtol, 3) + " atol " + formatNumber(o.integrator.atol, 3);
+  if (o.integrator.max_step > 0) s += " max_step " + formatNumber(o.integrator.max_step, 3) + " s";
+  s += " max_num_steps " + std::to_string(o.integrator.max_num_steps);
+  s += ", tolerance " + formatNumber(plan.spec.tolerance, 3) + " m, time_limit " +
+       formatNumber(plan.spec.time_limit, 6) + " s, ";
+  s += plan.spec.stall_stop_window > 0 ? "stall_stop_window " + formatNumber(plan.spec.stall_stop_window, 3) + " s"
+                                       : std::string("no early stop");
+  s += isReferenceSetting(plan) ? ": the reference setting\n"
+                                : ": not the reference setting, outcomes may differ from it (docs/sweeps.md)\n";
+  return s;
+}
 
 std::string sweepCsvHeader(const SweepPlan& plan) {
   std::string h = "case,law";

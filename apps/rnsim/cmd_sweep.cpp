@@ -106,7 +106,7 @@ int runSweepCommand(const SweepOptions& o) {
       },
       jobs, total, [&](long d, long t) { progress(d, t); });
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const std::string table = rnsim::formatSummary(sums.rows());
+  const std::string table = rnsim::formatSummary(sums.rows()) + rnsim::sweepSettingsLine(plan);
   if (summary) summary->write(table);
   out.commit();
   if (summary) summary->commit();
@@ -124,11 +124,13 @@ int runSweepCommand(const SweepOptions& o) {
 int runMergeCommand(const MergeOptions& o) {
   long total = 0;
   std::string fingerprint;
+  std::string settings = "settings: not recorded (sweep-merge without --sweep)\n";
   if (!o.sweep.empty()) {
     rnsim::protectInput(o.sweep);
     const rnsim::SweepPlan sp = rnsim::loadSweep(o.sweep);
     total = sp.caseCount();
     fingerprint = sp.fingerprint;
+    settings = rnsim::sweepSettingsLine(sp);
   }
   for (const std::string& s : o.shards) rnsim::protectInput(s);
   rnsim::AtomicFile out(o.csv);
@@ -143,7 +145,7 @@ int runMergeCommand(const MergeOptions& o) {
     out.write(line + "\n");
     sums.add(rec);
   }
-  const std::string table = rnsim::formatSummary(sums.rows());
+  const std::string table = rnsim::formatSummary(sums.rows()) + settings;
   if (summary) summary->write(table);
   out.commit();
   if (summary) summary->commit();

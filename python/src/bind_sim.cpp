@@ -155,7 +155,7 @@ SweepOutput runSweep(const rnsim::SweepPlan& plan, int jobs, int k, int n) {
         },
         jobs, shard.caseCount(plan.caseCount()));
   }
-  out.summary = rnsim::formatSummary(sums.rows());
+  out.summary = rnsim::formatSummary(sums.rows()) + rnsim::sweepSettingsLine(plan);
   return out;
 }
 

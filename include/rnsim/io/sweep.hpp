@@ -83,6 +83,16 @@ class SweepCaseStream {
 /// Every case of @p plan (for small sweeps and tests: memory O(cases)).
 std::vector<SweepCase> allCases(const SweepPlan& plan);
 
+/// True when @p plan runs every case with the reference setting (docs/sweeps.md): the
+/// backend's default sweep integrator (BDF, its own Newton iteration, rtol 1e-10, atol
+/// 1e-12, no max_step; max_num_steps 500000 planar, 5000 spatial) and no early stop
+/// (stall_stop_window 0). Outcomes under other settings may differ.
+bool isReferenceSetting(const SweepPlan& plan);
+/// The line that records @p plan's settings under its summary table: mode, integrator and
+/// tolerances, success tolerance, time limit, early stop, and whether that is the reference
+/// setting. sweep-merge --sweep writes the same, so a merged summary equals the run's.
+std::string sweepSettingsLine(const SweepPlan& plan);
+
 /// Header line of a sweep CSV for @p plan (joint columns by name).
 std::string sweepCsvHeader(const SweepPlan& plan);
 /// One CSV row (no newline) for case @p c of shard @p shard with result @p r.

@@ -225,3 +225,29 @@ TEST(SweepCsv, RowsAreReadStrictlyWithFileAndLine) {
   EXPECT_EQ(readError(lines[0] + "\n" + std::string(2 << 20, '7') + "\n"), "s.csv:2: line longer than 1048576 bytes");
   EXPECT_EQ(readError(std::string(3 << 20, '\0')), "s.csv:1: line longer than 1048576 bytes");
 }
+
+// The summary's settings line (issue 15): what ran, and whether it is the reference
+// setting (the default integrator, no early stop), for every setting that changes outcomes.
+TEST(SweepSummary, TheSettingsLineRecordsTheIntegratorAndTheReferenceSetting) {
+  const SweepPlan ref = smallPlan();
+  EXPECT_TRUE(isReferenceSetting(ref));
+  EXPECT_EQ(sweepSettingsLine(ref),
+            "settings: kinematic, bdf rtol 1e-10 atol 1e-12 max_num_steps 500000, tolerance 0.001 m, time_limit 0.2 s, "
+            "no early stop: the reference setting\n");
+  const auto with = [](const std::string& extra) {
+    return loadSweepString(std::string(kSweep) + extra, RNSIM_MODELS_DIR "/sweeps/inline.yaml");
+  };
+  const std::string loose = sweepSettingsLine(with("integrator: {method: bdf, rtol: 1.0e-6, atol: 1.0e-9}\n"));
+  EXPECT_EQ(loose, "settings: kinematic, bdf rtol 1e-06 atol 1e-09 max_num_steps 500000, tolerance 0.001 m, "
+                   "time_limit 0.2 s, no early stop: not the reference setting, outcomes may differ from it "
+                   "(docs/sweeps.md)\n");
+  EXPECT_FALSE(isReferenceSetting(with("stall_stop_window: 1\n")));
+  EXPECT_NE(sweepSettingsLine(with("stall_stop_window: 1\n")).find("stall_stop_window 1 s: not the reference"),
+            std::string::npos);
+  EXPECT_FALSE(isReferenceSetting(with("integrator: {method: adams}\n")));
+  EXPECT_FALSE(isReferenceSetting(with("integrator: {nonlinear_solver: fixed_point}\n")));
+  EXPECT_FALSE(isReferenceSetting(with("integrator: {max_step: 0.01}\n")));
+  EXPECT_FALSE(isReferenceSetting(with("integrator: {max_num_steps: 100}\n")));
+  EXPECT_NE(sweepSettingsLine(with("mode: dynamic\n")).find("settings: dynamic, bdf"), std::string::npos);
+  EXPECT_TRUE(isReferenceSetting(with("tolerance: 0.01\n")));  // the task, not the integrator
+}
