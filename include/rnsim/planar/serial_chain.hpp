@@ -4,12 +4,17 @@
 /// A model whose bodies 1..n form one serial chain of revolute joints (body i's parent is
 /// body i-1; the paper's robot and planarChain(n)) has ModelTpl::serial_revolute_n == n,
 /// set when the model is built. For n <= kMaxFixedChain, forwardDynamicsAba and
-/// reducedForwardDynamicsAba run these kernels instead of the general ones: the same
-/// operations in the same order (so the results are bit-identical, which
-/// tests/unit/planar/test_serial_chain.cpp checks), with the chain length a compile-time
-/// constant, every intermediate in local arrays instead of DataTpl's dynamic matrices and
-/// no branch on the joint type. Only the results the general functions document are
-/// written back to DataTpl (forwardKinematics' fields, q, qd, qdd, rdd).
+/// reducedForwardDynamicsAba run these kernels instead of the general loops: the same
+/// algorithm, step for step (detail::articulatedBodyPasses), with the chain length a
+/// compile-time constant, every intermediate in local arrays instead of DataTpl's dynamic
+/// matrices, no branch on the joint type, an inline sine and cosine (math/sincos.hpp) and
+/// the base's 3 x 3 solved by its adjugate (one division instead of the general passes'
+/// Cholesky: three square roots and six divisions in a chain). Positions agree with the
+/// general algorithm's to 1e-15 and the accelerations are as accurate as its own (against
+/// a long double evaluation; tests/unit/planar/test_serial_chain.cpp). Only the results
+/// the general functions document are written back to DataTpl (forwardKinematics'
+/// fields, q, qd, qdd, rdd). (Sharing the per-body steps with the general passes through
+/// inline helpers cost 20-45 ns per call in both, so each keeps its own written-out copy.)
 #pragma once
 #include <Eigen/Core>
 #include <cmath>

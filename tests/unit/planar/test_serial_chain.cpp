@@ -120,6 +120,15 @@ void expectKernelsAgree(const ModelTpl<Scalar>& fixed, std::mt19937& rng, int tr
     acc->fixed = std::max(acc->fixed, ef);
     acc->general = std::max(acc->general, eg);
   };
+  const auto kinematicsAgree = [&](const char* what) {  // forwardKinematics' fields
+    EXPECT_PRED1(near, deviation(df.angle, dg.angle)) << what << " angle";
+    EXPECT_PRED1(near, deviation(df.cs, dg.cs)) << what << " cs";
+    EXPECT_PRED1(near, deviation(df.origin, dg.origin)) << what << " origin";
+    EXPECT_PRED1(near, deviation(df.com, dg.com)) << what << " com";
+    EXPECT_PRED1(near, deviation(df.dof_origin, dg.dof_origin)) << what << " dof_origin";
+    EXPECT_PRED1(near, deviation(df.dof_axis, dg.dof_axis)) << what << " dof_axis";
+    EXPECT_PRED1(near, deviation(df.ee, dg.ee)) << what << " ee";
+  };
   const int n = fixed.nj();
   for (int t = 0; t < trials; ++t) {
     const VectorX q = randomState<Scalar>(rng, n + 3, -3, 3);
@@ -134,13 +143,7 @@ void expectKernelsAgree(const ModelTpl<Scalar>& fixed, std::mt19937& rng, int tr
                                         qd.template cast<long double>().eval(), static_cast<long double>(trw),
                                         tau.template cast<long double>().eval());
     compare(a, b, ref, "full", t);
-    EXPECT_PRED1(near, deviation(df.angle, dg.angle)) << "angle";
-    EXPECT_PRED1(near, deviation(df.cs, dg.cs)) << "cs";
-    EXPECT_PRED1(near, deviation(df.origin, dg.origin)) << "origin";
-    EXPECT_PRED1(near, deviation(df.com, dg.com)) << "com";
-    EXPECT_PRED1(near, deviation(df.dof_origin, dg.dof_origin)) << "dof_origin";
-    EXPECT_PRED1(near, deviation(df.dof_axis, dg.dof_axis)) << "dof_axis";
-    EXPECT_PRED1(near, deviation(df.ee, dg.ee)) << "ee";
+    kinematicsAgree("full");
 
     const VectorX r = q.tail(n + 1), rd = qd.tail(n + 1);
     const Eigen::Matrix<Scalar, 2, 1> com = q.head(2);
@@ -155,10 +158,7 @@ void expectKernelsAgree(const ModelTpl<Scalar>& fixed, std::mt19937& rng, int tr
     compare(df.qdd, dg.qdd, acc ? dl->qdd : VectorL(), "reduced qdd", t);
     EXPECT_PRED1(near, deviation(df.q, dg.q)) << "reduced q";
     EXPECT_PRED1(near, deviation(df.qd, dg.qd)) << "reduced qd";
-    EXPECT_PRED1(near, deviation(df.origin, dg.origin)) << "reduced origin";
-    EXPECT_PRED1(near, deviation(df.com, dg.com)) << "reduced com";
-    EXPECT_PRED1(near, deviation(df.dof_origin, dg.dof_origin)) << "reduced dof_origin";
-    EXPECT_PRED1(near, deviation(df.ee, dg.ee)) << "reduced ee";
+    kinematicsAgree("reduced");
   }
 }
 
