@@ -65,6 +65,19 @@ void BM_ReducedForwardDynamicsAba(benchmark::State& st) {
   for (auto _ : st)
     benchmark::DoNotOptimize(reducedForwardDynamicsAba(f.model, f.data, f.r, f.rd, f.com, 0.1, f.tau).data());
 }
+// The same calls on the general loops (serial_revolute_n cleared: no fixed-size kernel),
+// the baseline of the fixed-size kernels (serial_chain.hpp) in the same run.
+void BM_ForwardDynamicsAbaGeneral(benchmark::State& st) {
+  Fixture f(static_cast<int>(st.range(0)));
+  f.model.serial_revolute_n = 0;
+  for (auto _ : st) benchmark::DoNotOptimize(forwardDynamicsAba(f.model, f.data, f.q, f.qd, 0.1, f.tau).data());
+}
+void BM_ReducedForwardDynamicsAbaGeneral(benchmark::State& st) {
+  Fixture f(static_cast<int>(st.range(0)));
+  f.model.serial_revolute_n = 0;
+  for (auto _ : st)
+    benchmark::DoNotOptimize(reducedForwardDynamicsAba(f.model, f.data, f.r, f.rd, f.com, 0.1, f.tau).data());
+}
 void BM_ReducedDynamics(benchmark::State& st) {
   Fixture f(static_cast<int>(st.range(0)));
   for (auto _ : st) benchmark::DoNotOptimize(reducedDynamics(f.model, f.data, f.r, f.rd, f.com).data());
@@ -93,5 +106,7 @@ BENCHMARK(BM_ForwardDynamicsAba)->RNSIM_SIZES;
 BENCHMARK(BM_ReducedDynamics)->RNSIM_SIZES;
 BENCHMARK(BM_ReducedForwardDynamics)->RNSIM_SIZES;
 BENCHMARK(BM_ReducedForwardDynamicsAba)->RNSIM_SIZES;
+BENCHMARK(BM_ForwardDynamicsAbaGeneral)->Arg(3)->Arg(6);
+BENCHMARK(BM_ReducedForwardDynamicsAbaGeneral)->Arg(3)->Arg(6);
 BENCHMARK(BM_GeneralizedJacobian)->RNSIM_SIZES;
 BENCHMARK_MAIN();
