@@ -14,6 +14,11 @@ function(rnsim_unit_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endfunction()
 
+# test_spatial first: its translation unit is the longest to compile (341 s of CPU under
+# ASan, as one unity TU), and Ninja starts ready edges in the order they are defined, so
+# defined last it started late and left one core idle for ~4 min of CI's sanitizer build.
+rnsim_unit_test(test_spatial unit/spatial/test_spatial_dynamics.cpp unit/spatial/test_spatial_urdf.cpp
+                unit/spatial/test_spatial_sim.cpp unit/spatial/test_spatial_laws.cpp)
 rnsim_unit_test(test_model unit/planar/test_model.cpp unit/io/test_urdf.cpp unit/io/test_output.cpp
                 unit/io/test_plan.cpp)
 rnsim_unit_test(test_algorithm unit/planar/test_dynamics.cpp unit/planar/test_reduced.cpp unit/planar/test_serial_chain.cpp)
@@ -37,5 +42,3 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt AND TARGET rnsim_cli)
   add_subdirectory(cli)
 endif()
 add_subdirectory(package)
-rnsim_unit_test(test_spatial unit/spatial/test_spatial_dynamics.cpp unit/spatial/test_spatial_urdf.cpp
-                unit/spatial/test_spatial_sim.cpp unit/spatial/test_spatial_laws.cpp)
