@@ -531,12 +531,12 @@ bool isReferenceSetting(const SweepPlan& plan) {
 std::string sweepSettingsLine(const SweepPlan& plan) {
   const SimOptions& o = plan.spec.options;
   std::string s = "settings: " + std::string(simModeName(o.mode)) + ", " + integratorName(o.integrator) +
-                  " rtol " + formatNumber(o.integrator.rtol, 3) + " atol " + formatNumber(o.integrator.atol, 3);
-  if (o.integrator.max_step > 0) s += " max_step " + formatNumber(o.integrator.max_step, 3) + " s";
+                  " rtol " + formatNumber(o.integrator.rtol) + " atol " + formatNumber(o.integrator.atol);
+  if (o.integrator.max_step > 0) s += " max_step " + formatNumber(o.integrator.max_step) + " s";
   s += " max_num_steps " + std::to_string(o.integrator.max_num_steps);
-  s += ", tolerance " + formatNumber(plan.spec.tolerance, 3) + " m, time_limit " +
-       formatNumber(plan.spec.time_limit, 6) + " s, ";
-  s += plan.spec.stall_stop_window > 0 ? "stall_stop_window " + formatNumber(plan.spec.stall_stop_window, 3) + " s"
+  s += ", tolerance " + formatNumber(plan.spec.tolerance) + " m, time_limit " +
+       formatNumber(plan.spec.time_limit) + " s, ";
+  s += plan.spec.stall_stop_window > 0 ? "stall_stop_window " + formatNumber(plan.spec.stall_stop_window) + " s"
                                        : std::string("no early stop");
   s += isReferenceSetting(plan) ? ": the reference setting\n"
                                 : ": not the reference setting, outcomes may differ from it (docs/sweeps.md)\n";

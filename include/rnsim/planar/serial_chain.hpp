@@ -120,8 +120,7 @@ struct SerialChainAba {
     const auto& b = model.bodies[i];
     const Scalar m = b.mass;
     const Scalar i00 = b.izz + m * (cx[i] * cx[i] + cy[i] * cy[i]), i01 = -m * cy[i], i02 = m * cx[i];
-    const Scalar h0 = i00 * v0[i] + i01 * v1[i] + i02 * v2[i], h1 = i01 * v0[i] + m * v1[i],
-                 h2 = i02 * v0[i] + m * v2[i];
+    const Scalar h1 = i01 * v0[i] + m * v1[i], h2 = i02 * v0[i] + m * v2[i];  // momentum I v (h0 unused)
     a[0] = A[0] + i00; a[1] = A[1] + i01; a[2] = A[2] + i02;
     a[3] = A[3] + m; a[4] = A[4]; a[5] = A[5] + m;
     p[0] = P[0] + v1[i] * h2 - v2[i] * h1;
@@ -148,7 +147,8 @@ struct SerialChainAba {
       const Scalar b00 = a00 - U0[i] * w0, b01 = a01 - U0[i] * w1, b02 = a02 - U0[i] * w2;
       const Scalar b11 = a11 - U1[i] * w1, b12 = a12 - U1[i] * w2, b22 = a22 - U2[i] * w2;
       const Scalar c0 = Scalar(0), c1 = cvp1[i], c2 = cvp2[i];
-      // the general passes add to the parent's zeroed sums: 0 + x, kept for equal results
+      // the general passes add to the parent's zeroed sums (0 + x): kept, so that this pass
+      // is theirs operation for operation
       A[0] = Scalar(0) + b00; A[1] = Scalar(0) + b01; A[2] = Scalar(0) + b02;
       A[3] = Scalar(0) + b11; A[4] = Scalar(0) + b12; A[5] = Scalar(0) + b22;
       P[0] = Scalar(0) + (p[0] + b00 * c0 + b01 * c1 + b02 * c2 + w0 * u[i]);
@@ -157,7 +157,7 @@ struct SerialChainAba {
     }
     {  // the free base: IA_0 a_0 = [tau_rw, 0, 0] - pA_0, by the adjugate of the symmetric
        // 3 x 3 (one division on the critical path instead of the general passes' Cholesky
-       // with its chain of three square roots and six divisions; results agree to ~1e-15)
+       // with its chain of three square roots and six divisions; as accurate, see the file comment)
       articulated(model, 0, A, P, a, p);
       const Scalar f0 = tau_rw - p[0], f1 = -p[1], f2 = -p[2];
       const Scalar k00 = a[3] * a[5] - a[4] * a[4], k01 = a[2] * a[4] - a[1] * a[5], k02 = a[1] * a[4] - a[2] * a[3];
