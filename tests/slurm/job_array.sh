@@ -42,7 +42,14 @@ fail() {
   exit 1
 }
 elapsed() { local ms=$((($(date +%s%N) - $1) / 1000000)); printf '%d.%03d s' $((ms / 1000)) $((ms % 1000)); }
-free_port() { /usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])'; }
+# two distinct free ports: both sockets stay bound until both numbers are printed (another process
+# can still take one before the daemons bind it; that fails the test with the daemon's log)
+free_ports() {
+  /usr/bin/python3 -c 'import socket
+s = [socket.socket() for _ in range(2)]
+for x in s: x.bind(("127.0.0.1", 0))
+print(*(x.getsockname()[1] for x in s))'
+}
 
 # munge, with its own key and socket
 mkdir -m 700 "$d/munge" "$d/state" "$d/spool"
@@ -55,12 +62,13 @@ for _ in $(seq 50); do [ -S "$d/munge.sock" ] && break; sleep 0.1; done
 [ -S "$d/munge.sock" ] || fail "munged did not start"
 
 host=$(hostname -s)
+read -r ctld_port slurmd_port < <(free_ports) || fail "could not find two free ports on 127.0.0.1"
 export SLURM_CONF=$d/slurm.conf
 cat > "$SLURM_CONF" <<CONF
 ClusterName=rnsim-test
 SlurmctldHost=$host(127.0.0.1)
-SlurmctldPort=$(free_port)
-SlurmdPort=$(free_port)
+SlurmctldPort=$ctld_port
+SlurmdPort=$slurmd_port
 SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
