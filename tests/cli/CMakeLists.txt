@@ -125,10 +125,12 @@ foreach(mode kinematic dynamic)
   set_tests_properties(cli.capture_${mode} PROPERTIES LABELS cli)
 endforeach()
 
-# tools/plot turns a CSV into the two figures (Debian's python3 + matplotlib)
+# tools/plot (rnsim.plot) turns a CSV into the two figures (Debian's python3 + matplotlib);
+# python/tests/test_plot.py tests the figures themselves
 add_test(NAME tools.plot
   COMMAND bash -c "d=$(mktemp -d) && '${RNSIM}' '${PLANS}/compare_split.yaml' -q -o \"$d/run.csv\" && \
-'${PROJECT_SOURCE_DIR}/tools/plot' \"$d/run.csv\" && test -s \"$d/run-timeline.png\" && test -s \"$d/run-plane.png\"; s=$?; rm -rf \"$d\"; exit $s")
+'${PROJECT_SOURCE_DIR}/tools/plot' \"$d/run.csv\" --format pdf && head -c 5 \"$d/run-timeline.pdf\" | grep -q '%PDF-' && \
+head -c 5 \"$d/run-strobe.pdf\" | grep -q '%PDF-'; s=$?; rm -rf \"$d\"; exit $s")
 set_tests_properties(tools.plot PROPERTIES LABELS cli)
 
 # Sweeps: deterministic for any thread count, shards merge to the unsharded run, and a
