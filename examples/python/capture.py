@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""The paper's capture task (models/plans/capture.yaml) run and plotted from Python:
-base attitude, wheel torque and joint angles over the four phases.
+"""The paper's capture task (models/plans/capture.yaml) run and plotted from Python with
+rnsim.plot: the timeline of the paper's Fig. 6, a strobe view per phase, and a figure of
+one's own composed from the panel functions.
 
     PYTHONPATH=build/python python3 examples/python/capture.py [OUT_DIR]
 """
@@ -13,6 +14,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 import rnsim  # noqa: E402
+import rnsim.plot  # noqa: E402
 
 root = pathlib.Path(__file__).resolve().parents[2]
 out = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else ".")
@@ -23,22 +25,19 @@ for p in res.report:
     print(f"phase {p['name']:>3} ({p['controller']}): max |phi_b| {p['max_attitude_deg']:.3g} deg, "
           f"peak |tau_RW| {p['peak_wheel_torque_Nm']:.3g} N m, goal {'met' if p['goal_met'] else 'missed'}")
 
-fig, ax = plt.subplots(3, 1, sharex=True, figsize=(7, 7))
-ax[0].plot(res.t, res["base_phi_deg"])
-ax[0].set_ylabel("base attitude [deg]")
-ax[1].plot(res.t, res["tau_rw_Nm"])
-ax[1].set_ylabel("wheel torque [N m]")
-for j in res.columns:
-    if j.endswith("_deg") and j.startswith("joint") and "rate" not in j:
-        ax[2].plot(res.t, res[j], label=j.removesuffix("_deg"))
-ax[2].set_ylabel("joint angle [deg]")
-ax[2].set_xlabel("t [s]")
-ax[2].legend()
-for p in res.report[1:]:
+# the paper's Fig. 6 and a strobe view per phase (rnsim.plot), as PDF for a paper
+rnsim.plot.timeline(res, out / "capture-timeline.pdf", width="double")
+rnsim.plot.strobe(res, out / "capture-strobe.pdf", urdf=root / "models" / "paper_3r.urdf")
+# a figure of one's own from the panel functions: attitude and momentum drift, one column wide
+with rnsim.plot.figure_style():
+    fig, ax = plt.subplots(2, 1, sharex=True, figsize=(rnsim.plot.WIDTHS["single"], 3.0))
+    run = rnsim.plot.load_run(res)
     for a in ax:
-        a.axvline(p["t_start_s"], color="0.8", lw=0.8)
-fig.tight_layout()
-fig.savefig(out / "capture-python.png", dpi=100)
-print(f"figure: {out / 'capture-python.png'}")
+        rnsim.plot.phase_bands(a, run, labels=a is ax[0])
+    rnsim.plot.attitude(ax[0], run, budget_deg=0.05)
+    rnsim.plot.momentum_drift(ax[1], run)
+    ax[1].set_xlabel("$t$ [s]")
+    fig.savefig(out / "capture-attitude-momentum.svg")
+print(f"figures: {out / 'capture-timeline.pdf'}, {out / 'capture-strobe.pdf'}, {out / 'capture-attitude-momentum.svg'}")
 assert all(p["goal_met"] for p in res.report if p["has_goal"]), "a phase goal was missed"
 assert res.constraints_ok

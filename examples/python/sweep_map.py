@@ -7,13 +7,10 @@ law (eq. 8) reaches its target from random starts, against the R_ex disc of eq. 
 import pathlib
 import sys
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-import rnsim  # noqa: E402
+import rnsim
+import rnsim.plot
 
 root = pathlib.Path(__file__).resolve().parents[2]
 out = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else ".")
@@ -33,16 +30,8 @@ reached = s["outcome"] == "reached"
 x, y = s["target_A_x_m"], s["target_A_y_m"]
 area = rnsim.accessible_area(rnsim.load_urdf(str(root / "models" / "paper_3r.urdf")))
 
-fig, ax = plt.subplots(figsize=(5.5, 5.5))
-ax.scatter(x[reached], y[reached], c="tab:green", s=14, label="reached")
-ax.scatter(x[~reached], y[~reached], c="tab:red", s=14, marker="x", label="not reached")
-ax.add_patch(plt.Circle((0, 0), area["radius"], fill=False, ls="--", label="R_ex (eq. 10)"))
-ax.set_aspect("equal")
-ax.set_xlabel("target x in {A} [m]")
-ax.set_ylabel("target y in {A} [m]")
-ax.legend(loc="upper right", fontsize=8)
-fig.tight_layout()
-fig.savefig(out / "sweep-map-python.png", dpi=100)
+# one cell per grid target, R_ex and the reach of the robot swept (rnsim.plot)
+rnsim.plot.sweep_map(s, out / "sweep-map-python.png", width="single")
 print(f"{reached.sum()} of {len(s)} cases reached; figure: {out / 'sweep-map-python.png'}")
 inside = np.hypot(x, y) < area["radius"]
 assert reached[inside].mean() > 0.9, "the split PTP law should reach (almost) every target inside R_ex"
