@@ -42,7 +42,7 @@ from matplotlib.collections import LineCollection  # noqa: E402
 __all__ = [
     "Run", "Sweep", "load_run", "load_sweep", "figure_style", "WIDTHS",
     "attitude", "wheel_torque", "joint_angles", "joint_rates", "ee_error", "momentum_drift", "sigma_min",
-    "phase_bands", "timeline", "strobe", "sweep_map", "animate", "robot_geometry", "accessible_radius", "main",
+    "phase_bands", "PANELS", "DEFAULT_PANELS", "timeline", "strobe", "sweep_map", "animate", "robot_geometry", "accessible_radius", "main",
 ]
 
 WIDTHS = {"single": 3.5, "double": 7.16}  # [in]: one and two columns of a journal page
