@@ -21,7 +21,11 @@ int main(int argc, char** argv) {
   o.integrator.atol = 1e-12;
   o.output_dt = 1.0;
   for (int trial = 0; trial < trials; ++trial) {
-    const Eigen::Vector3d th(angle(rng), angle(rng), angle(rng));
+    // drawn last joint first: the order GCC evaluated Vector3d(angle(rng), angle(rng),
+    // angle(rng)) in when this search found the stall pinned in test_diagnostics.cpp (a
+    // call's arguments are evaluated in an unspecified order; clang goes left to right)
+    const double th3 = angle(rng), th2 = angle(rng), th1 = angle(rng);
+    const Eigen::Vector3d th(th1, th2, th3);
     if (std::abs(th(2)) < 10 * M_PI / 180 || std::abs(th(2)) > 170 * M_PI / 180) continue;
     const double a = angle(rng), r = radius(rng);
     const Eigen::Vector2d target(r * std::cos(a), r * std::sin(a));

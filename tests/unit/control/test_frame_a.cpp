@@ -114,7 +114,8 @@ TEST(FrameA, ErrorNeverIncreasesAlongPtpRuns) {
   const double bound = 1e-9;
   int cases = 0;
   for (int trial = 0; trial < 61; ++trial) {
-    Eigen::Vector3d theta0(ang(rng), ang(rng), th3(rng));
+    const double th1 = ang(rng), th2 = ang(rng), th3_ = th3(rng);  // in order (arguments: unspecified)
+    Eigen::Vector3d theta0(th1, th2, th3_);
     double a = ang(rng), r = rad(rng);
     Eigen::Vector2d goal(r * std::cos(a), r * std::sin(a));
     double payload = 0;

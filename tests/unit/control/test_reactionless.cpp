@@ -148,7 +148,9 @@ TEST(Reactionless, SplitPtpInsideAccessibleDiscReachesOrStallsFolded) {
   int reached = 0, stalled_folded = 0, creeping = 0;
   double worst_att = 0;
   for (int trial = 0; trial < 200; ++trial) {
-    const Eigen::Vector3d theta0(ang(rng), ang(rng), (u01(rng) < 0.5 ? -1 : 1) * th3(rng));
+    // drawn in order (a call's arguments are evaluated in an unspecified order)
+    const double th1 = ang(rng), th2 = ang(rng), sign = u01(rng) < 0.5 ? -1 : 1, th3_abs = th3(rng);
+    const Eigen::Vector3d theta0(th1, th2, sign * th3_abs);
     const double rad = area.radius * std::sqrt(u01(rng)), a = ang(rng);
     SplitPtpLaw law;
     law.target = {EndEffectorTarget::Frame::A, Eigen::Vector2d(rad * std::cos(a), rad * std::sin(a))};

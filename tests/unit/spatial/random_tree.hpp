@@ -9,13 +9,22 @@
 
 namespace rnsim_test {
 
+/// Three draws in order (x, y, z). The order in which a call's arguments are evaluated is
+/// unspecified (GCC goes right to left, clang left to right), so Vector3d(u(g), u(g), u(g))
+/// would give each compiler other random robots and states.
+template <class Distribution>
+Eigen::Vector3d draw3(Distribution& u, std::mt19937& g) {
+  const double x = u(g), y = u(g), z = u(g);
+  return {x, y, z};
+}
+
 /// A random physical inertia about the CoM: principal moments that satisfy the triangle
 /// inequality, rotated by a random rotation (so it has products of inertia).
 inline Eigen::Matrix3d randomInertia(std::mt19937& g, double scale) {
   std::uniform_real_distribution<double> u(0.2, 1.0), r(-2.0, 2.0);
   const double a = u(g), b = u(g), c = u(g);  // a body's principal moments from its second moments
   const Eigen::Vector3d moments(scale * (b + c), scale * (a + c), scale * (a + b));
-  const Eigen::Matrix3d R = rnsim::spatial::rotationVectorToMatrix<double>(Eigen::Vector3d(r(g), r(g), r(g)));
+  const Eigen::Matrix3d R = rnsim::spatial::rotationVectorToMatrix<double>(draw3(r, g));
   return R * moments.asDiagonal() * R.transpose();
 }
 
@@ -36,11 +45,12 @@ inline rnsim::spatial::Model randomTree(int n, unsigned seed, int wheels = 0) {
     s.joint_name = "j" + std::to_string(i);
     const double r = std::uniform_real_distribution<double>(0, 1)(g);
     s.joint = i == 1 || r < 0.6 ? rnsim::JointType::Revolute : r < 0.85 ? rnsim::JointType::Prismatic : rnsim::JointType::Fixed;
-    s.joint_rotation = rpyToMatrix<double>(3 * u(g), 1.5 * u(g), 3 * u(g));
-    s.joint_origin = Eigen::Vector3d(u(g), u(g), u(g)) * 0.8;
-    s.axis = Eigen::Vector3d(u(g), u(g), u(g)).normalized();
+    const Eigen::Vector3d rpy = draw3(u, g);
+    s.joint_rotation = rpyToMatrix<double>(3 * rpy(0), 1.5 * rpy(1), 3 * rpy(2));
+    s.joint_origin = draw3(u, g) * 0.8;
+    s.axis = draw3(u, g).normalized();
     s.mass = mass(g);
-    s.com = Eigen::Vector3d(u(g), u(g), u(g)) * 0.4;
+    s.com = draw3(u, g) * 0.4;
     s.inertia = randomInertia(g, 0.05 * s.mass);
     b.addBody(s);
   }

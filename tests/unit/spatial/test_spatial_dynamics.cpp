@@ -257,7 +257,7 @@ TEST(SpatialRotation, ConversionsRoundTrip) {
   std::mt19937 g(3);
   std::uniform_real_distribution<double> u(-3, 3);
   for (int i = 0; i < 200; ++i) {
-    const Eigen::Vector3d r(u(g), u(g) / 2.1, u(g));
+    const Eigen::Vector3d r = rnsim_test::draw3(u, g).cwiseProduct(Eigen::Vector3d(1, 1 / 2.1, 1));
     const Eigen::Matrix3d R = rpyToMatrix<double>(r(0), r(1), r(2));
     EXPECT_LT((matrixToRpy<double>(R) - r).norm(), 1e-12);
     const Eigen::Matrix3d R2 = quaternionToMatrix<double>(matrixToQuaternion<double>(R));

@@ -61,13 +61,14 @@ std::vector<std::shared_ptr<const sp::RateLaw>> lawsFor(const sp::SpatialTerms& 
   const auto att = rnsim::bestAttitudeJoints<3>(ti.Hwm);
   std::vector<std::shared_ptr<const sp::RateLaw>> laws;
   sp::FarTransposeLaw far;
-  far.target = {TaskFrame::Inertial, ti.x + 0.3 * Eigen::Vector3d(u(g), u(g), u(g))};
-  far.K_v = Eigen::Vector3d(1 + u(g) * 0.5, 2, 3 + u(g)).asDiagonal();
+  far.target = {TaskFrame::Inertial, ti.x + 0.3 * rnsim_test::draw3(u, g)};
+  const double kx = u(g), kz = u(g);
+  far.K_v = Eigen::Vector3d(1 + kx * 0.5, 2, 3 + kz).asDiagonal();
   laws.push_back(rnsim::makeLaw(far));
-  far.target = {TaskFrame::A, tA.x + 0.3 * Eigen::Vector3d(u(g), u(g), u(g))};
+  far.target = {TaskFrame::A, tA.x + 0.3 * rnsim_test::draw3(u, g)};
   laws.push_back(rnsim::makeLaw(far));
   sp::RnsPinvLaw pinv;
-  pinv.target = {TaskFrame::Inertial, ti.x + 0.2 * Eigen::Vector3d(u(g), u(g), u(g))};
+  pinv.target = {TaskFrame::Inertial, ti.x + 0.2 * rnsim_test::draw3(u, g)};
   pinv.damping = 0.05;
   laws.push_back(rnsim::makeLaw(pinv));
   pinv.posture = Eigen::VectorXd::Random(n);  // eq. (4) with the secondary joint task
@@ -75,7 +76,7 @@ std::vector<std::shared_ptr<const sp::RateLaw>> lawsFor(const sp::SpatialTerms& 
   laws.push_back(rnsim::makeLaw(pinv));
   sp::SplitPtpLaw split;
   split.attitude_joints = att;
-  split.target = {TaskFrame::A, tA.x + 0.3 * Eigen::Vector3d(u(g), u(g), u(g))};
+  split.target = {TaskFrame::A, tA.x + 0.3 * rnsim_test::draw3(u, g)};
   split.ramp_time = 0;
   laws.push_back(rnsim::makeLaw(split));
   sp::JointQuinticLaw pd;
@@ -450,10 +451,11 @@ sp::Model randomChain(int n, unsigned seed) {
     s.parent = i == 1 ? "base" : "b" + std::to_string(i - 1);
     s.joint_name = "j" + std::to_string(i);
     s.joint = rnsim::JointType::Revolute;
-    s.joint_origin = Eigen::Vector3d(u(g), u(g), 1.0) * 0.3;
-    s.axis = Eigen::Vector3d(u(g), u(g), u(g)).normalized();
+    const double ox = u(g), oy = u(g);
+    s.joint_origin = Eigen::Vector3d(ox, oy, 1.0) * 0.3;
+    s.axis = rnsim_test::draw3(u, g).normalized();
     s.mass = mass(g);
-    s.com = Eigen::Vector3d(u(g), u(g), u(g)) * 0.15;
+    s.com = rnsim_test::draw3(u, g) * 0.15;
     s.inertia = rnsim_test::randomInertia(g, 0.05 * s.mass);
     b.addBody(s);
   }
@@ -468,8 +470,8 @@ std::vector<std::shared_ptr<const sp::PoseRateLaw>> poseLawsFor(const sp::PoseTe
   std::uniform_real_distribution<double> u(-1, 1);
   auto offset = [&](const Eigen::Matrix<double, 6, 1>& x) {  // 0.2 m and about 0.3 rad away
     Eigen::Matrix<double, 6, 1> t;
-    t.head<3>() = x.head<3>() + 0.2 * Eigen::Vector3d(u(g), u(g), u(g));
-    const Eigen::Matrix3d R = sp::rotationVectorToMatrix<double>(Eigen::Vector3d(0.3 * u(g), 0.3 * u(g), 0.3 * u(g))) *
+    t.head<3>() = x.head<3>() + 0.2 * rnsim_test::draw3(u, g);
+    const Eigen::Matrix3d R = sp::rotationVectorToMatrix<double>((0.3 * rnsim_test::draw3(u, g)).eval()) *
                               sp::rotationVectorToMatrix<double>(x.tail<3>().eval());
     t.tail<3>() = sp::matrixToRotationVector<double>(R);
     return t;

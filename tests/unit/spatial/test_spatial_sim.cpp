@@ -400,7 +400,7 @@ TEST(SpatialSimulation, RatePhaseComputedTorquesRealiseTheServoAccelerations) {
     sp::InitialState in;
     in.theta = Eigen::VectorXd::NullaryExpr(n, [&] { return u(g); });
     in.dtheta = Eigen::VectorXd::NullaryExpr(n, [&] { return 0.2 * u(g); });
-    in.w_b = Eigen::Vector3d(u(g), u(g), u(g)) * 0.01;
+    in.w_b = rnsim_test::draw3(u, g) * 0.01;
     sp::Simulator sim(m, sp::SimOptions{});
     const Eigen::VectorXd y0 = sim.initialState(in);
     sp::Data d(m);
@@ -431,8 +431,13 @@ TEST(SpatialSimulation, RatePhaseComputedTorquesRealiseTheServoAccelerations) {
   RecordProperty("worst", rnsim_test::sci(worst));
 }
 
-// Rate phases on random trees: with ramped commands starting at rest the base stays still
-// (the servo follows the exact feed-forward) and the angular momentum stays zero.
+// Rate phases on random trees: a phase whose ramped command starts at rest keeps the base
+// still (the servo follows the exact feed-forward), so the attitude change is integration
+// error (<= 1.4e-10 deg at rtol 1e-10, shrinking with the tolerance), and the angular
+// momentum stays zero. Each law runs from rest in a run of its own: a phase that follows a
+// moving one starts with the servo's transient (its joint-rate error leaves the reaction
+// null space as the posture moves), which turns the base by up to 1.5e-6 deg on these
+// robots whatever the tolerance.
 TEST(SpatialSimulation, RatePhasesOnRandomTreesKeepTheBaseStill) {
   double worst_turn = 0, worst_L = 0;
   for (unsigned r = 0; r < 4; ++r) {
@@ -459,22 +464,21 @@ TEST(SpatialSimulation, RatePhasesOnRandomTreesKeepTheBaseStill) {
     phases[0].rate_law = rnsim::makeLaw(far);
     phases[1].name = "split";
     phases[1].rate_law = rnsim::makeLaw(split);
-    for (auto& ph : phases) {
-      ph.duration = 2;
-      ph.law = sp::TorquePhase::Law::Rate;
-    }
     sp::SimOptions opt;
     opt.integrator.rtol = 1e-10;
     opt.integrator.atol = 1e-12;
     opt.output_dt = 0.1;
-    const sp::SimResult res = sp::Simulator(m, opt).run(in, phases);
-    for (const sp::PhaseReport& p : res.phases) {
+    for (sp::TorquePhase& ph : phases) {
+      ph.duration = 2;
+      ph.law = sp::TorquePhase::Law::Rate;
+      const sp::SimResult res = sp::Simulator(m, opt).run(in, {ph});
+      const sp::PhaseReport& p = res.phases.at(0);
       worst_turn = std::max(worst_turn, p.max_attitude_change_deg);
       worst_L = std::max(worst_L, p.max_L_drift / p.momentum_scale);
       EXPECT_LT(p.final_ee_error, 0.1) << p.name;
     }
   }
-  EXPECT_LT(worst_turn, 1e-6);
+  EXPECT_LT(worst_turn, 1e-8);
   EXPECT_LT(worst_L, 1e-7);
   RecordProperty("worst_turn_deg", rnsim_test::sci(worst_turn));
 }
