@@ -29,20 +29,23 @@ find_package(SUNDIALS REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
-if(RNSIM_SANITIZE)
-  # float-cast-overflow is not in GCC's "undefined" group: casts of out-of-range doubles
-  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
-endif()
-
 if(RNSIM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "RNSIM_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++, or run tools/fuzz")
   endif()
-  # everything instrumented for coverage and checked; the harnesses add the fuzzer's main
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # everything instrumented for coverage; the harnesses add the fuzzer's main. A fuzz build
+  # is a sanitized build (below), so its tests, when built (tools/fuzz --tests, CI), run
+  # under ASan + UBSan with the sanitized builds' switches.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  set(RNSIM_SANITIZE ON)
+endif()
+
+if(RNSIM_SANITIZE)
+  # float-cast-overflow is not in GCC's "undefined" group (it is in clang's): casts of
+  # out-of-range doubles
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/rnsim/version.hpp @ONLY)
