@@ -35,8 +35,9 @@ void PhaseEquations::begin(const Phase& ph, double t0, const Eigen::Ref<const Ei
 }
 
 // Joint-rate command and (if wanted) its time derivative along the motion with base rate
-// wb and joint rates thd. With dual_only, the command comes from the value part of the
-// Dual evaluation (the same arithmetic) and the double terms are not recomputed.
+// wb and joint rates thd. With dual_only, the double terms are not recomputed and, unless
+// this evaluation already has them, the command comes from the value part of the Dual
+// evaluation.
 void PhaseEquations::command(double tp, double phi, const Eigen::Ref<const Eigen::VectorXd>& theta, bool derivative,
                              double wb, const Eigen::Ref<const Eigen::VectorXd>& thd, bool dual_only) {
   const TaskFrame frame = phase_->law->taskFrame();
@@ -51,7 +52,10 @@ void PhaseEquations::command(double tp, double phi, const Eigen::Ref<const Eigen
   computeFloatingBaseTerms(dmodel_, *ddata_, DualD(phi, wb), theta_dual_, dcom, frame, dterms_);
   phase_->law->rates(dterms_, law_state_, DualD(tp, 1.0), dws_, dcmd_);
   for (int i = 0; i < n_; ++i) dd_(i) = dcmd_(i).d;
-  if (dual_only) {
+  // dual_only after a double pass of the same evaluation (kinematic mode): the double
+  // command and terms stand (their value parts agree to round-off only: in double a serial
+  // chain runs the fixed-size kernel, planar/terms.hpp), so full and lean samples agree
+  if (dual_only && !terms_fresh_) {
     for (int i = 0; i < n_; ++i) cmd_(i) = dcmd_(i).v;
     if (want_terms_) {  // a sample: the double terms are the value part of the Dual ones
       valueOf(dterms_, terms_);

@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <type_traits>
+#include "rnsim/control/terms.hpp"
 #include "rnsim/math/sincos.hpp"
 #include "rnsim/planar/data.hpp"
 #include "rnsim/planar/model.hpp"
@@ -89,6 +90,26 @@ struct SerialChainAba {
     }
     ex += x;
     ey += y;
+  }
+
+  /// The kinematics with the base placed so that the system CoM is at @p com (placeBaseAtCom:
+  /// at the origin first, then translated; the base origin is then (ox[0], oy[0])). Returns
+  /// 1 / M (one division, off the critical path: M is constant).
+  template <typename DT, typename DC>
+  Scalar kinematicsAtCom(const ModelTpl<Scalar>& model, const Scalar& phi, const Eigen::MatrixBase<DT>& th,
+                         const Eigen::MatrixBase<DC>& com) {
+    kinematics(model, Scalar(0), Scalar(0), phi, th);
+    Scalar mx(0), my(0), M(0);
+    RNSIM_UNROLL
+    for (int i = 0; i < B; ++i) {
+      const Scalar m = model.bodies[i].mass;
+      mx += m * cx[i];
+      my += m * cy[i];
+      M += m;
+    }
+    const Scalar inv_m = Scalar(1) / M;
+    translate(com(0) - mx * inv_m, com(1) - my * inv_m);
+    return inv_m;
   }
 
   /// spatialVelocities with the base at [@p w; @p vx; @p vy] and joint rates @p thd.
@@ -236,18 +257,8 @@ void serialChainReducedForwardDynamics(const ModelTpl<Scalar>& model, DataTpl<Sc
                                        const Eigen::MatrixBase<DC>& com, const Scalar& tau_rw,
                                        const Eigen::MatrixBase<DT>& tau_m) {
   SerialChainAba<Scalar, N> k;
-  k.kinematics(model, Scalar(0), Scalar(0), r(0), r.template tail<N>());
-  Scalar mx(0), my(0), M(0);
-  RNSIM_UNROLL
-  for (int i = 0; i <= N; ++i) {
-    const Scalar m = model.bodies[i].mass;
-    mx += m * k.cx[i];
-    my += m * k.cy[i];
-    M += m;
-  }
-  const Scalar inv_m = Scalar(1) / M;  // one division, off the critical path (M is constant)
-  const Scalar xb = com(0) - mx * inv_m, yb = com(1) - my * inv_m;
-  k.translate(xb, yb);
+  const Scalar inv_m = k.kinematicsAtCom(model, r(0), r.template tail<N>(), com);
+  const Scalar xb = k.ox[0], yb = k.oy[0];
   const Scalar w = rd(0);
   k.velocities(model, w, Scalar(0) + w * yb, Scalar(0) - w * xb, rd.template tail<N>());
   Scalar px(0), py(0);
@@ -277,6 +288,91 @@ void serialChainReducedForwardDynamics(const ModelTpl<Scalar>& model, DataTpl<Sc
   k.storeQdd(data, xb, yb, vbx, vby, w);
   data.rdd(0) = data.qdd(2);
   data.rdd.tail(N) = data.qdd.tail(N);
+}
+
+/// terms.x (x_e inertially, ^A x_e = R(-phi_b) (x_e - o_A) in frame {A}), terms.theta and
+/// terms.frame from the kinematics in @p k.
+template <int N, typename Scalar, typename DT>
+void serialChainTaskPosition(const ModelTpl<Scalar>& model, const SerialChainAba<Scalar, N>& k,
+                             const Eigen::MatrixBase<DT>& theta, TaskFrame frame, PlanarTermsTpl<Scalar>& terms) {
+  if (frame == TaskFrame::A) {
+    const int a = model.frameABody();
+    const Scalar rx = k.ex - k.ox[a], ry = k.ey - k.oy[a];
+    terms.x(0) = k.c[0] * rx + k.s[0] * ry;
+    terms.x(1) = k.c[0] * ry - k.s[0] * rx;
+  } else {
+    terms.x(0) = k.ex;
+    terms.x(1) = k.ey;
+  }
+  terms.theta = theta;
+  terms.frame = frame;
+}
+
+/// computeFloatingBaseTerms on a serial revolute chain of N joints (see the file comment):
+/// the kinematics with the base at the origin, then translated so that the system CoM is at
+/// @p com; then, with S_k the bodies k..N that joint k (axis sign s_k, origin o_k) moves and
+/// G = @p com, in closed form instead of through the base rows of H:
+///   m~wm_k = s_k sum_{i in S_k} [izz_i + m_i (c_i - G) . (c_i - o_k)],  m~w the same over all
+///   bodies about o_0 (the angular momentum about the fixed CoM per unit rate, with the base
+///   translation that keeps the CoM still), and the end-effector Jacobian's column k
+///   s_k perp(x_e - o_k) (zero if joint k does not move x_e), in frame {A} rotated by
+///   R(-phi_b), inertially minus s_k (m_Sk / M) perp(c_Sk - o_k) (the base's compensating
+///   translation; c_Sk the CoM of S_k).
+/// Leaves in @p data forwardKinematics' fields at that placement (data.q included) and
+/// the row and column 0 of data.Ht (m~w, m~wm); nothing else.
+template <int N, typename Scalar, typename DT, typename DC>
+void serialChainFloatingBaseTerms(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const Scalar& phi_b,
+                                  const Eigen::MatrixBase<DT>& theta, const Eigen::MatrixBase<DC>& com,
+                                  TaskFrame frame, PlanarTermsTpl<Scalar>& terms) {
+  SerialChainAba<Scalar, N> k;
+  const Scalar inv_m = k.kinematicsAtCom(model, phi_b, theta, com);
+  const Scalar xb = k.ox[0], yb = k.oy[0];
+  const Scalar gx = com(0), gy = com(1);
+  const int e = model.endEffector().body;
+  const bool in_a = frame == TaskFrame::A;
+  const Scalar c = k.c[0], s = k.s[0];
+  // tip to base: sums over S_k of m, m (c - G) and izz + m |c - G|^2 (about G, where the
+  // positions are small: no cancellation between large squares)
+  Scalar sm(0), dx(0), dy(0), sa(0);
+  RNSIM_UNROLL
+  for (int j = N; j >= 0; --j) {
+    const auto& b = model.bodies[j];
+    const Scalar ux = k.cx[j] - gx, uy = k.cy[j] - gy;
+    sm += b.mass;
+    dx += b.mass * ux;
+    dy += b.mass * uy;
+    sa += b.izz + b.mass * (ux * ux + uy * uy);
+    const Scalar ox = k.ox[j], oy = k.oy[j], rx = gx - ox, ry = gy - oy;
+    // sum m_i (c_i - G) . (c_i - o_j) = sum m_i |c_i - G|^2 + (sum m_i (c_i - G)) . (G - o_j)
+    const Scalar h = sa + (dx * rx + dy * ry);
+    if (j == 0) {
+      terms.Hw(0, 0) = h;
+      data.Ht(0, 0) = h;
+      break;
+    }
+    const Scalar sg = b.axis_sign;
+    terms.Hwm(0, j - 1) = sg * h;
+    data.Ht(0, j) = data.Ht(j, 0) = sg * h;
+    Scalar jx(0), jy(0);  // perp(x_e - o_j) = (-(y_e - o_jy), x_e - o_jx) if joint j moves x_e
+    if (j <= e) {
+      jx = oy - k.ey;
+      jy = k.ex - ox;
+    }
+    if (in_a) {
+      terms.J(0, j - 1) = sg * (c * jx + s * jy);
+      terms.J(1, j - 1) = sg * (c * jy - s * jx);
+    } else {  // minus (1 / M) perp(sum m_i (c_i - o_j)), sum m_i (c_i - o_j) = (dx, dy) + m_S (G - o_j)
+      const Scalar px = dx + sm * rx, py = dy + sm * ry;
+      terms.J(0, j - 1) = sg * (jx + py * inv_m);
+      terms.J(1, j - 1) = sg * (jy - px * inv_m);
+    }
+  }
+  serialChainTaskPosition(model, k, theta, frame, terms);
+  data.q(0) = xb;
+  data.q(1) = yb;
+  data.q(2) = phi_b;
+  data.q.tail(N) = theta;
+  k.storeKinematics(data);
 }
 
 /// Runs F<N>() for N = model.serial_revolute_n when a fixed-size kernel exists; false

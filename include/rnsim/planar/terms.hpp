@@ -5,6 +5,7 @@
 
 #include "rnsim/planar/geometry.hpp"
 #include "rnsim/planar/reduced.hpp"
+#include "rnsim/planar/serial_chain.hpp"
 #include "rnsim/control/terms.hpp"
 
 namespace rnsim {
@@ -18,9 +19,17 @@ namespace rnsim {
 ///  - TaskFrame::A: x = ^A x_e = R(-phi_b) (x_e - o_1), J = d(^A x_e)/dtheta =
 ///    R(-phi_b) J_ee,theta: the arm's own Jacobian. Frame {A} translates and rotates with
 ///    the base, so neither the base translation nor the base attitude enter it.
-/// Also leaves in @p data what reducedKinematics and reducedInertiaAngularRow compute (only
-/// the base rows of data.H), and data.J_red (inertial frame) or data.J_ee (frame {A}).
-/// Allocation-free.
+/// Also leaves in @p data forwardKinematics' fields at the reduced state (data.q included,
+/// the base placed so that the system CoM is at @p com) and the row and column 0 of data.Ht
+/// (m~w, m~wm). In double, a serial chain of up to detail::kMaxFixedChain revolute joints
+/// (ModelTpl::serial_revolute_n) runs the fixed-size kernel
+/// detail::serialChainFloatingBaseTerms (closed form, planar/serial_chain.hpp); other models
+/// and scalars the general passes (reducedKinematics with the base rows of data.H,
+/// reducedInertiaAngularRow and the end-effector Jacobian), which leave more in @p data.
+/// The two agree to round-off (tests/unit/planar/test_serial_chain.cpp), in Dual too; Dual
+/// (the dynamic mode's pass) keeps the general passes because the dynamic mode's base
+/// attitude sits at a noise floor that round-off moves by a factor of ten (BENCHMARKS.md,
+/// "Fixed-size floating-base terms"). Allocation-free.
 template <typename Scalar, typename DT, typename DC>
 void computeFloatingBaseTerms(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const Scalar& phi_b,
                               const Eigen::MatrixBase<DT>& theta, const Eigen::MatrixBase<DC>& com, TaskFrame frame,
@@ -29,6 +38,11 @@ void computeFloatingBaseTerms(const ModelTpl<Scalar>& model, DataTpl<Scalar>& da
   RNSIM_CHECK_ARGUMENT_SIZE("computeFloatingBaseTerms", "theta", theta.size(), n);
   RNSIM_CHECK_ARGUMENT_SIZE("computeFloatingBaseTerms", "com", com.size(), 2);
   RNSIM_CHECK_ARGUMENT_SIZE("computeFloatingBaseTerms", "terms (joints)", terms.nj(), n);
+  if constexpr (std::is_same<Scalar, double>::value)  // double only: see the function comment
+    if (detail::dispatchSerialChain(model, [&](auto N) {
+          detail::serialChainFloatingBaseTerms<decltype(N)::value>(model, data, phi_b, theta, com, frame, terms);
+        }))
+      return;
   Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& r = data.rrhs;  // scratch of dim nr
   r(0) = phi_b;
   r.tail(n) = theta;

@@ -1,4 +1,5 @@
-// The fixed-size articulated-body kernels (serial_chain.hpp) against the general ones, for
+// The fixed-size articulated-body and floating-base-terms kernels (serial_chain.hpp)
+// against the general ones, for
 // every chain length with a kernel, for double, float and the Dual scalar, on random
 // states: every documented result within 1e-14 of the general one, relative to the
 // result's largest entry (double; the kernels differ by the inline sine and cosine and the
@@ -23,7 +24,8 @@ namespace {
 
 // A serial revolute chain with unequal links, offset CoMs, a -z joint and a rotated joint
 // frame, so every term of the kernels is exercised (planarChain's links are all alike).
-Model unevenChain(int n) {
+// @p ee_link: the link carrying the end-effector (default the last).
+Model unevenChain(int n, int ee_link = 0) {
   ModelBuilder b("uneven", "base", 250.0, Eigen::Vector2d(0.07, -0.03), 30.0);
   std::string parent = "base";
   for (int i = 1; i <= n; ++i) {
@@ -41,7 +43,7 @@ Model unevenChain(int n) {
     b.addBody(s);
     parent = s.name;
   }
-  b.setEndEffector(parent, Eigen::Vector2d(0.35, 0.05), "tip");
+  b.setEndEffector(ee_link > 0 ? "l" + std::to_string(ee_link) : parent, Eigen::Vector2d(0.35, 0.05), "tip");
   return b.build();
 }
 
@@ -67,6 +69,19 @@ double deviation(const Eigen::MatrixBase<DA>& a, const Eigen::MatrixBase<DB>& b)
     }
   if (!(dv == dv) || !(dd == dd)) return std::numeric_limits<double>::infinity();
   return std::max(dv / sv, dd / sd);
+}
+
+// forwardKinematics' fields of @p a within @p tol of @p b's (deviation).
+template <typename Scalar>
+void expectKinematicsAgree(const DataTpl<Scalar>& a, const DataTpl<Scalar>& b, double tol, const std::string& what) {
+  const auto near = [&](double dev) { return dev <= tol; };
+  EXPECT_PRED1(near, deviation(a.angle, b.angle)) << what << " angle";
+  EXPECT_PRED1(near, deviation(a.cs, b.cs)) << what << " cs";
+  EXPECT_PRED1(near, deviation(a.origin, b.origin)) << what << " origin";
+  EXPECT_PRED1(near, deviation(a.com, b.com)) << what << " com";
+  EXPECT_PRED1(near, deviation(a.dof_origin, b.dof_origin)) << what << " dof_origin";
+  EXPECT_PRED1(near, deviation(a.dof_axis, b.dof_axis)) << what << " dof_axis";
+  EXPECT_PRED1(near, deviation(a.ee, b.ee)) << what << " ee";
 }
 
 // A random vector; for Dual also a random derivative (a direction through the state).
@@ -120,15 +135,6 @@ void expectKernelsAgree(const ModelTpl<Scalar>& fixed, std::mt19937& rng, int tr
     acc->fixed = std::max(acc->fixed, ef);
     acc->general = std::max(acc->general, eg);
   };
-  const auto kinematicsAgree = [&](const char* what) {  // forwardKinematics' fields
-    EXPECT_PRED1(near, deviation(df.angle, dg.angle)) << what << " angle";
-    EXPECT_PRED1(near, deviation(df.cs, dg.cs)) << what << " cs";
-    EXPECT_PRED1(near, deviation(df.origin, dg.origin)) << what << " origin";
-    EXPECT_PRED1(near, deviation(df.com, dg.com)) << what << " com";
-    EXPECT_PRED1(near, deviation(df.dof_origin, dg.dof_origin)) << what << " dof_origin";
-    EXPECT_PRED1(near, deviation(df.dof_axis, dg.dof_axis)) << what << " dof_axis";
-    EXPECT_PRED1(near, deviation(df.ee, dg.ee)) << what << " ee";
-  };
   const int n = fixed.nj();
   for (int t = 0; t < trials; ++t) {
     const VectorX q = randomState<Scalar>(rng, n + 3, -3, 3);
@@ -143,7 +149,7 @@ void expectKernelsAgree(const ModelTpl<Scalar>& fixed, std::mt19937& rng, int tr
                                         qd.template cast<long double>().eval(), static_cast<long double>(trw),
                                         tau.template cast<long double>().eval());
     compare(a, b, ref, "full", t);
-    kinematicsAgree("full");
+    expectKinematicsAgree(df, dg, tol, "full");
 
     const VectorX r = q.tail(n + 1), rd = qd.tail(n + 1);
     const Eigen::Matrix<Scalar, 2, 1> com = q.head(2);
@@ -158,11 +164,102 @@ void expectKernelsAgree(const ModelTpl<Scalar>& fixed, std::mt19937& rng, int tr
     compare(df.qdd, dg.qdd, acc ? dl->qdd : VectorL(), "reduced qdd", t);
     EXPECT_PRED1(near, deviation(df.q, dg.q)) << "reduced q";
     EXPECT_PRED1(near, deviation(df.qd, dg.qd)) << "reduced qd";
-    kinematicsAgree("reduced");
+    expectKinematicsAgree(df, dg, tol, "reduced");
   }
 }
 
+// The fixed-size kernel detail::serialChainFloatingBaseTerms (model) and
+// computeFloatingBaseTerms on the general passes (a copy without serial_revolute_n), in
+// both task frames, on random states and CoMs: every term,
+// and what the kernel documents leaving in data (forwardKinematics' fields, q, and the row
+// and column 0 of H~), within @p tol of the general result (relative to the largest entry).
+// With @p acc (double only), also the inertia terms H~_w, H~_wm of both against the general
+// passes in long double: the worst errors, relative to m~w, in @p acc.
+template <typename Scalar>
+void expectTermsAgree(const ModelTpl<Scalar>& fixed, std::mt19937& rng, int trials, double tol,
+                      Accuracy* acc = nullptr) {
+  using VectorX = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+  const auto near = [&](double dev) { return dev <= tol; };
+  ModelTpl<Scalar> general = fixed;
+  general.serial_revolute_n = 0;
+  DataTpl<Scalar> df(fixed), dg(general);
+  const int n = fixed.nj();
+  PlanarTermsTpl<Scalar> tf(n), tg(n);
+  for (int t = 0; t < trials; ++t)
+    for (const TaskFrame frame : {TaskFrame::Inertial, TaskFrame::A}) {
+      const VectorX theta = randomState<Scalar>(rng, n, -3, 3);
+      const VectorX pc = randomState<Scalar>(rng, 3, -2, 2);  // phi_b and the CoM
+      const Eigen::Matrix<Scalar, 2, 1> com(pc(1), pc(2));
+      // the kernel itself (computeFloatingBaseTerms runs it in double only)
+      ASSERT_TRUE(detail::dispatchSerialChain(fixed, [&](auto N) {
+        detail::serialChainFloatingBaseTerms<decltype(N)::value>(fixed, df, pc(0), theta, com, frame, tf);
+      }));
+      computeFloatingBaseTerms(general, dg, pc(0), theta, com, frame, tg);
+      if constexpr (std::is_same<Scalar, double>::value) {  // ... and dispatches to it
+        PlanarTerms td(n);
+        DataTpl<Scalar> dd(fixed);
+        computeFloatingBaseTerms(fixed, dd, pc(0), theta, com, frame, td);
+        EXPECT_TRUE(td.Hw == tf.Hw && td.Hwm == tf.Hwm && td.J == tf.J && td.x == tf.x) << "not dispatched";
+      }
+      if constexpr (std::is_same<Scalar, double>::value)
+        if (acc) {
+          ModelTpl<long double> precise = fixed.template cast<long double>();
+          precise.serial_revolute_n = 0;
+          DataTpl<long double> dl(precise);
+          PlanarTermsTpl<long double> tl(n);
+          computeFloatingBaseTerms(precise, dl, static_cast<long double>(pc(0)),
+                                   theta.template cast<long double>().eval(),
+                                   com.template cast<long double>().eval(), frame, tl);
+          const double scale = static_cast<double>(tl.Hw(0, 0));
+          const auto err = [&](const PlanarTerms& x) {
+            return std::max(std::abs(x.Hw(0, 0) - static_cast<double>(tl.Hw(0, 0))),
+                            (x.Hwm - tl.Hwm.template cast<double>()).cwiseAbs().maxCoeff()) / scale;
+          };
+          acc->fixed = std::max(acc->fixed, err(tf));
+          acc->general = std::max(acc->general, err(tg));
+        }
+      const std::string what = std::string(taskFrameName(frame)) + ", n = " + std::to_string(n) +
+                               ", end-effector on body " + std::to_string(fixed.endEffector().body) +
+                               ", trial " + std::to_string(t) + ": ";
+      EXPECT_TRUE(tf.frame == frame) << what;
+      EXPECT_PRED1(near, deviation(tf.theta, tg.theta)) << what << "theta";
+      EXPECT_PRED1(near, deviation(tf.Hw, tg.Hw)) << what << "Hw";
+      EXPECT_PRED1(near, deviation(tf.Hwm, tg.Hwm)) << what << "Hwm";
+      EXPECT_PRED1(near, deviation(tf.x, tg.x)) << what << "x";
+      EXPECT_PRED1(near, deviation(tf.J, tg.J)) << what << "J";
+      EXPECT_PRED1(near, deviation(df.q, dg.q)) << what << "q";
+      EXPECT_PRED1(near, deviation(df.Ht.row(0), dg.Ht.row(0))) << what << "Ht row 0";
+      EXPECT_PRED1(near, deviation(df.Ht.col(0), dg.Ht.col(0))) << what << "Ht column 0";
+      expectKinematicsAgree(df, dg, tol, what);
+    }
+}
+
 }  // namespace
+
+// The closed-form terms of the fixed-size kernel (angular momentum about the fixed CoM per
+// unit rate, the end-effector Jacobian with the base's compensating translation) against
+// the general passes (composite inertias, the Schur complement of the base rows of H):
+// two independent formulations, to round-off; the kernel's H~_w, H~_wm as accurate as the
+// general passes' (against long double: at most 2 x the general passes' worst error).
+TEST(SerialChain, FloatingBaseTermsAgreeWithTheGeneralPasses) {
+  std::mt19937 rng(83);
+  Accuracy acc;
+  expectTermsAgree(rnsim_test::paperModel(), rng, 300, 1e-14, &acc);
+  for (int n = 1; n <= detail::kMaxFixedChain; ++n) {
+    expectTermsAgree(unevenChain(n), rng, 50, 1e-14, &acc);
+    expectTermsAgree(planarChain(n), rng, 20, 1e-14, &acc);
+    if (n > 1) expectTermsAgree(unevenChain(n, n / 2), rng, 30, 1e-14, &acc);  // joints past the end-effector
+  }
+  std::cout << "largest error of H~_w, H~_wm against long double, relative to m~w: fixed-size " << acc.fixed
+            << ", general " << acc.general << "\n";
+  EXPECT_LE(acc.fixed, 2 * acc.general);
+  EXPECT_GT(acc.general, 0);
+  // Dual (the dynamic mode's derivative pass), values and derivatives: the kernel is right
+  // there too, though computeFloatingBaseTerms keeps the general passes for Dual (terms.hpp)
+  expectTermsAgree(unevenChain(3).cast<Dual<double>>(), rng, 30, 1e-13);
+  expectTermsAgree(unevenChain(4, 2).cast<Dual<double>>(), rng, 30, 1e-13);
+  expectTermsAgree(rnsim_test::paperModel().cast<Dual<double>>(), rng, 30, 1e-13);
+}
 
 TEST(SerialChain, ModelsWithAKernel) {
   EXPECT_EQ(rnsim_test::paperModel().serial_revolute_n, 3);
