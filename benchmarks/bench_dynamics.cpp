@@ -87,6 +87,20 @@ void BM_ReducedForwardDynamics(benchmark::State& st) {
   for (auto _ : st)
     benchmark::DoNotOptimize(reducedForwardDynamics(f.model, f.data, f.r, f.rd, f.com, 0.1, f.tau).data());
 }
+// The floating-base terms every law reads (computeFloatingBaseTerms, inertial frame), with
+// the fixed-size kernel where the model has one, and on the general passes.
+void floatingBaseTerms(benchmark::State& st, bool general) {
+  Fixture f(static_cast<int>(st.range(0)));
+  if (general) f.model.serial_revolute_n = 0;
+  PlanarTerms terms(f.model.nj());
+  const Eigen::VectorXd theta = f.r.tail(f.model.nj());
+  for (auto _ : st) {
+    computeFloatingBaseTerms(f.model, f.data, f.r(0), theta, f.com, TaskFrame::Inertial, terms);
+    benchmark::DoNotOptimize(terms.J.data());
+  }
+}
+void BM_FloatingBaseTerms(benchmark::State& st) { floatingBaseTerms(st, false); }
+void BM_FloatingBaseTermsGeneral(benchmark::State& st) { floatingBaseTerms(st, true); }
 void BM_GeneralizedJacobian(benchmark::State& st) {
   Fixture f(static_cast<int>(st.range(0)));
   for (auto _ : st) {
@@ -108,5 +122,7 @@ BENCHMARK(BM_ReducedForwardDynamics)->RNSIM_SIZES;
 BENCHMARK(BM_ReducedForwardDynamicsAba)->RNSIM_SIZES;
 BENCHMARK(BM_ForwardDynamicsAbaGeneral)->Arg(3)->Arg(6);
 BENCHMARK(BM_ReducedForwardDynamicsAbaGeneral)->Arg(3)->Arg(6);
+BENCHMARK(BM_FloatingBaseTerms)->RNSIM_SIZES;
+BENCHMARK(BM_FloatingBaseTermsGeneral)->Arg(3)->Arg(6);
 BENCHMARK(BM_GeneralizedJacobian)->RNSIM_SIZES;
 BENCHMARK_MAIN();
