@@ -64,16 +64,28 @@ if(NOT RNSIM_ARGUMENT_CHECKS)
 endif()
 set_target_properties(rnsim_core PROPERTIES EXPORT_NAME core)
 
+# --- the templates compiled once (explicit instantiation; docs/architecture.md) ---
+# The law adapters, Model/Data buffers and model builders for double and Dual. Every target
+# that links it gets RNSIM_EXTERN_TEMPLATES, under which the headers declare these
+# `extern template` (or only declare the builders), so no other translation unit compiles
+# them again. Linking rnsim::core alone keeps the headers fully header-only.
+file(GLOB RNSIM_INSTANCE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/instances/*.cpp)
+add_library(rnsim_instances ${RNSIM_INSTANCE_SOURCES})
+add_library(rnsim::instances ALIAS rnsim_instances)
+target_link_libraries(rnsim_instances PUBLIC rnsim_core)
+target_compile_definitions(rnsim_instances PUBLIC RNSIM_EXTERN_TEMPLATES)
+set_target_properties(rnsim_instances PROPERTIES EXPORT_NAME instances POSITION_INDEPENDENT_CODE ON)
+
 # --- URDF input (urdfdom stays private) ---
 add_library(rnsim_urdf src/urdf.cpp src/urdf_spatial.cpp)
 add_library(rnsim::urdf ALIAS rnsim_urdf)
-target_link_libraries(rnsim_urdf PUBLIC rnsim_core PRIVATE urdfdom::urdfdom_model)
+target_link_libraries(rnsim_urdf PUBLIC rnsim_instances PRIVATE urdfdom::urdfdom_model)
 set_target_properties(rnsim_urdf PROPERTIES EXPORT_NAME urdf POSITION_INDEPENDENT_CODE ON)
 
 # --- CVODE integration (SUNDIALS stays private) ---
 add_library(rnsim_cvode src/integrator.cpp src/sim/small_vector.cpp src/sim/dense_lu.cpp)
 add_library(rnsim::cvode ALIAS rnsim_cvode)
-target_link_libraries(rnsim_cvode PUBLIC rnsim_core
+target_link_libraries(rnsim_cvode PUBLIC rnsim_instances
   PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
           SUNDIALS::sunlinsoldense_shared SUNDIALS::sunnonlinsolfixedpoint_shared)
 set_target_properties(rnsim_cvode PROPERTIES EXPORT_NAME cvode POSITION_INDEPENDENT_CODE ON)
@@ -92,10 +104,10 @@ add_library(rnsim_sim src/sim/simulator.cpp src/sim/spatial_simulator.cpp src/si
 target_include_directories(rnsim_sim PRIVATE ${PROJECT_BINARY_DIR}/src)
 find_package(Threads REQUIRED)
 add_library(rnsim::sim ALIAS rnsim_sim)
-target_link_libraries(rnsim_sim PUBLIC rnsim_core rnsim_cvode Threads::Threads)
+target_link_libraries(rnsim_sim PUBLIC rnsim_instances rnsim_cvode Threads::Threads)
 set_target_properties(rnsim_sim PROPERTIES EXPORT_NAME sim POSITION_INDEPENDENT_CODE ON)
 
-set(RNSIM_COMPILED_TARGETS rnsim_urdf rnsim_cvode rnsim_sim)
+set(RNSIM_COMPILED_TARGETS rnsim_instances rnsim_urdf rnsim_cvode rnsim_sim)
 if(EXISTS ${PROJECT_SOURCE_DIR}/src/plan.cpp)
   include(${PROJECT_SOURCE_DIR}/cmake/plan_targets.cmake)
 endif()

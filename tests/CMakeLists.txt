@@ -3,9 +3,15 @@ include(GoogleTest)
 
 set(RNSIM_MODELS_DIR ${PROJECT_SOURCE_DIR}/models)
 
+# The tests' shared robots, laws and probes (unit/fixtures.hpp), compiled once.
+add_library(rnsim_test_fixtures STATIC unit/fixtures.cpp)
+target_link_libraries(rnsim_test_fixtures PUBLIC rnsim::rnsim)
+target_include_directories(rnsim_test_fixtures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/unit)
+target_compile_definitions(rnsim_test_fixtures PRIVATE RNSIM_MODELS_DIR="${RNSIM_MODELS_DIR}")
+
 function(rnsim_unit_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE rnsim::rnsim GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE rnsim_test_fixtures GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
   target_compile_definitions(${name} PRIVATE RNSIM_MODELS_DIR="${RNSIM_MODELS_DIR}")
   if(RNSIM_UNITY_TESTS)
@@ -28,6 +34,11 @@ if(NOT RNSIM_SANITIZE)
   rnsim_unit_test(test_no_alloc unit/planar/test_no_alloc.cpp)
 endif()
 rnsim_unit_test(test_float unit/planar/test_float.cpp)
+# The headers alone (rnsim::core, no compiled instances) and a scalar the library does not
+# compile (long double).
+add_executable(test_header_only unit/header_only/test_header_only.cpp)
+target_link_libraries(test_header_only PRIVATE rnsim::core GTest::gtest GTest::gtest_main)
+gtest_discover_tests(test_header_only DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 # GCC 12 reports a false -Wstringop-overread inside Eigen's vectorized float assignment
 # (a 16-byte packet over a 12-byte Vector3f, guarded at run time); keep the build quiet.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

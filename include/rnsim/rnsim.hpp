@@ -6,6 +6,7 @@
 
 #include "rnsim/version.hpp"
 #include "rnsim/check.hpp"
+#include "rnsim/instances.hpp"
 #include "rnsim/control/diagnostics.hpp"
 #include "rnsim/control/laws.hpp"
 #include "rnsim/control/quintic.hpp"

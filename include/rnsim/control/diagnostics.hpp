@@ -3,6 +3,8 @@
 /// area of eq. (10) and frame {A} transforms.
 #pragma once
 
+#include "rnsim/instances.hpp"
+
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <cmath>
@@ -136,5 +138,14 @@ Eigen::Matrix<Scalar, 2, 1> aToInertial(const Eigen::MatrixBase<DX>& xa, const E
                                         const Scalar& phi_b) {
   return Eigen::Matrix<Scalar, 2, 1>(o1 + planar::rotate(phi_b, xa));
 }
+
+/// The diagnostics src/instances/terms.cpp compiles (rnsim::instances).
+#define RNSIM_DIAGNOSTICS_INSTANCES(PREFIX, X) X(PREFIX, 3) X(PREFIX, 6)
+#define RNSIM_DIAGNOSTICS_INSTANCE(PREFIX, D)                                                           \
+  PREFIX double smallestSingularValue<D>(const Eigen::Ref<const Eigen::Matrix<double, D, Eigen::Dynamic>>&); \
+  PREFIX double manipulability<D>(const Eigen::Ref<const Eigen::Matrix<double, D, Eigen::Dynamic>>&);
+#ifdef RNSIM_EXTERN_TEMPLATES
+RNSIM_INSTANCES(extern template, RNSIM_DIAGNOSTICS_INSTANCES, RNSIM_DIAGNOSTICS_INSTANCE)
+#endif
 
 }  // namespace rnsim

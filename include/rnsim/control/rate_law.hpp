@@ -66,7 +66,10 @@ template <typename Law>
 struct HasTarget<Law, std::void_t<decltype(std::declval<const Law&>().target)>> : std::true_type {};
 }  // namespace detail
 
-/// Wraps one law struct of control/laws.hpp; its name is Law::kKind.
+/// Wraps one law struct of control/laws.hpp; its name is Law::kKind. The member functions
+/// are defined below the class (not inline), so that a translation unit that sees the
+/// library's `extern template` declarations (rnsim/instances.hpp) does not compile them
+/// again.
 template <typename Law>
 class LawAdapter final : public RateLawTpl<Law::kTaskDim> {
   using Base = RateLawTpl<Law::kTaskDim>;
@@ -75,19 +78,13 @@ class LawAdapter final : public RateLawTpl<Law::kTaskDim> {
   explicit LawAdapter(Law law) : law(std::move(law)), kind_(Law::kKind) {}
   const std::string& kind() const override { return kind_; }
   TaskFrame taskFrame() const override { return law.taskFrame(); }
-  PhaseState begin(const typename Base::Terms& terms) const override { return law.begin(terms); }
+  PhaseState begin(const typename Base::Terms& terms) const override;
   void rates(const typename Base::Terms& terms, const PhaseState& state, double t, typename Base::Workspace& ws,
-             Eigen::VectorXd& dtheta) const override {
-    law.rates(terms, state, t, ws, dtheta);
-  }
+             Eigen::VectorXd& dtheta) const override;
   void rates(const typename Base::DualTerms& terms, const PhaseState& state, const DualD& t,
-             typename Base::DualWorkspace& ws, VectorXdual& dtheta) const override {
-    law.rates(terms, state, t, ws, dtheta);
-  }
+             typename Base::DualWorkspace& ws, VectorXdual& dtheta) const override;
   const typename Base::TaskJacobian& taskJacobian(const typename Base::Terms& terms,
-                                                  typename Base::Workspace& ws) const override {
-    return law.taskJacobian(terms, ws);
-  }
+                                                  typename Base::Workspace& ws) const override;
   const typename Base::Target* target() const override {
     if constexpr (detail::HasTarget<Law>::value)
       return &law.target;
@@ -100,10 +97,53 @@ class LawAdapter final : public RateLawTpl<Law::kTaskDim> {
   std::string kind_;
 };
 
+template <typename Law>
+PhaseState LawAdapter<Law>::begin(const typename Base::Terms& terms) const {
+  return law.begin(terms);
+}
+
+template <typename Law>
+void LawAdapter<Law>::rates(const typename Base::Terms& terms, const PhaseState& state, double t,
+                            typename Base::Workspace& ws, Eigen::VectorXd& dtheta) const {
+  law.rates(terms, state, t, ws, dtheta);
+}
+
+template <typename Law>
+void LawAdapter<Law>::rates(const typename Base::DualTerms& terms, const PhaseState& state, const DualD& t,
+                            typename Base::DualWorkspace& ws, VectorXdual& dtheta) const {
+  law.rates(terms, state, t, ws, dtheta);
+}
+
+template <typename Law>
+const typename LawAdapter<Law>::Base::TaskJacobian& LawAdapter<Law>::taskJacobian(const typename Base::Terms& terms,
+                                                                                 typename Base::Workspace& ws) const {
+  return law.taskJacobian(terms, ws);
+}
+
 /// A shared RateLaw from a law struct, named by the law's kind (Law::kKind).
 template <typename Law>
 std::shared_ptr<const RateLawTpl<Law::kTaskDim>> makeLaw(Law law) {
   return std::make_shared<const LawAdapter<Law>>(std::move(law));
 }
+
+/// Every law adapter the library uses: the 7 laws of control/laws.hpp for planar (D = 2)
+/// and spatial position tasks (D = 3), and the 3 pose laws (D = 6); X(Law) per adapter.
+#define RNSIM_LAW_ADAPTERS_OF_DIM(X, D)                                                                     \
+  X(HoldLawTpl<D>) X(JointQuinticLawTpl<D>) X(RwAttitudeLawTpl<D>) X(FarTransposeLawTpl<D>) X(RnsPinvLawTpl<D>) \
+  X(SplitPtpLawTpl<D>) X(RnsJointPtpLawTpl<D>)
+#define RNSIM_POSE_LAW_ADAPTERS(X) X(FarTransposeLawTpl<6>) X(RnsPinvLawTpl<6>) X(SplitPtpLawTpl<6>)
+#define RNSIM_FOR_EACH_LAW_ADAPTER(X) \
+  RNSIM_LAW_ADAPTERS_OF_DIM(X, 2) RNSIM_LAW_ADAPTERS_OF_DIM(X, 3) RNSIM_POSE_LAW_ADAPTERS(X)
+
+/// One law adapter (and its makeLaw) as src/instances/law_NAME.cpp compiles it.
+#define RNSIM_LAW_ADAPTER_INSTANCE(PREFIX, L) \
+  PREFIX class LawAdapter<L>;                  \
+  PREFIX std::shared_ptr<const RateLawTpl<L::kTaskDim>> makeLaw<L>(L);
+#ifdef RNSIM_EXTERN_TEMPLATES
+// Compiled once, in src/instances/law_NAME.cpp (rnsim::instances; docs/architecture.md).
+#define RNSIM_EXTERN_LAW_ADAPTER(L) RNSIM_LAW_ADAPTER_INSTANCE(extern template, L)
+RNSIM_FOR_EACH_LAW_ADAPTER(RNSIM_EXTERN_LAW_ADAPTER)
+#undef RNSIM_EXTERN_LAW_ADAPTER
+#endif
 
 }  // namespace rnsim

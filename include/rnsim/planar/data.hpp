@@ -5,6 +5,9 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
+#include "rnsim/instances.hpp"
+#include "rnsim/math/dual.hpp"
+
 #include "rnsim/planar/model.hpp"
 
 namespace rnsim {
@@ -82,27 +85,40 @@ struct DataTpl {
   /// Allocates every buffer for @p model.
   // The LLTs are built in place: Eigen's LLT(Index) leaves its status unset, so copying
   // one (as an assignment would) reads an uninitialized enum (UBSan reports it).
-  explicit DataTpl(const ModelTpl<Scalar>& model) : llt(model.nq()), llt_r(model.nj() + 1) {
-    const int nb = model.nb(), nq = model.nq(), nr = 1 + model.nj(), n = model.nj();
-    angle = VectorX::Zero(nb);
-    origin = cs = com = v_origin = v_com = a0_origin = a0_com = Matrix2X::Zero(2, nb);
-    dof_origin = dof_axis = Matrix2X::Zero(2, nq);
-    ee.setZero();
-    omega = sub_mass = sub_inertia = sub_torque = VectorX::Zero(nb);
-    sub_moment = sub_force = Matrix2X::Zero(2, nb);
-    sv = sa = S = cvp = pA = U = Matrix3X::Zero(3, nb);
-    Dinv = u = VectorX::Zero(nb);
-    IAs = Eigen::Matrix<Scalar, 6, Eigen::Dynamic>::Zero(6, nb);
-    H = MatrixX::Zero(nq, nq);
-    c = qdd = rhs = q = qd = VectorX::Zero(nq);
-    Ht = MatrixX::Zero(nr, nr);
-    ct = rdd = rrhs = VectorX::Zero(nr);
-    J_ee = Eigen::Matrix<Scalar, 2, Eigen::Dynamic>::Zero(2, nq);
-    J_body = Eigen::Matrix<Scalar, 3, Eigen::Dynamic>::Zero(3, nq);
-    J_red = Eigen::Matrix<Scalar, 2, Eigen::Dynamic>::Zero(2, nr);
-    J_gen = Eigen::Matrix<Scalar, 2, Eigen::Dynamic>::Zero(2, n);
-  }
+  // The constructor from a model, copy, move and destructor are defined below the class (not
+  // inline), so that translation units that see the library's `extern template`
+  // (RNSIM_EXTERN_TEMPLATES) do not compile them again.
+  RNSIM_DECLARE_SPECIAL_MEMBERS(DataTpl, ModelTpl<Scalar>)
+
 };
+
+template <typename Scalar>
+DataTpl<Scalar>::DataTpl(const ModelTpl<Scalar>& model) : llt(model.nq()), llt_r(model.nj() + 1) {
+  const int nb = model.nb(), nq = model.nq(), nr = 1 + model.nj(), n = model.nj();
+  angle = VectorX::Zero(nb);
+  origin = cs = com = v_origin = v_com = a0_origin = a0_com = Matrix2X::Zero(2, nb);
+  dof_origin = dof_axis = Matrix2X::Zero(2, nq);
+  ee.setZero();
+  omega = sub_mass = sub_inertia = sub_torque = VectorX::Zero(nb);
+  sub_moment = sub_force = Matrix2X::Zero(2, nb);
+  sv = sa = S = cvp = pA = U = Matrix3X::Zero(3, nb);
+  Dinv = u = VectorX::Zero(nb);
+  IAs = Eigen::Matrix<Scalar, 6, Eigen::Dynamic>::Zero(6, nb);
+  H = MatrixX::Zero(nq, nq);
+  c = qdd = rhs = q = qd = VectorX::Zero(nq);
+  Ht = MatrixX::Zero(nr, nr);
+  ct = rdd = rrhs = VectorX::Zero(nr);
+  J_ee = Eigen::Matrix<Scalar, 2, Eigen::Dynamic>::Zero(2, nq);
+  J_body = Eigen::Matrix<Scalar, 3, Eigen::Dynamic>::Zero(3, nq);
+  J_red = Eigen::Matrix<Scalar, 2, Eigen::Dynamic>::Zero(2, nr);
+  J_gen = Eigen::Matrix<Scalar, 2, Eigen::Dynamic>::Zero(2, n);
+}
+
+RNSIM_DEFAULTED_SPECIAL_MEMBERS(DataTpl)
+
+#ifdef RNSIM_EXTERN_TEMPLATES  // compiled once in src/instances/models.cpp (rnsim::instances)
+RNSIM_INSTANCES(extern template, RNSIM_SCALAR_INSTANCES, RNSIM_DATA_INSTANCE)
+#endif
 
 using Data = DataTpl<double>;
 

@@ -228,4 +228,6 @@ Model planarChain(int n, double link_length = 1.0, double link_mass = 20.0,
 
 }  // namespace rnsim
 
+#ifndef RNSIM_EXTERN_TEMPLATES  // else compiled once in src/instances/models.cpp
 #include "rnsim/planar/model_impl.hpp"
+#endif

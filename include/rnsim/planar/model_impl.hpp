@@ -2,6 +2,14 @@
 /// Inline definitions of ModelBuilder, addPointMass and planarChain (included by
 /// model.hpp; kept apart so the declarations stay readable).
 #pragma once
+
+// Header-only use (no RNSIM_EXTERN_TEMPLATES): included by model.hpp, every function inline.
+// With rnsim::instances these are compiled once, in src/instances/models.cpp, which defines
+// RNSIM_INLINE empty.
+#ifndef RNSIM_INLINE
+#define RNSIM_INLINE inline
+#endif
+
 #include "rnsim/io/format.hpp"
 #include <cmath>
 #include <functional>
@@ -13,9 +21,9 @@ namespace rnsim {
 
 namespace detail {
 
-inline std::string num(double v) { return formatNumber(v, 10); }
+RNSIM_INLINE std::string num(double v) { return formatNumber(v, 10); }
 
-inline void checkInertial(const std::string& model, const BodySpec& s) {
+RNSIM_INLINE void checkInertial(const std::string& model, const BodySpec& s) {
   if (!std::isfinite(s.mass) || s.mass <= 0)
     throw ModelError("model '" + model + "': link '" + s.name + "': mass must be > 0 kg, got " + detail::num(s.mass));
   if (!std::isfinite(s.izz) || s.izz < 0)
@@ -26,7 +34,7 @@ inline void checkInertial(const std::string& model, const BodySpec& s) {
 
 }  // namespace detail
 
-inline ModelBuilder::ModelBuilder(std::string model_name, std::string base_name, double mass,
+RNSIM_INLINE ModelBuilder::ModelBuilder(std::string model_name, std::string base_name, double mass,
                            const Eigen::Vector2d& com, double izz)
     : name_(std::move(model_name)) {
   BodySpec b;
@@ -40,7 +48,7 @@ inline ModelBuilder::ModelBuilder(std::string model_name, std::string base_name,
   link_names_.insert(specs_.back().name);
 }
 
-inline ModelBuilder& ModelBuilder::addBody(const BodySpec& s) {
+RNSIM_INLINE ModelBuilder& ModelBuilder::addBody(const BodySpec& s) {
   const JointLimits& l = s.limits;
   if (std::isnan(l.lower) || std::isnan(l.upper) || !(l.lower <= l.upper))
     throw ModelError("model '" + name_ + "': joint '" + s.joint_name + "': position limits [" + detail::num(l.lower) +
@@ -73,7 +81,7 @@ inline ModelBuilder& ModelBuilder::addBody(const BodySpec& s) {
   return *this;
 }
 
-inline ModelBuilder& ModelBuilder::addFrame(std::string name, const std::string& body, const Eigen::Vector2d& offset) {
+RNSIM_INLINE ModelBuilder& ModelBuilder::addFrame(std::string name, const std::string& body, const Eigen::Vector2d& offset) {
   for (const FrameSpec& f : frames_)
     if (f.name == name) throw ModelError("model '" + name_ + "': frame '" + name + "' defined twice");
   if (!offset.allFinite()) throw ModelError("model '" + name_ + "': frame '" + name + "': offset must be finite");
@@ -81,18 +89,18 @@ inline ModelBuilder& ModelBuilder::addFrame(std::string name, const std::string&
   return *this;
 }
 
-inline ModelBuilder& ModelBuilder::setEndEffector(const std::string& body, const Eigen::Vector2d& offset,
+RNSIM_INLINE ModelBuilder& ModelBuilder::setEndEffector(const std::string& body, const Eigen::Vector2d& offset,
                                                   std::string name) {
   ee_frame_ = name;
   return addFrame(std::move(name), body, offset);
 }
 
-inline ModelBuilder& ModelBuilder::selectEndEffector(const std::string& name) {
+RNSIM_INLINE ModelBuilder& ModelBuilder::selectEndEffector(const std::string& name) {
   ee_frame_ = name;
   return *this;
 }
 
-inline Model ModelBuilder::build() const {
+RNSIM_INLINE Model ModelBuilder::build() const {
   if (specs_.size() > static_cast<size_t>(kMaxBodies))
     throw ModelError("model '" + name_ + "': " + std::to_string(specs_.size()) + " bodies, more than " +
                      std::to_string(kMaxBodies) + " (Data holds dense (3+n)^2 matrices: a 20,000-link model would need "
@@ -149,7 +157,7 @@ inline Model ModelBuilder::build() const {
   return m;
 }
 
-inline Model addPointMass(const Model& model, int body, const Eigen::Vector2d& point, double mass) {
+RNSIM_INLINE Model addPointMass(const Model& model, int body, const Eigen::Vector2d& point, double mass) {
   if (body < 0 || body >= model.nb())
     throw ModelError("addPointMass: body index " + std::to_string(body) + " out of range");
   if (!std::isfinite(mass) || !point.allFinite())
@@ -171,7 +179,7 @@ inline Model addPointMass(const Model& model, int body, const Eigen::Vector2d& p
   return m;
 }
 
-inline Model planarChain(int n, double link_length, double link_mass, double base_mass, double base_izz) {
+RNSIM_INLINE Model planarChain(int n, double link_length, double link_mass, double base_mass, double base_izz) {
   if (n < 1) throw ModelError("planarChain: need at least one link, got " + std::to_string(n));
   ModelBuilder b("planar_chain_" + std::to_string(n), "base", base_mass, Eigen::Vector2d::Zero(), base_izz);
   for (int i = 1; i <= n; ++i) {

@@ -7,8 +7,16 @@
 #include "rnsim/planar/reduced.hpp"
 #include "rnsim/planar/serial_chain.hpp"
 #include "rnsim/control/terms.hpp"
+#include "rnsim/instances.hpp"
 
 namespace rnsim {
+
+namespace detail {
+template <typename Scalar>
+void floatingBaseTerms(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const Scalar& phi_b,
+                       const Eigen::Ref<const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>>& theta,
+                       const Eigen::Matrix<Scalar, 2, 1>& com, TaskFrame frame, PlanarTermsTpl<Scalar>& terms);
+}  // namespace detail
 
 /// Fills @p terms at base attitude @p phi_b [rad] and joint positions @p theta (dim n)
 /// with the system CoM at @p com [m] (inertial frame): H~_w = m~w and H~_wm = m~wm
@@ -38,6 +46,19 @@ void computeFloatingBaseTerms(const ModelTpl<Scalar>& model, DataTpl<Scalar>& da
   RNSIM_CHECK_ARGUMENT_SIZE("computeFloatingBaseTerms", "theta", theta.size(), n);
   RNSIM_CHECK_ARGUMENT_SIZE("computeFloatingBaseTerms", "com", com.size(), 2);
   RNSIM_CHECK_ARGUMENT_SIZE("computeFloatingBaseTerms", "terms (joints)", terms.nj(), n);
+  detail::floatingBaseTerms<Scalar>(model, data, phi_b, theta.derived(), com.derived(), frame, terms);
+}
+
+namespace detail {
+
+/// computeFloatingBaseTerms on concrete argument types (one instantiation per scalar,
+/// compiled once for double and Dual in rnsim::instances; theta contiguous, so a vector
+/// or a segment of one binds without a copy). Sizes checked by the caller.
+template <typename Scalar>
+void floatingBaseTerms(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const Scalar& phi_b,
+                       const Eigen::Ref<const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>>& theta,
+                       const Eigen::Matrix<Scalar, 2, 1>& com, TaskFrame frame, PlanarTermsTpl<Scalar>& terms) {
+  const int n = model.nj();
   if constexpr (std::is_same<Scalar, double>::value)  // double only: see the function comment
     if (detail::dispatchSerialChain(model, [&](auto N) {
           detail::serialChainFloatingBaseTerms<decltype(N)::value>(model, data, phi_b, theta, com, frame, terms);
@@ -65,5 +86,16 @@ void computeFloatingBaseTerms(const ModelTpl<Scalar>& model, DataTpl<Scalar>& da
     for (int k = 0; k < n; ++k) terms.J.col(k) = planar::rotate(c, Scalar(-s), data.J_ee.col(3 + k));
   }
 }
+
+}  // namespace detail
+
+/// The floating-base terms src/instances/terms.cpp compiles (rnsim::instances).
+#define RNSIM_PLANAR_TERMS_INSTANCE(PREFIX, S)                                                                    \
+  PREFIX void detail::floatingBaseTerms<S>(const ModelTpl<S>&, DataTpl<S>&, const S&,                            \
+                                           const Eigen::Ref<const Eigen::Matrix<S, Eigen::Dynamic, 1>>&,          \
+                                           const Eigen::Matrix<S, 2, 1>&, TaskFrame, PlanarTermsTpl<S>&);
+#ifdef RNSIM_EXTERN_TEMPLATES
+RNSIM_INSTANCES(extern template, RNSIM_SCALAR_INSTANCES, RNSIM_PLANAR_TERMS_INSTANCE)
+#endif
 
 }  // namespace rnsim

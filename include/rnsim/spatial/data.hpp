@@ -14,6 +14,8 @@
 #include <Eigen/StdVector>
 #include <vector>
 
+#include "rnsim/instances.hpp"
+#include "rnsim/math/dual.hpp"
 #include "rnsim/spatial/model.hpp"
 
 namespace rnsim::spatial {
@@ -74,31 +76,44 @@ struct DataTpl {
   Vector3 com_total = Vector3::Zero();  ///< system CoM, inertial frame [m]
 
   /// Allocates every buffer for @p model.
-  explicit DataTpl(const ModelTpl<Scalar>& model) : llt(model.nv()), llt_r(model.nr()) {
-    const size_t nb = static_cast<size_t>(model.nb());
-    const int nv = model.nv(), nr = model.nr(), n = model.nj();
-    R.assign(nb, Matrix3::Identity());
-    p.assign(nb, Vector3::Zero());
-    com.assign(nb, Vector3::Zero());
-    S.assign(nb, Vector6::Zero());
-    v.assign(nb, Vector6::Zero());
-    a.assign(nb, Vector6::Zero());
-    c.assign(nb, Vector6::Zero());
-    f.assign(nb, Vector6::Zero());
-    U.assign(nb, Vector6::Zero());
-    I.assign(nb, Matrix6::Zero());
-    Ic.assign(nb, Matrix6::Zero());
-    Dinv = u = VectorX::Zero(model.nb());
-    H = MatrixX::Zero(nv, nv);
-    nle = tau = ddq = vfull = VectorX::Zero(nv);
-    q = VectorX::Zero(model.nq());
-    Ht = MatrixX::Zero(nr, nr);
-    ct = rdd = VectorX::Zero(nr);
-    J = Eigen::Matrix<Scalar, 6, Eigen::Dynamic>::Zero(6, nv);
-    Jcom = Eigen::Matrix<Scalar, 3, Eigen::Dynamic>::Zero(3, nv);
-    Jgen = Eigen::Matrix<Scalar, 6, Eigen::Dynamic>::Zero(6, n);
-  }
+  // The constructor from a model, copy, move and destructor are defined below the class (not
+  // inline), so that translation units that see the library's `extern template`
+  // (RNSIM_EXTERN_TEMPLATES) do not compile them again.
+  RNSIM_DECLARE_SPECIAL_MEMBERS(DataTpl, ModelTpl<Scalar>)
+
 };
+
+template <typename Scalar>
+DataTpl<Scalar>::DataTpl(const ModelTpl<Scalar>& model) : llt(model.nv()), llt_r(model.nr()) {
+  const size_t nb = static_cast<size_t>(model.nb());
+  const int nv = model.nv(), nr = model.nr(), n = model.nj();
+  R.assign(nb, Matrix3::Identity());
+  p.assign(nb, Vector3::Zero());
+  com.assign(nb, Vector3::Zero());
+  S.assign(nb, Vector6::Zero());
+  v.assign(nb, Vector6::Zero());
+  a.assign(nb, Vector6::Zero());
+  c.assign(nb, Vector6::Zero());
+  f.assign(nb, Vector6::Zero());
+  U.assign(nb, Vector6::Zero());
+  I.assign(nb, Matrix6::Zero());
+  Ic.assign(nb, Matrix6::Zero());
+  Dinv = u = VectorX::Zero(model.nb());
+  H = MatrixX::Zero(nv, nv);
+  nle = tau = ddq = vfull = VectorX::Zero(nv);
+  q = VectorX::Zero(model.nq());
+  Ht = MatrixX::Zero(nr, nr);
+  ct = rdd = VectorX::Zero(nr);
+  J = Eigen::Matrix<Scalar, 6, Eigen::Dynamic>::Zero(6, nv);
+  Jcom = Eigen::Matrix<Scalar, 3, Eigen::Dynamic>::Zero(3, nv);
+  Jgen = Eigen::Matrix<Scalar, 6, Eigen::Dynamic>::Zero(6, n);
+}
+
+RNSIM_DEFAULTED_SPECIAL_MEMBERS(DataTpl)
+
+#ifdef RNSIM_EXTERN_TEMPLATES  // compiled once in src/instances/models.cpp (rnsim::instances)
+RNSIM_INSTANCES(extern template, RNSIM_SCALAR_INSTANCES, RNSIM_DATA_INSTANCE)
+#endif
 
 using Data = DataTpl<double>;
 

@@ -20,6 +20,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <limits>
 #include <string>
 #include <vector>
@@ -238,6 +239,14 @@ Model attachBody(const Model& model, int frame, double mass, const Eigen::Vector
 /// cycling z, y, x; joint 1 at (0, 0, 1) m. End-effector at the last tip.
 Model spatialChain(int n, double base_mass = 1000.0);
 
+namespace detail {
+/// ModelError unless the body a moving joint moves has inertia about (or mass along) its
+/// axis (the URDF loader checks each joint with it).
+void checkJointInertia(const std::string& model, const Body& b);
+}  // namespace detail
+
 }  // namespace rnsim::spatial
 
+#ifndef RNSIM_EXTERN_TEMPLATES  // else compiled once in src/instances/models.cpp
 #include "rnsim/spatial/model_impl.hpp"
+#endif

@@ -3,6 +3,13 @@
 /// spatialChain (included by spatial/model.hpp).
 #pragma once
 
+// Header-only use (no RNSIM_EXTERN_TEMPLATES): included by model.hpp, every function inline.
+// With rnsim::instances these are compiled once, in src/instances/models.cpp, which defines
+// RNSIM_INLINE empty.
+#ifndef RNSIM_INLINE
+#define RNSIM_INLINE inline
+#endif
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -15,22 +22,22 @@ namespace rnsim::spatial {
 
 namespace detail {
 
-inline std::string num(double v) { return formatNumber(v, 10); }
+RNSIM_INLINE std::string num(double v) { return formatNumber(v, 10); }
 
-inline std::string vec(const Eigen::Vector3d& v) { return "(" + num(v.x()) + " " + num(v.y()) + " " + num(v.z()) + ")"; }
+RNSIM_INLINE std::string vec(const Eigen::Vector3d& v) { return "(" + num(v.x()) + " " + num(v.y()) + " " + num(v.z()) + ")"; }
 
 // The error prefix "model 'M': link 'L'".
-inline std::string where(const std::string& model, const char* what, const std::string& name) {
+RNSIM_INLINE std::string where(const std::string& model, const char* what, const std::string& name) {
   return "model '" + model + "': " + what + " '" + name + "'";
 }
 
-inline void checkRotation(const std::string& at, const Eigen::Matrix3d& R) {
+RNSIM_INLINE void checkRotation(const std::string& at, const Eigen::Matrix3d& R) {
   if (!R.allFinite() || (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-9 ||
       R.determinant() < 0)
     throw ModelError(at + ": rotation is not orthonormal with determinant +1");
 }
 
-inline void checkInertial(const std::string& at, double mass, const Eigen::Vector3d& com, const Eigen::Matrix3d& I,
+RNSIM_INLINE void checkInertial(const std::string& at, double mass, const Eigen::Vector3d& com, const Eigen::Matrix3d& I,
                           bool moving) {
   if (!std::isfinite(mass) || mass < 0 || (moving && mass <= 0))
     throw ModelError(at + ": mass must be " + (moving ? "> 0 kg (a moving body needs mass)" : ">= 0 kg") + ", got " +
@@ -42,7 +49,7 @@ inline void checkInertial(const std::string& at, double mass, const Eigen::Vecto
 
 }  // namespace detail
 
-inline std::string inertiaProblem(const Eigen::Matrix3d& I) {
+RNSIM_INLINE std::string inertiaProblem(const Eigen::Matrix3d& I) {
   if (!I.allFinite()) return "is not finite";
   const double scale = std::max(I.cwiseAbs().maxCoeff(), 1e-300);
   if ((I - I.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale) return "is not symmetric";
@@ -56,7 +63,7 @@ inline std::string inertiaProblem(const Eigen::Matrix3d& I) {
   return "";
 }
 
-inline ModelBuilder::ModelBuilder(std::string model_name, std::string base_name, double mass,
+RNSIM_INLINE ModelBuilder::ModelBuilder(std::string model_name, std::string base_name, double mass,
                                   const Eigen::Vector3d& com, const Eigen::Matrix3d& inertia)
     : name_(std::move(model_name)) {
   BodySpec b;
@@ -69,7 +76,7 @@ inline ModelBuilder::ModelBuilder(std::string model_name, std::string base_name,
   specs_.push_back(b);
 }
 
-inline ModelBuilder& ModelBuilder::addBody(const BodySpec& s) {
+RNSIM_INLINE ModelBuilder& ModelBuilder::addBody(const BodySpec& s) {
   const std::string at = detail::where(name_, "joint", s.joint_name);
   const JointLimits& l = s.limits;
   if (std::isnan(l.lower) || std::isnan(l.upper) || !(l.lower <= l.upper))
@@ -98,7 +105,7 @@ inline ModelBuilder& ModelBuilder::addBody(const BodySpec& s) {
   return *this;
 }
 
-inline ModelBuilder& ModelBuilder::addFrame(std::string name, const std::string& body, const Eigen::Vector3d& origin,
+RNSIM_INLINE ModelBuilder& ModelBuilder::addFrame(std::string name, const std::string& body, const Eigen::Vector3d& origin,
                                             const Eigen::Matrix3d& rotation) {
   for (const FrameSpec& f : frames_)
     if (f.name == name) throw ModelError("model '" + name_ + "': frame '" + name + "' defined twice");
@@ -108,7 +115,7 @@ inline ModelBuilder& ModelBuilder::addFrame(std::string name, const std::string&
   return *this;
 }
 
-inline ModelBuilder& ModelBuilder::selectEndEffector(const std::string& name) {
+RNSIM_INLINE ModelBuilder& ModelBuilder::selectEndEffector(const std::string& name) {
   ee_frame_ = name;
   return *this;
 }
@@ -116,7 +123,7 @@ inline ModelBuilder& ModelBuilder::selectEndEffector(const std::string& name) {
 namespace detail {
 
 // A validated copy of @p w (axis normalised) for a model that already has @p others.
-inline Wheel checkedWheel(const std::string& model, const Wheel& w, const std::vector<Wheel>& others) {
+RNSIM_INLINE Wheel checkedWheel(const std::string& model, const Wheel& w, const std::vector<Wheel>& others) {
   const std::string at = where(model, "wheel", w.name);
   const double n = w.axis.norm();
   if (!std::isfinite(n) || n < 1e-12) throw ModelError(at + ": axis " + vec(w.axis) + " must be a nonzero vector");
@@ -134,12 +141,12 @@ inline Wheel checkedWheel(const std::string& model, const Wheel& w, const std::v
 
 }  // namespace detail
 
-inline ModelBuilder& ModelBuilder::addWheel(const Wheel& w) {
+RNSIM_INLINE ModelBuilder& ModelBuilder::addWheel(const Wheel& w) {
   wheels_.push_back(detail::checkedWheel(name_, w, wheels_));
   return *this;
 }
 
-inline Model withWheels(const Model& model, const std::vector<Wheel>& wheels) {
+RNSIM_INLINE Model withWheels(const Model& model, const std::vector<Wheel>& wheels) {
   Model m = model;
   m.wheels.clear();
   for (const Wheel& w : wheels) m.wheels.push_back(detail::checkedWheel(model.name, w, m.wheels));
@@ -150,7 +157,7 @@ namespace detail {
 
 // A moving joint must be able to accelerate: the body it moves has inertia about (or mass
 // along) its axis, else the articulated inertia S^T I S of a leaf is 0.
-inline void checkJointInertia(const std::string& model, const Body& b) {
+RNSIM_INLINE void checkJointInertia(const std::string& model, const Body& b) {
   double d;
   if (b.joint == JointType::Revolute) {
     const Eigen::Vector3d r = b.com.cross(b.axis);
@@ -165,7 +172,7 @@ inline void checkJointInertia(const std::string& model, const Body& b) {
 
 }  // namespace detail
 
-inline Model ModelBuilder::build() const {
+RNSIM_INLINE Model ModelBuilder::build() const {
   if (specs_.size() > static_cast<size_t>(kMaxBodies))
     throw ModelError("model '" + name_ + "': " + std::to_string(specs_.size()) + " bodies, more than " +
                      std::to_string(kMaxBodies));
@@ -207,7 +214,7 @@ inline Model ModelBuilder::build() const {
   return m;
 }
 
-inline Model attachBody(const Model& model, int frame, double mass, const Eigen::Vector3d& com,
+RNSIM_INLINE Model attachBody(const Model& model, int frame, double mass, const Eigen::Vector3d& com,
                         const Eigen::Matrix3d& inertia) {
   if (frame < 0 || frame >= static_cast<int>(model.frames.size()))
     throw ModelError("attachBody: frame index " + std::to_string(frame) + " out of range");
@@ -230,7 +237,7 @@ inline Model attachBody(const Model& model, int frame, double mass, const Eigen:
   return m;
 }
 
-inline Model spatialChain(int n, double base_mass) {
+RNSIM_INLINE Model spatialChain(int n, double base_mass) {
   if (n < 1) throw ModelError("spatialChain: need at least one link, got " + std::to_string(n));
   const double bi = base_mass * 8.0 / 12.0;  // cube of side 2 m: m (a^2 + a^2) / 12
   ModelBuilder b("spatial_chain_" + std::to_string(n), "base", base_mass, Eigen::Vector3d::Zero(),

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "rnsim/control/terms.hpp"
+#include "rnsim/instances.hpp"
 #include "rnsim/spatial/reduced.hpp"
 
 namespace rnsim::spatial {
@@ -40,6 +41,13 @@ Vector3Tpl<Scalar> frameAOrigin(const ModelTpl<Scalar>& model, const DataTpl<Sca
   return data.p[b.parent] + data.R[b.parent] * b.joint_origin;
 }
 
+namespace detail {
+template <typename Scalar, int TaskDim>
+void floatingBaseTerms(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
+                       const Eigen::Ref<const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>>& s,
+                       const Vector3Tpl<Scalar>& g, TaskFrame frame, FloatingBaseTermsTpl<Scalar, 3, TaskDim>& terms);
+}  // namespace detail
+
 /// Fills @p terms at positions @p s = [quaternion (x, y, z, w), theta] (dim 4 + n) with the
 /// system CoM at @p g [m] (inertial frame) and zero linear momentum:
 ///  - H~_w (3 x 3) and H~_wm (3 x n): the angular rows of the reduced inertia, so that the
@@ -64,9 +72,23 @@ void computeFloatingBaseTerms(const ModelTpl<Scalar>& model, DataTpl<Scalar>& da
                               const Eigen::MatrixBase<DG>& g, TaskFrame frame,
                               FloatingBaseTermsTpl<Scalar, 3, TaskDim>& terms) {
   static_assert(TaskDim == 3 || TaskDim == 6, "spatial terms: position (3) or pose (6) tasks");
+  RNSIM_CHECK_ARGUMENT_SIZE("spatial::computeFloatingBaseTerms", "terms (joints)", terms.nj(), model.nj());
+  RNSIM_CHECK_ARGUMENT_SIZE("spatial::placeBaseAtCom", "s", s.size(), 4 + model.nj());  // as reducedAngularTerms does
+  RNSIM_CHECK_ARGUMENT_SIZE("spatial::placeBaseAtCom", "g", g.size(), 3);
+  detail::floatingBaseTerms<Scalar, TaskDim>(model, data, s.derived(), g.derived(), frame, terms);
+}
+
+namespace detail {
+
+/// computeFloatingBaseTerms on concrete argument types (one instantiation per scalar and
+/// task dimension, compiled once for double and Dual in rnsim::instances; s contiguous, so
+/// a vector or a segment of one binds without a copy). Sizes checked by the caller.
+template <typename Scalar, int TaskDim>
+void floatingBaseTerms(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
+                       const Eigen::Ref<const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>>& s,
+                       const Vector3Tpl<Scalar>& g, TaskFrame frame, FloatingBaseTermsTpl<Scalar, 3, TaskDim>& terms) {
   const int n = model.nj();
-  RNSIM_CHECK_ARGUMENT_SIZE("spatial::computeFloatingBaseTerms", "terms (joints)", terms.nj(), n);
-  reducedAngularTerms(model, data, s, g);  // checks the sizes of s and g
+  reducedAngularTerms(model, data, s, g);
   terms.theta = s.tail(n);
   terms.Hw = data.Ht.template topLeftCorner<3, 3>();
   terms.Hwm = data.Ht.block(0, 3, 3, n);
@@ -100,5 +122,18 @@ void computeFloatingBaseTerms(const ModelTpl<Scalar>& model, DataTpl<Scalar>& da
     terms.x.template tail<3>() = matrixToRotationVector<Scalar>(terms.R);
   }
 }
+
+}  // namespace detail
+
+/// The floating-base terms src/instances/terms.cpp compiles (rnsim::instances).
+#define RNSIM_SPATIAL_TERMS_INSTANCES(PREFIX, X) \
+  X(PREFIX, double, 3) X(PREFIX, double, 6) X(PREFIX, Dual<double>, 3) X(PREFIX, Dual<double>, 6)
+#define RNSIM_SPATIAL_TERMS_INSTANCE(PREFIX, S, D)                                                            \
+  PREFIX void detail::floatingBaseTerms<S, D>(const ModelTpl<S>&, DataTpl<S>&,                               \
+                                              const Eigen::Ref<const Eigen::Matrix<S, Eigen::Dynamic, 1>>&, \
+                                              const Vector3Tpl<S>&, TaskFrame, FloatingBaseTermsTpl<S, 3, D>&);
+#ifdef RNSIM_EXTERN_TEMPLATES
+RNSIM_INSTANCES(extern template, RNSIM_SPATIAL_TERMS_INSTANCES, RNSIM_SPATIAL_TERMS_INSTANCE)
+#endif
 
 }  // namespace rnsim::spatial

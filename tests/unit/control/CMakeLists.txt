@@ -6,7 +6,6 @@ rnsim_unit_test(test_capture_sim unit/control/test_capture_sim.cpp)
 # sanitized builds, which only run tests, leave it out).
 if(NOT RNSIM_SANITIZE)
   add_executable(rnsim_stall_search unit/control/stall_search.cpp)
-  target_link_libraries(rnsim_stall_search PRIVATE rnsim::rnsim)
-  target_include_directories(rnsim_stall_search PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
+  target_link_libraries(rnsim_stall_search PRIVATE rnsim_test_fixtures)
   target_compile_definitions(rnsim_stall_search PRIVATE RNSIM_MODELS_DIR="${RNSIM_MODELS_DIR}")
 endif()

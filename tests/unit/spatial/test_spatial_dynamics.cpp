@@ -4,6 +4,8 @@
 // differences, momentum, a closed-form two-body case.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+
 #include "random_tree.hpp"
 #include "rnsim/math/dual.hpp"
 
