@@ -35,10 +35,14 @@ if(NOT RNSIM_SANITIZE)
 endif()
 rnsim_unit_test(test_float unit/planar/test_float.cpp)
 # The headers alone (rnsim::core, no compiled instances) and a scalar the library does not
-# compile (long double).
-add_executable(test_header_only unit/header_only/test_header_only.cpp)
-target_link_libraries(test_header_only PRIVATE rnsim::core GTest::gtest GTest::gtest_main)
-gtest_discover_tests(test_header_only DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+# compile (long double). Sanitized builds leave it out: it runs the templates the sanitized
+# tests already run through rnsim::instances, and instantiating them all again under ASan
+# cost 62 s of CPU.
+if(NOT RNSIM_SANITIZE)
+  add_executable(test_header_only unit/header_only/test_header_only.cpp)
+  target_link_libraries(test_header_only PRIVATE rnsim::core GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(test_header_only DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+endif()
 # GCC 12 reports a false -Wstringop-overread inside Eigen's vectorized float assignment
 # (a 16-byte packet over a 12-byte Vector3f, guarded at run time); keep the build quiet.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

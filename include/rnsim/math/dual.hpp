@@ -81,6 +81,7 @@ template <typename T> inline Dual<T> abs2(const Dual<T>& a) { return a * a; }
 template <typename T> inline T value(const Dual<T>& a) { return a.v; }
 inline double value(double a) { return a; }
 inline float value(float a) { return a; }
+inline long double value(long double a) { return a; }
 
 template <typename T> std::ostream& operator<<(std::ostream& os, const Dual<T>& a) {
   return os << a.v << "+" << a.d << "eps";

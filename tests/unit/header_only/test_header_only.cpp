@@ -1,11 +1,10 @@
 // The headers alone, without rnsim::instances (no RNSIM_EXTERN_TEMPLATES: every template and
 // model builder is defined inline here), and one scalar the library does not compile
-// (long double): the floating-base terms of both backends agree with the compiled
-// double instantiations' values computed here header-only, to long double's extra
-// precision, and a split-joint law evaluated in long double is reactionless.
+// (long double): the floating-base terms of both backends in long double agree with those in
+// double (both instantiated here, header-only) to double precision. (The laws in long
+// double are left out: compiling them here took 50 s of CPU more.)
 #include <gtest/gtest.h>
 
-#include "rnsim/control/rate_law.hpp"
 #include "rnsim/planar/terms.hpp"
 #include "rnsim/spatial/terms.hpp"
 
@@ -33,16 +32,6 @@ TEST(HeaderOnly, PlanarTermsInLongDoubleAgreeWithDouble) {
     EXPECT_LT((tl.J.cast<double>() - t.J).norm(), 1e-12 * t.J.norm());
     EXPECT_LT((tl.x.cast<double>() - t.x).norm(), 1e-12);
   }
-  // eq. (8) in long double: H~_wm dtheta = 0 (the law's rates, header-only makeLaw)
-  rnsim::SplitPtpLawTpl<2> law;
-  law.target = {rnsim::TaskFrame::A, Eigen::Vector2d(1.5, 1.0)};
-  const auto adapter = rnsim::makeLaw(law);
-  rnsim::LawWorkspace ws(m.nj());
-  const rnsim::PhaseState st = adapter->begin(t);
-  Eigen::VectorXd rates;
-  adapter->rates(t, st, 1.0, ws, rates);
-  ASSERT_GT(rates.norm(), 1e-3);
-  EXPECT_LT(std::abs(t.Hwm.row(0).dot(rates)), 1e-12 * t.Hwm.norm() * rates.norm());
 }
 
 TEST(HeaderOnly, SpatialTermsInLongDoubleAgreeWithDouble) {
