@@ -65,7 +65,8 @@ endif()
 set_target_properties(rnsim_core PROPERTIES EXPORT_NAME core)
 
 # --- the templates compiled once (explicit instantiation; docs/architecture.md) ---
-# The law adapters, Model/Data buffers and model builders for double and Dual. Every target
+# The law adapters, the Data buffers, the floating-base terms and the laws' diagnostics for
+# double and Dual, and the (double) model builders. Every target
 # that links it gets RNSIM_EXTERN_TEMPLATES, under which the headers declare these
 # `extern template` (or only declare the builders), so no other translation unit compiles
 # them again. Linking rnsim::core alone keeps the headers fully header-only.

@@ -2,8 +2,8 @@
 /// Explicit instantiation helpers (docs/architecture.md, "Templates compiled once"). A
 /// header declares what src/instances/ compiles with RNSIM_INSTANCES(extern template, ...)
 /// under RNSIM_EXTERN_TEMPLATES (defined for every target that links rnsim::instances), and
-/// the source file instantiates the same list with RNSIM_INSTANCES(template, ...), so the
-/// two lists cannot drift apart.
+/// the source file instantiates the same list with RNSIM_INSTANCES(template, ...): one list
+/// serves both. (The law adapters, one file per law, are listed in control/rate_law.hpp.)
 #pragma once
 
 /// Applies X(PREFIX, ...) to the list LIST: X names one entity, PREFIX is `template` (the

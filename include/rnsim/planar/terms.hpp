@@ -37,7 +37,8 @@ void floatingBaseTerms(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, con
 /// The two agree to round-off (tests/unit/planar/test_serial_chain.cpp), in Dual too; Dual
 /// (the dynamic mode's pass) keeps the general passes because the dynamic mode's base
 /// attitude sits at a noise floor that round-off moves by a factor of ten (BENCHMARKS.md,
-/// "Fixed-size floating-base terms"). Allocation-free.
+/// "Fixed-size floating-base terms"). Allocation-free for a contiguous @p theta (a vector or a
+/// segment of one; any other expression is first copied into a vector).
 template <typename Scalar, typename DT, typename DC>
 void computeFloatingBaseTerms(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const Scalar& phi_b,
                               const Eigen::MatrixBase<DT>& theta, const Eigen::MatrixBase<DC>& com, TaskFrame frame,

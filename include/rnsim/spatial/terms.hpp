@@ -66,7 +66,8 @@ void floatingBaseTerms(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data,
 ///    joint columns of the frame Jacobian's angular rows (times R_b^T in {A}); the base
 ///    translation does not turn the end-effector, so nothing is eliminated there.
 /// Leaves in @p data what reducedAngularTerms computes and data.J (the frame Jacobian).
-/// Allocation-free.
+/// Allocation-free for a contiguous @p s (a vector or a segment of one; any other expression
+/// is first copied into a vector).
 template <typename Scalar, int TaskDim, typename DS, typename DG>
 void computeFloatingBaseTerms(const ModelTpl<Scalar>& model, DataTpl<Scalar>& data, const Eigen::MatrixBase<DS>& s,
                               const Eigen::MatrixBase<DG>& g, TaskFrame frame,
