@@ -26,30 +26,27 @@ using namespace yamlio;
 // Keys every phase may have besides its controller's own.
 const std::vector<std::string> kPhaseKeys = {"name", "duration", "controller", "payload", "constraints", "wheel"};
 
-// The phase's controller keys and goal, through the registry.
-void parsePhaseController(const Field& f, const ControllerSpec& spec, const Model& m, Phase& ph) {
-  std::vector<std::string> allowed = kPhaseKeys;
-  for (const ParamSpec& p : spec.params) allowed.push_back(p.key);
-  if (spec.goal != GoalKind::None) allowed.push_back("goal");
-  f.allowOnly(allowed);
-  ControllerParams params = readControllerParams(f, spec, m);
-  params.phase_duration = ph.duration;
+// The phase's controller keys and goal, through the registry. @p theta_start: the posture
+// at the phase start if known (the first phase), else empty.
+void parsePhaseController(const Field& f, const ControllerSpec& spec, const Model& m,
+                          const Eigen::VectorXd& theta_start, Phase& ph, std::vector<std::string>& warnings) {
+  GoalTolerance tol;
+  const ControllerParams params = readPhaseController(f, spec, m, kPhaseKeys, ph.duration, theta_start, tol);
   if (spec.goal == GoalKind::EndEffector) {
-    params.target = readEndEffectorGoal(f["goal"], spec, ph.goal.tolerance);
     ph.goal.kind = PhaseGoal::Kind::EndEffector;
-    ph.goal.target = params.target;
+    ph.goal.target = params.target.as<2>();
+    ph.goal.tolerance = tol.position;
   } else if (spec.goal == GoalKind::Joints) {
-    const Field goal = f["goal"];
-    goal.allowOnly({"joints_deg", "tolerance_deg"});
-    params.goal_joints = goal["joints_deg"].vector();
     ph.goal.kind = PhaseGoal::Kind::Joints;
-    ph.goal.tolerance = positiveOr(goal, "tolerance_deg", kDefaultJointToleranceDeg) * kDeg;
+    ph.goal.tolerance = tol.joints;
   }
   const BuiltController built = buildController(f, spec, params, m);
   ph.law = built.law;
   if (spec.goal == GoalKind::Joints) ph.goal.joints = built.joint_goal;
-  if (spec.open_loop_torque) ph.torque = params.vectors.at("torques");
+  if (spec.drive == Drive::OpenLoopTorque) ph.torque = built.torque;
   ph.wheel = spec.uses_wheel;
+  warnings.insert(warnings.end(), params.notes.begin(), params.notes.end());
+  for (const std::string& n : built.notes) warnings.push_back("phase '" + ph.name + "': " + n);
 }
 
 // `joint_limits: {JOINT: {position_deg: [lo, hi], velocity_deg_s: v, effort: e}}`: overrides
@@ -123,11 +120,10 @@ Phase parsePhase(const Field& f, size_t i, Plan& plan, double max_att, double ma
   Phase ph;
   ph.name = f.has("name") ? f["name"].text() : "phase" + std::to_string(i + 1);
   ph.duration = f["duration"].positive();
-  const std::string name = f["controller"].choice(controllerNames());
-  const ControllerSpec& spec = controller(name);
-  if (spec.needs_dynamic && plan.options.mode == SimMode::Kinematic)
-    f["controller"].fail("'" + name + "' needs simulation.mode: dynamic");
-  parsePhaseController(f, spec, plan.model, ph);
+  const ControllerSpec& spec = phaseController(f, Backend::Planar);
+  if (spec.needsDynamic() && plan.options.mode == SimMode::Kinematic)
+    f["controller"].fail("'" + spec.name + "' needs simulation.mode: dynamic");
+  parsePhaseController(f, spec, plan.model, i == 0 ? plan.theta0 : Eigen::VectorXd(), ph, plan.warnings);
   plan.goal_where.push_back(spec.goal == GoalKind::EndEffector ? f["goal"]["ee"].where() : std::string());
   if (f.has("payload")) {
     const Field p = f["payload"];

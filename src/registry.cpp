@@ -22,21 +22,44 @@ const char* paramTypeName(ParamType t) {
   switch (t) {
     case ParamType::Positive: return "number > 0";
     case ParamType::NonNegative: return "number >= 0";
-    case ParamType::GainMatrix2: return "number > 0 or [kx, ky]";
+    case ParamType::Gain: return "number > 0 or one per axis";
     case ParamType::Joint: return "joint (1..n or name)";
     case ParamType::JointList: return "list of joints";
+    case ParamType::AttitudeJoints: return "1 joint (planar) or 3 (spatial), or auto";
+    case ParamType::JointGains: return "number >= 0 or one per joint";
     default: return "list of n numbers";
   }
 }
 
 const ParamSpec* ControllerSpec::param(const std::string& key) const {
   for (const ParamSpec& p : params)
-    if (p.key == key) return &p;
+    if (p.key == key || (!p.deprecated_alias.empty() && p.deprecated_alias == key)) return &p;
   return nullptr;
 }
 
+BackendSet ControllerSpec::backends() const {
+  return static_cast<BackendSet>((make ? kPlanarOnly : 0u) | (make_spatial ? kSpatialOnly : 0u));
+}
+
+std::vector<std::string> ControllerSpec::keys(Backend b, bool sweep) const {
+  std::vector<std::string> k;
+  for (const ParamSpec& p : params) {
+    if (!takes(p.backends, b) || (sweep && p.pose_goal_only)) continue;
+    k.push_back(p.key);
+    if (!p.deprecated_alias.empty()) k.push_back(p.deprecated_alias);
+  }
+  return k;
+}
+
 bool ControllerParams::has(const std::string& key) const {
-  return numbers.count(key) || gains.count(key) || joints.count(key) || joint_lists.count(key) || vectors.count(key);
+  return numbers.count(key) || gains.count(key) || joints.count(key) || joint_lists.count(key) ||
+         automatic.count(key) || vectors.count(key);
+}
+
+Eigen::VectorXd ControllerParams::jointGains(const std::string& key, int n) const {
+  const auto it = vectors.find(key);
+  if (it == vectors.end()) throw ParamError(key, "missing required key '" + key + "'");
+  return it->second.size() == 1 ? Eigen::VectorXd::Constant(n, it->second(0)) : it->second;
 }
 
 double ControllerParams::number(const std::string& key) const {
@@ -47,25 +70,9 @@ double ControllerParams::number(const std::string& key) const {
   return p->default_value;
 }
 
-Eigen::Matrix2d ControllerParams::gain2(const std::string& key) const {
-  const auto it = gains.find(key);
-  if (it != gains.end()) return it->second;
-  return Eigen::Matrix2d::Identity() * number(key);
-}
-
 int ControllerParams::joint(const std::string& key, int fallback) const {
   const auto it = joints.find(key);
   return it != joints.end() ? it->second : fallback;
-}
-
-Eigen::VectorXd ControllerParams::goalJointsSI(const std::vector<int>& js, const Model& m) const {
-  const Eigen::Index k = static_cast<Eigen::Index>(js.size());
-  if (goal_joints.size() != k)
-    throw ParamError("goal.joints_deg", "expected " + std::to_string(k) + " values (one per controlled joint), got " +
-                                            std::to_string(goal_joints.size()));
-  Eigen::VectorXd v(k);
-  for (Eigen::Index i = 0; i < k; ++i) v(i) = goal_joints(i) * planUnitToSI(m, js[static_cast<size_t>(i)]);
-  return v;
 }
 
 const std::vector<ControllerSpec>& controllers() {
@@ -85,6 +92,13 @@ std::vector<std::string> controllerNames() {
   return names;
 }
 
+std::vector<std::string> controllerNames(Backend b) {
+  std::vector<std::string> names;
+  for (const ControllerSpec& c : controllers())
+    if (c.supports(b)) names.push_back(c.name);
+  return names;
+}
+
 const ControllerSpec& controller(const std::string& name) {
   for (const ControllerSpec& c : controllers())
     if (c.name == name) return c;
@@ -93,30 +107,48 @@ const ControllerSpec& controller(const std::string& name) {
   throw PlanError("unknown controller '" + name + "' (registered: " + list + ")");
 }
 
+namespace {
+
+const char* backendsText(BackendSet b) {
+  return b == kBothBackends ? "planar, spatial" : b == kPlanarOnly ? "planar" : "spatial";
+}
+
+std::string goalText(const ControllerSpec& c) {
+  if (c.goal == GoalKind::Joints)
+    return "`joints_deg` (one per controlled joint; metres for prismatic ones)" +
+           std::string(c.supports(Backend::Planar) ? ", `tolerance_deg` (" + num(kDefaultJointToleranceDeg) + ", planar)"
+                                                   : "");
+  if (c.goal != GoalKind::EndEffector) return "none";
+  std::string s = "`ee` [x, y] m (planar) or [x, y, z] m (spatial)";
+  s += c.goal_frame_A ? ", `frame` (`inertial` or `A`)" : " (inertial)";
+  s += ", `tolerance` m (" + num(kDefaultEndEffectorTolerance) + ")";
+  if (c.goal_orientation)
+    s += "; spatial: `orientation_rpy_deg` or `quaternion`, `orientation_tolerance_deg` (" +
+         num(kDefaultOrientationToleranceDeg) + ")";
+  return s;
+}
+
+std::string keyText(const ParamSpec& p) {
+  std::string s = "`" + p.key + "` (" + paramTypeName(p.type);
+  if (!std::isnan(p.default_value)) s += ", default " + num(p.default_value);
+  if (!p.unit.empty()) s += ", " + p.unit;
+  if (p.backends != kBothBackends) s += std::string(", ") + backendsText(p.backends) + " only";
+  s += "): " + p.doc;
+  if (!p.deprecated_alias.empty()) s += " (`" + p.deprecated_alias + "`: deprecated spelling)";
+  return s;
+}
+
+}  // namespace
+
 std::string controllerTableMarkdown() {
   std::ostringstream os;
-  os << "| controller | what it does | goal | keys (type, default, unit) |\n|---|---|---|---|\n";
+  os << "| controller | backends | what it does | goal | keys (type, default, unit) |\n|---|---|---|---|---|\n";
   for (const ControllerSpec& c : controllers()) {
-    os << "| `" << c.name << "` | " << c.summary;
-    if (c.uses_wheel) os << " Reaction wheel on.";
-    if (c.needs_dynamic) os << " Dynamic mode only.";
-    os << " | "
-       << (c.goal == GoalKind::Joints
-               ? "`joints_deg` (one per controlled joint; metres for prismatic ones), `tolerance_deg` (" +
-                     num(kDefaultJointToleranceDeg) + ")"
-           : c.goal == GoalKind::EndEffector
-               ? (c.goal_frame_A ? "`ee` [x, y] m, `frame` (`inertial` or `A`), `tolerance` m (" +
-                                       num(kDefaultEndEffectorTolerance) + ")"
-                                 : "`ee` [x, y] m (inertial), `tolerance` m (" + num(kDefaultEndEffectorTolerance) + ")")
-               : std::string("none"))
-       << " | ";
-    for (size_t i = 0; i < c.params.size(); ++i) {
-      const ParamSpec& p = c.params[i];
-      os << (i ? "<br>" : "") << "`" << p.key << "` (" << paramTypeName(p.type);
-      if (!std::isnan(p.default_value)) os << ", default " << num(p.default_value);
-      if (!p.unit.empty()) os << ", " << p.unit;
-      os << "): " << p.doc;
-    }
+    os << "| `" << c.name << "` | " << backendsText(c.backends()) << " | " << c.summary;
+    if (c.uses_wheel) os << " Reaction wheel(s) on.";
+    if (c.needsDynamic()) os << " Dynamic mode only.";
+    os << " | " << goalText(c) << " | ";
+    for (size_t i = 0; i < c.params.size(); ++i) os << (i ? "<br>" : "") << keyText(c.params[i]);
     if (c.params.empty()) os << "none";
     os << " |\n";
   }

@@ -5,11 +5,12 @@
 #include <filesystem>
 #include <set>
 
-#include "rnsim/control/registry.hpp"
+#include "controller_params.hpp"
+#include "rnsim/control/wheel.hpp"
 #include "rnsim/io/urdf.hpp"
+#include "rnsim/sim/spatial_sweep.hpp"
 #include "rnsim/spatial/rotation.hpp"
-#include "spatial_controllers.hpp"
-#include "yaml_field.hpp"
+#include "spatial_model_io.hpp"
 
 namespace fs = std::filesystem;
 
@@ -117,15 +118,6 @@ Eigen::VectorXd jointVector(const Field& f, const Model& m, double deg_scale = k
   return v;
 }
 
-// A per-joint gain: one number for all joints or a list of n.
-Eigen::VectorXd gains(const Field& f, int n) {
-  if (f.node().IsScalar()) return Eigen::VectorXd::Constant(n, f.nonNegative());
-  Eigen::VectorXd g = f.vector(n);
-  for (int k = 0; k < n; ++k)
-    if (g(k) < 0) f.at(k).fail("gains must be >= 0, got " + f.at(k).shown());
-  return g;
-}
-
 void parseInitial(const Field& in, Plan& plan) {
   const Model& m = plan.model;
   in.allowOnly({"joints_deg", "rates_deg_s", "base_rate_deg_s", "base_rpy_deg", "wheel_momentum_Nms"});
@@ -173,6 +165,75 @@ Payload parsePayload(const Field& f, const Model& m) {
   return p;
 }
 
+// A frame-{A} target farther from joint 1 than the arm's full reach (chainReach: no
+// posture gets there) is refused at goal.ee.
+void checkReach(const Field& goal, const GoalTarget& t, const Model& m) {
+  if (t.frame != TaskFrame::A) return;
+  double reach = 0;
+  try {
+    reach = chainReach(m);
+  } catch (const ModelError& e) {
+    goal["frame"].fail(e.what());
+  }
+  const Eigen::VectorXd& x = t.position;
+  if (x.norm() > reach)
+    goal["ee"].fail("target [" + fmt(x(0)) + ", " + fmt(x(1)) + ", " + fmt(x(2)) + "] m of {A} is " + fmt(x.norm()) +
+                    " m from joint 1, beyond the arm's reach of " + fmt(reach) + " m");
+}
+
+// The wheels hold the attitude (uses_wheel): wheel: {kp, kd}; the model's wheel axes must
+// span 3-D space.
+void wheelAttitude(const Field& f, const Model& m, TorquePhase& ph) {
+  ph.wheel_attitude = true;
+  if (f.has("wheel")) {
+    const Field w = f["wheel"];
+    w.allowOnly({"kp", "kd"});
+    ph.wheel_gains.kp = positiveOr(w, "kp", ph.wheel_gains.kp);
+    ph.wheel_gains.kd = positiveOr(w, "kd", ph.wheel_gains.kd);
+  }
+  const std::string name = f["controller"].text();
+  if (f.has("wheel_torques_Nm")) f["wheel_torques_Nm"].fail(name + " sets the wheel torques itself");
+  Eigen::Matrix3Xd A(3, m.nw());
+  for (int k = 0; k < m.nw(); ++k) A.col(k) = m.wheels[k].axis;
+  try {
+    if (m.nw() < 3) throw ControlError("");
+    Eigen::VectorXd tau(m.nw());
+    allocateWheelTorques(A, Eigen::Vector3d::Zero(), tau);
+  } catch (const ControlError&) {
+    f["controller"].fail(name + " needs reaction wheels whose axes span 3-D space (model.wheels; this robot has " +
+                         std::to_string(m.nw()) + (m.nw() == 1 ? " wheel)" : " wheels)"));
+  }
+}
+
+// The phase's controller through the registry into @p ph.
+void parseController(const Field& f, const ControllerSpec& spec, const Model& m, const Eigen::VectorXd& theta_start,
+                     TorquePhase& ph, std::vector<std::string>& notes) {
+  std::vector<std::string> common = {"name", "duration", "controller", "wheel_torques_Nm", "payload"};
+  if (spec.uses_wheel) common.push_back("wheel");
+  GoalTolerance tol;
+  const ControllerParams p = readPhaseController(f, spec, m, common, ph.duration, theta_start, tol);
+  if (spec.goal == GoalKind::EndEffector) checkReach(f["goal"], p.target, m);
+  if (spec.uses_wheel) wheelAttitude(f, m, ph);
+  const BuiltControllerTpl<3> b = buildController(f, spec, p, m);
+  notes.insert(notes.end(), p.notes.begin(), p.notes.end());
+  for (const std::string& n : b.notes) notes.push_back("phase '" + ph.name + "': " + n);
+  ph.goal = b.joint_goal;
+  if (spec.drive == Drive::OpenLoopTorque) {
+    ph.torque = b.torque;
+  } else if (spec.drive == Drive::JointPd) {
+    ph.law = TorquePhase::Law::JointPd;
+    ph.kp = b.kp;
+    ph.kd = b.kd;
+    ph.ramp_time = b.ramp_time;
+  } else {
+    ph.law = TorquePhase::Law::Rate;
+    ph.rate_law = b.law;
+    ph.pose_law = b.pose_law;
+    if (spec.goal == GoalKind::EndEffector) ph.goal_tolerance = tol.position;
+    if (p.target.has_orientation) ph.orientation_tolerance = tol.orientation;
+  }
+}
+
 // @p theta_start: the posture at the phase start if known (the first phase), else empty.
 TorquePhase parsePhase(const Field& f, size_t i, const Model& m, const Eigen::VectorXd& theta_start,
                        std::vector<std::string>& notes) {
@@ -180,34 +241,7 @@ TorquePhase parsePhase(const Field& f, size_t i, const Model& m, const Eigen::Ve
   TorquePhase ph;
   ph.name = f.has("name") ? f["name"].text() : "phase" + std::to_string(i + 1);
   ph.duration = f["duration"].positive();
-  const std::string c = f.has("controller") ? f["controller"].text() : "";
-  const std::vector<std::string> common = {"name", "duration", "controller", "wheel_torques_Nm", "payload"};
-  std::vector<std::string> keys = common;
-  if (c == "torque") {
-    keys.push_back("torques");
-    f.allowOnly(keys);
-    ph.torque = f["torques"].vector(m.nj());
-  } else if (c == "joint_pd") {
-    for (const char* k : {"goal", "kp", "kd", "ramp_time"}) keys.push_back(k);
-    f.allowOnly(keys);
-    const Field goal = f["goal"];
-    goal.allowOnly({"joints_deg"});
-    ph.law = TorquePhase::Law::JointPd;
-    ph.goal = jointVector(goal["joints_deg"], m);
-    ph.kp = gains(f["kp"], m.nj());
-    ph.kd = gains(f["kd"], m.nj());
-    ph.ramp_time = nonNegativeOr(f, "ramp_time", 0);
-  } else if (const auto& rate = rateControllerNames(); std::find(rate.begin(), rate.end(), c) != rate.end()) {
-    for (const std::string& k : rateControllerKeys(c)) keys.push_back(k);
-    f.allowOnly(keys);
-    parseRatePhase(f, c, m, theta_start, ph, notes);
-  } else {
-    const std::vector<std::string> planar = rnsim::controllerNames();
-    if (std::find(planar.begin(), planar.end(), c) != planar.end())
-      f["controller"].fail("'" + c + "' is a planar controller and this robot is spatial (its URDF leaves the xy plane; "
-                           "model.backend: planar forces the planar reading); spatial plans use: " + join(controllerNames()));
-    f["controller"].choice(controllerNames());  // the message lists them and suggests the closest
-  }
+  parseController(f, phaseController(f, Backend::Spatial), m, theta_start, ph, notes);
   if (f.has("wheel_torques_Nm")) ph.wheel_torque = f["wheel_torques_Nm"].vector(m.nw());
   if (f.has("payload")) ph.payload = parsePayload(f["payload"], m);
   return ph;
@@ -215,11 +249,7 @@ TorquePhase parsePhase(const Field& f, size_t i, const Model& m, const Eigen::Ve
 
 }  // namespace
 
-std::vector<std::string> controllerNames() {
-  std::vector<std::string> names = {"torque", "joint_pd"};
-  for (const std::string& r : rateControllerNames()) names.push_back(r);
-  return names;
-}
+std::vector<std::string> controllerNames() { return rnsim::controllerNames(Backend::Spatial); }
 
 std::string Plan::defaultCsvPath() const {
   fs::path p(path);
@@ -267,5 +297,17 @@ Plan loadPlanString(const std::string& yaml, const std::string& path) {
 }
 
 Plan loadPlan(const std::string& path) { return loadPlanString(readTextFile(path, "plan"), path); }
+
+TorquePhase loadPhaseString(const std::string& yaml, const std::string& path, const Model& model,
+                            const Eigen::VectorXd& theta_start) {
+  const YAML::Node root = parseYaml(yaml, path);
+  const Field f(path, root, "", root.Mark());
+  if (!root.IsMap()) f.fail("a phase must be a mapping with keys name, controller, duration, ...");
+  if (theta_start.size() != 0 && theta_start.size() != model.nj())
+    f.fail("the start posture has " + std::to_string(theta_start.size()) + " values, the robot " +
+           std::to_string(model.nj()) + " joints");
+  std::vector<std::string> notes;
+  return parsePhase(f, 0, model, theta_start, notes);
+}
 
 }  // namespace rnsim::spatial

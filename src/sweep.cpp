@@ -30,15 +30,28 @@ const char* outcomeName(Outcome o) {
   }
 }
 
-std::shared_ptr<const RateLaw> makePtpLaw(const SweepLaw& sl, const EndEffectorTarget& target, const Model& model) {
+template <int D, typename AnyModel>
+std::shared_ptr<const RateLawTpl<D>> makePtpLaw(const SweepLaw& sl, const EndEffectorTargetTpl<D>& target,
+                                                const AnyModel& model, const Eigen::VectorXd& theta0) {
   const ControllerSpec& spec = controller(sl.kind);
   if (spec.goal != GoalKind::EndEffector)
     throw ControlError("sweep law '" + sl.kind + "': a sweep needs a controller with an end-effector goal");
   ControllerParams p = sl.params;
   p.spec = &spec;
   p.target = target;
-  return spec.make(p, model).law;
+  p.theta_start = theta0;
+  if constexpr (D == 2)
+    return spec.make(p, model).law;
+  else
+    return spec.make_spatial(p, model).law;
 }
+
+template std::shared_ptr<const RateLawTpl<2>> makePtpLaw<2, Model>(const SweepLaw&, const EndEffectorTargetTpl<2>&,
+                                                                    const Model&, const Eigen::VectorXd&);
+template std::shared_ptr<const RateLawTpl<3>> makePtpLaw<3, spatial::Model>(const SweepLaw&,
+                                                                             const EndEffectorTargetTpl<3>&,
+                                                                             const spatial::Model&,
+                                                                             const Eigen::VectorXd&);
 
 Region classifyTarget(const SweepSpec& spec, const Eigen::Vector2d& t) {
   const double r = t.norm();
@@ -57,13 +70,13 @@ CaseResult runCase(const SweepSpec& spec, const SweepCase& c) {
   ph[0].goal.tolerance = spec.tolerance;
   const EndEffectorTarget target{EndEffectorTarget::Frame::A, Eigen::Vector2d(c.target_A.head<2>())};
   ph[0].goal.target = target;
-  ph[0].law = makePtpLaw(sl, target, spec.model);
   SimOptions opt = spec.options;
   opt.stop_error = spec.tolerance;  // a reached case ends at the first sample within tolerance
   opt.stall_stop_window = spec.stall_stop_window;  // a stalled one, once StallWatch says so
   opt.lean_samples = true;                         // the row below needs no torques, no L_total
   opt.stall_stop_after = sl.params.spec && sl.params.spec->param("ramp_time") ? sl.params.number("ramp_time") : 0;
   try {
+    ph[0].law = makePtpLaw(sl, target, spec.model, c.theta0);  // a law that cannot start here: the case fails
     Simulator sim(spec.model, opt);
     bool first = true;
     const SimResult res = sim.run(c.theta0, Eigen::VectorXd::Zero(c.theta0.size()), ph, [&](const Sample& s) {

@@ -15,7 +15,7 @@
 #include "rnsim/io/sweep.hpp"
 #include "rnsim/io/urdf.hpp"
 #include "controller_params.hpp"
-#include "spatial_controllers.hpp"
+#include "spatial_model_io.hpp"
 #include "yaml_field.hpp"
 
 namespace fs = std::filesystem;
@@ -93,27 +93,32 @@ std::vector<Law> parseLawList(const Field& lf, const std::vector<std::string>& n
   return laws;
 }
 
-// planar laws: registered controllers with an end-effector goal in frame {A}
-std::vector<SweepLaw> parseSweepLaws(const Field& lf, const Model& m) {
+// laws: the registered controllers of @p m's backend whose goal may be a point of frame
+// {A}, with their keys (not the goal: each case sets it). Each is built once here, to a
+// zero target, so that its keys' errors name their file:line (`attitude_joints: auto` is
+// chosen per case, at its start).
+template <typename M>
+std::vector<SweepLaw> parseSweepLaws(const Field& lf, const M& m, std::vector<std::string>& notes) {
+  constexpr Backend b = backendOf<M>();
   std::vector<std::string> sweepable;
   for (const ControllerSpec& c : controllers())
-    if (c.goal == GoalKind::EndEffector && c.goal_frame_A) sweepable.push_back(c.name);
+    if (c.supports(b) && c.goal == GoalKind::EndEffector && c.goal_frame_A) sweepable.push_back(c.name);
   return parseLawList<SweepLaw>(lf, sweepable, [&](const Field& f, const std::string& kind) {
     SweepLaw l;
     l.kind = kind;
     const ControllerSpec& cs = controller(l.kind);
-    std::vector<std::string> allowed = {"controller"};
-    for (const ParamSpec& ps : cs.params) allowed.push_back(ps.key);
+    std::vector<std::string> allowed = cs.keys(b, true);
+    allowed.insert(allowed.begin(), "controller");
     f.allowOnly(allowed);
     l.params = readControllerParams(f, cs, m);
+    notes.insert(notes.end(), l.params.notes.begin(), l.params.notes.end());
+    l.params.notes.clear();
+    ControllerParams probe = l.params;
+    probe.automatic.clear();
+    probe.target.frame = TaskFrame::A;
+    probe.target.position = Eigen::VectorXd::Zero(taskDimOf<M>());
+    buildController(f, cs, probe, m);
     return l;
-  });
-}
-
-// spatial laws: the 3-D far_transpose and split_ptp (spatial_controllers.hpp)
-std::vector<spatial::SweepLaw> parseSpatialSweepLaws(const Field& lf, const spatial::Model& m) {
-  return parseLawList<spatial::SweepLaw>(lf, spatial::sweepControllerNames(), [&](const Field& f, const std::string& kind) {
-    return spatial::parseSweepLaw(f, kind, m);
   });
 }
 
@@ -407,7 +412,7 @@ void loadSpatialSweep(const Field& top, SweepPlan& sp) {
     top["model"]["urdf"].fail(e.what());
   }
   parseSweepSettings(top, *s);
-  s->laws = parseSpatialSweepLaws(top["laws"], s->model);
+  s->laws = parseSweepLaws(top["laws"], s->model, sp.notes);
   sp.starts = parseStarts(top["starts"], s->model);
   sp.targets = parseTargets(top["targets"], TargetSpace{3, 0, s->reach});
   jointColumns(s->model, sp);
@@ -418,7 +423,7 @@ void loadSpatialSweep(const Field& top, SweepPlan& sp) {
   c.options.mode = s->options.mode;
   c.options.integrator = s->options.integrator;
   c.options.output_dt = s->options.output_dt;
-  for (const spatial::SweepLaw& l : s->laws) c.laws.push_back(SweepLaw{l.kind, {}});
+  c.laws = s->laws;
   sp.spatial = s;
 }
 
@@ -458,7 +463,7 @@ SweepPlan loadSweepString(const std::string& yaml, const std::string& path) {
     }
     parseSweepSettings(top, spec);
     spec.stall_stop_window = nonNegativeOr(top, "stall_stop_window", spec.stall_stop_window);
-    spec.laws = parseSweepLaws(top["laws"], spec.model);
+    spec.laws = parseSweepLaws(top["laws"], spec.model, sp.notes);
     sp.starts = parseStarts(top["starts"], spec.model);
     sp.targets = parseTargets(top["targets"], TargetSpace{2, std::max(spec.r_ex, 0.0), spec.reach});
     jointColumns(spec.model, sp);

@@ -20,7 +20,7 @@ spec = {
     "name": "example-map",
     "model": {"urdf": str(root / "models" / "paper_3r.urdf")},
     "time_limit": 30,
-    "laws": [{"controller": "split_ptp", "kp": 10, "ramp_time": 2, "attitude_joint": 1}],
+    "laws": [{"controller": "split_ptp", "kp": 10, "ramp_time": 2, "attitude_joints": 1}],
     "starts": {"random": {"count": 4, "seed": 1}, "exclude": {"joint": 3, "min_abs_deg": 10, "max_abs_deg": 170}},
     "targets": {"grid": {"x": [-3.0, 3.0, 9], "y": [-3.0, 3.0, 9]}},
 }

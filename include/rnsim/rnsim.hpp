@@ -5,6 +5,7 @@
 #pragma once
 
 #include "rnsim/version.hpp"
+#include "rnsim/backend.hpp"
 #include "rnsim/check.hpp"
 #include "rnsim/instances.hpp"
 #include "rnsim/control/diagnostics.hpp"

@@ -23,7 +23,7 @@ phases:
     duration: 5
     controller: joint_pd_quintic   # eq. (11) on joints 2, 3 ...
     joints: [2, 3]
-    attitude_joint: 1              # ... and joint 1 from eq. (7) with w_b = 0
+    attitude_joints: 1              # ... and joint 1 from eq. (7) with w_b = 0
     gain: 3                        # K_ptheta [1/s]
     goal: {joints_deg: [170, 0]}
   - name: II                       # posture change; the reaction wheel holds the attitude
@@ -35,7 +35,7 @@ phases:
   - name: III                      # reactionless PTP to the target (inertial frame)
     duration: 10
     controller: split_ptp          # eq. (8)
-    attitude_joint: 1
+    attitude_joints: 1
     kp: 10                         # [m^-2 s^-1]
     ramp_time: 2                   # alpha(t) quintic ramp [s]
     goal: {ee: [-0.174, 2.69], frame: inertial, tolerance: 0.001}
@@ -43,7 +43,7 @@ phases:
     duration: 15
     controller: split_ptp
     payload: {mass: 10}            # captured point mass added at the end-effector at t = 30 s
-    attitude_joint: 1
+    attitude_joints: 1
     kp: 10
     ramp_time: 2
     goal: {ee: [-0.2, -0.2], frame: A, tolerance: 0.001}

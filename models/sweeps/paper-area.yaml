@@ -13,7 +13,7 @@ time_limit: 60          # [s] per case
 tolerance: 0.001        # [m] success
 sample_dt: 0.1          # [s] resolution of time_to_tol
 laws:
-  - {controller: split_ptp, kp: 10, ramp_time: 2, attitude_joint: 1}
+  - {controller: split_ptp, kp: 10, ramp_time: 2, attitude_joints: 1}
   - {controller: far_transpose, kv: 10, ramp_time: 2}
 starts:
   random: {count: 100, seed: 1}

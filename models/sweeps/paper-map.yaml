@@ -10,7 +10,7 @@ integrator: {method: bdf, rtol: 1.0e-10, atol: 1.0e-12}
 time_limit: 60
 tolerance: 0.001
 laws:
-  - {controller: split_ptp, kp: 10, ramp_time: 2, attitude_joint: 1}
+  - {controller: split_ptp, kp: 10, ramp_time: 2, attitude_joints: 1}
   - {controller: far_transpose, kv: 10, ramp_time: 2}
 starts:
   random: {count: 20, seed: 11}

@@ -76,9 +76,31 @@ __all__ = [
     "kinetic_energy", "frame_placement", "frame_jacobian", "reduced_angular_terms", "reduced_dynamics", "reduced_forward_dynamics",
     "reduced_forward_dynamics_aba", "generalized_jacobian",
     "FloatingBaseTerms", "PoseTerms", "floating_base_terms", "rns_projector", "best_attitude_joints", "split_joint_map",
-    "Law", "PoseLaw", "far_transpose_law", "rns_pinv_law", "split_ptp_law", "rns_joint_ptp_law",
+    "Law", "PoseLaw", "make_controller", "far_transpose_law", "rns_pinv_law", "split_ptp_law", "rns_joint_ptp_law",
     "Plan", "Phase", "load_plan", "plan_from_dict", "run",
 ]
+
+
+def make_controller(model, name, duration=1.0, goal=None, theta=None, **keys):
+    """A registry controller's law for the spatial ``model``, through the same registry and
+    checks as a plan's phase (rnsim.controllers() lists the controllers and their keys):
+    ``name`` as in plans, its keys as keyword arguments in plan units (e.g. ``kv=[10, 10, 5]``,
+    ``attitude_joints=[1, 2, 4]``, ``goal={"ee": [0.5, 0.2, 1.5], "frame": "A"}``; a goal
+    with ``orientation_rpy_deg`` or ``quaternion`` gives a PoseLaw). ``theta`` [rad, m]: the
+    start posture, where ``attitude_joints="auto"`` chooses and the attitude joints are
+    checked (None: unknown). Returns a Law (position task) or a PoseLaw."""
+    phase = {"name": name, "controller": name, "duration": duration, **keys}
+    if goal is not None:
+        phase["goal"] = goal
+    return _sp._law_from_phase_text(_json.dumps(phase, allow_nan=True, default=_tolist),
+                                    f"<make_controller {name}>", model, theta)
+
+
+def _tolist(x):
+    # NumPy arrays and scalars in keyword arguments, as JSON lists and numbers
+    if hasattr(x, "tolist"):
+        return x.tolist()
+    raise TypeError(f"make_controller: cannot pass a {type(x).__name__} as a plan value")
 
 
 def plan_from_dict(plan, source="<dict>"):

@@ -14,17 +14,26 @@ rnsim::TaskFrame frameFrom(const std::string& f) {
   throw py::value_error("frame must be 'inertial' or 'A', got '" + f + "'");
 }
 
+py::list backendList(rnsim::BackendSet b) {
+  py::list l;
+  for (rnsim::Backend k : {rnsim::Backend::Planar, rnsim::Backend::Spatial})
+    if (rnsim::takes(b, k)) l.append(rnsim::backendName(k));
+  return l;
+}
+
 py::list controllerList() {
   py::list out;
   for (const rnsim::ControllerSpec& c : rnsim::controllers()) {
     py::list keys;
     for (const rnsim::ParamSpec& p : c.params)
       keys.append(py::dict(py::arg("key") = p.key, py::arg("type") = rnsim::paramTypeName(p.type),
-                           py::arg("default") = p.default_value, py::arg("unit") = p.unit, py::arg("doc") = p.doc));
+                           py::arg("default") = p.default_value, py::arg("unit") = p.unit, py::arg("doc") = p.doc,
+                           py::arg("backends") = backendList(p.backends),
+                           py::arg("deprecated_alias") = p.deprecated_alias));
     const char* goal = c.goal == rnsim::GoalKind::Joints ? "joints" : c.goal == rnsim::GoalKind::EndEffector ? "ee" : "none";
     out.append(py::dict(py::arg("name") = c.name, py::arg("summary") = c.summary, py::arg("keys") = keys,
                         py::arg("goal") = goal, py::arg("uses_wheel") = c.uses_wheel,
-                        py::arg("needs_dynamic") = c.needs_dynamic));
+                        py::arg("needs_dynamic") = c.needsDynamic(), py::arg("backends") = backendList(c.backends())));
   }
   return out;
 }
@@ -186,8 +195,8 @@ void bindBlocks(py::module_& m) {
 
 void bindControl(py::module_& m) {
   m.def("controllers", &controllerList,
-        "The registered controllers: [{name, summary, keys: [{key, type, default, unit, doc}], goal, uses_wheel, "
-        "needs_dynamic}] (as `rnsim controllers`).");
+        "The registered controllers of both backends: [{name, summary, keys: [{key, type, default, unit, doc, "
+        "backends, deprecated_alias}], goal, uses_wheel, needs_dynamic, backends}] (as `rnsim controllers`).");
   bindTerms(m);
   bindLaw(m);
   bindBlocks(m);

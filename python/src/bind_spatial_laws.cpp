@@ -6,6 +6,8 @@
 #include "bindings.hpp"
 #include "rnsim/control/laws.hpp"
 #include "rnsim/control/rate_law.hpp"
+#include "rnsim/control/registry.hpp"
+#include "rnsim/io/spatial_plan.hpp"
 #include "rnsim/spatial/terms.hpp"
 
 namespace rnsim_py {
@@ -14,6 +16,13 @@ namespace {
 
 namespace sp = rnsim::spatial;
 using V3 = Eigen::Vector3d;
+
+// A key's default as the controller registry declares it (one place for plans and Python).
+double registryDefault(const std::string& controller, const std::string& key) {
+  const rnsim::ParamSpec* p = rnsim::controller(controller).param(key);
+  if (!p) throw std::logic_error("registry: controller '" + controller + "' has no key '" + key + "'");
+  return p->default_value;
+}
 
 rnsim::TaskFrame frameFrom(const std::string& f) {
   if (f == "inertial") return rnsim::TaskFrame::Inertial;
@@ -198,25 +207,31 @@ void bindLaws(py::module_& m) {
                             "memory is the phase state of begin().");
   bindLawClass<6>(m, "PoseLaw", "A reactionless joint-rate law with a pose task (position and orientation, 6 x nj "
                                 "J_FAR; it reads PoseTerms). Pure, as Law.");
+}
+
+// The law constructors (defaults from the registry).
+void bindLawConstructors(py::module_& m) {
   m.def(
       "far_transpose_law",
       [](const V3& target, const std::string& frame, const V3& K_v, double ramp_time,
-         std::optional<Eigen::Matrix3d> orientation, const V3& K_w) {
+         std::optional<Eigen::Matrix3d> orientation, std::optional<V3> K_w) {
         sp::FarTransposeLaw l;
         l.target = {frameFrom(frame), target};
         l.K_v = K_v.asDiagonal();
         l.ramp_time = ramp_time;
         return lawOrPose<sp::PoseFarTransposeLaw>(l, orientation, [&](sp::PoseFarTransposeLaw& p) {
           p.K_v.setZero();
-          p.K_v.diagonal() << K_v, K_w;
+          p.K_v.diagonal() << K_v, (K_w ? *K_w : V3::Constant(K_v.mean()));
           p.ramp_time = ramp_time;
         });
       },
-      py::arg("target"), py::arg("frame") = "inertial", py::arg("K_v") = V3::Constant(10.0), py::arg("ramp_time") = 0.0,
-      py::arg("orientation") = py::none(), py::arg("K_w") = V3::Constant(10.0),
+      py::arg("target"), py::arg("frame") = "inertial",
+      py::arg("K_v") = V3::Constant(registryDefault("far_transpose", "kv")),
+      py::arg("ramp_time") = registryDefault("far_transpose", "ramp_time"), py::arg("orientation") = py::none(),
+      py::arg("K_w") = py::none(),
       "Eq. (6): theta_dot = alpha(t) J_FAR^T K_v (x_des - x_e), K_v diagonal [m^-2 s^-1]. With orientation (3 x 3, "
       "in the target's frame) a PoseLaw on [position error; rotation vector of R_des R^T], K_w its diagonal "
-      "orientation gain.");
+      "orientation gain (None: the mean of K_v, as a plan's kw). Defaults: the registry's (rnsim.controllers()).");
   m.def(
       "rns_pinv_law",
       [](const V3& target, double path_time, double gain, double damping, std::optional<Eigen::VectorXd> posture,
@@ -236,8 +251,9 @@ void bindLaws(py::module_& m) {
           p.posture_gain = l.posture_gain;
         });
       },
-      py::arg("target"), py::arg("path_time") = 1.0, py::arg("gain") = 5.0, py::arg("damping") = 0.0,
-      py::arg("posture") = py::none(), py::arg("posture_gain") = 0.0, py::arg("orientation") = py::none(),
+      py::arg("target"), py::arg("path_time") = 1.0, py::arg("gain") = registryDefault("rns_pinv", "gain"),
+      py::arg("damping") = registryDefault("rns_pinv", "damping"), py::arg("posture") = py::none(),
+      py::arg("posture_gain") = registryDefault("rns_pinv", "posture_gain"), py::arg("orientation") = py::none(),
       "Eq. (4): damped least-squares resolved rates of J_FAR along a straight line (quintic timing) to an inertial "
       "target; with posture_gain > 0 [1/s] a secondary task drives the joints towards posture [rad, m] (None: the "
       "phase-start posture) in the part of the reaction null space the path leaves free. With orientation (3 x 3, "
@@ -259,7 +275,8 @@ void bindLaws(py::module_& m) {
         });
       },
       py::arg("target"), py::arg("frame") = "inertial", py::arg("attitude_joints") = std::array<int, 3>{1, 2, 3},
-      py::arg("K_p") = 10.0, py::arg("ramp_time") = 2.0, py::arg("orientation") = py::none(),
+      py::arg("K_p") = registryDefault("split_ptp", "kp"), py::arg("ramp_time") = registryDefault("split_ptp", "ramp_time"),
+      py::arg("orientation") = py::none(),
       "Eq. (8): the free joints follow alpha(t) K_p J^^T dx_e, the three attitude joints (1-based) keep the base "
       "still by eq. (7). With orientation (3 x 3, in the target's frame) a PoseLaw.");
   m.def(
@@ -270,8 +287,18 @@ void bindLaws(py::module_& m) {
         l.gain = gain;
         return handle(rnsim::makeLaw(l));
       },
-      py::arg("goal"), py::arg("gain") = 1.0,
+      py::arg("goal"), py::arg("gain") = registryDefault("rns_joint_ptp", "gain"),
       "Reactionless joint-space PTP: theta_dot = P_RNS K (goal - theta); NaN entries of goal leave a joint free.");
+}
+
+// The law of one phase mapping (JSON/YAML text) through the registry (make_controller).
+py::object lawFromPhaseText(const std::string& yaml, const std::string& source, const sp::Model& mo,
+                            std::optional<Eigen::VectorXd> theta) {
+  const sp::TorquePhase ph = sp::loadPhaseString(yaml, source, mo, theta ? *theta : Eigen::VectorXd());
+  if (ph.pose_law) return py::cast(handle(ph.pose_law));
+  if (ph.rate_law) return py::cast(handle(ph.rate_law));
+  throw py::value_error("controller '" + ph.controllerName() +
+                        "' is torque-driven: it has no joint-rate law (use it in a plan's phases)");
 }
 
 }  // namespace
@@ -279,6 +306,9 @@ void bindLaws(py::module_& m) {
 void bindSpatialLaws(py::module_& m) {
   bindTermsAndBlocks(m);
   bindLaws(m);
+  bindLawConstructors(m);
+  m.def("_law_from_phase_text", &lawFromPhaseText, py::arg("yaml"), py::arg("source"), py::arg("model"),
+        py::arg("theta") = py::none());
 }
 
 }  // namespace rnsim_py

@@ -35,7 +35,7 @@ def test_terms_and_task_jacobians(paper):
     assert tA.frame == "A" and np.array_equal(tA.theta, r[1:]) and tA.x.shape == (2,)
     far = rnsim.make_controller(paper, "far_transpose", goal={"ee": [-0.4, 0.5], "frame": "A"})
     assert np.allclose(far.task_jacobian(tA), rnsim.far_jacobian(tA.J, rnsim.rns_projector(tA.Hwm[0])))
-    split = rnsim.make_controller(paper, "split_ptp", goal={"ee": [-0.4, 0.5], "frame": "A"}, attitude_joint=1)
+    split = rnsim.make_controller(paper, "split_ptp", goal={"ee": [-0.4, 0.5], "frame": "A"}, attitude_joints=1)
     G, _ = rnsim.split_joint_map(tA.Hw[0, 0], tA.Hwm[0], 1)
     assert np.allclose(split.task_jacobian(tA), rnsim.split_jacobian(tA.J, G))
     ti = rnsim.floating_base_terms(paper, d, r)

@@ -207,7 +207,7 @@ model: {{urdf: {MODELS / 'paper_3r.urdf'}}}
 initial: {{joints_deg: [0, 30, 60]}}
 simulation: {{mode: kinematic, output_dt: 0.01}}
 phases:
-  - {{name: reach, duration: 2, controller: split_ptp, attitude_joint: 1, ramp_time: 0.5,
+  - {{name: reach, duration: 2, controller: split_ptp, attitude_joints: 1, ramp_time: 0.5,
      goal: {{ee: [-0.5, 0.5], frame: A, tolerance: 0.001}}}}
 """)
     csv = tmp_path / "short.csv"

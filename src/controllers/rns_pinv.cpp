@@ -1,9 +1,34 @@
-// Controller `rns_pinv`: reactionless resolved rates along a straight path, eq. (4).
+// Controller `rns_pinv`: reactionless resolved rates along a straight path, eq. (4), for
+// both backends (a pose law, the orientation along a slerp, when a spatial goal gives one).
 #include <cmath>
 
-#include "rnsim/control/registry.hpp"
+#include "target_law.hpp"
 
 namespace rnsim::controllers_ {
+
+namespace {
+
+template <int D, typename AnyModel>
+BuiltControllerTpl<D> make(const ControllerParams& p, const AnyModel& m) {
+  RnsPinvLawTpl<D> law;
+  law.gain = p.number("gain");
+  law.path_time = p.has("path_time") ? p.number("path_time") : p.phase_duration;
+  law.damping = p.number("damping");
+  law.posture_gain = p.number("posture_gain");
+  if (p.vectors.count("posture_deg")) {
+    law.posture = p.vectors.at("posture_deg");
+    for (int k = 0; k < m.nj(); ++k) law.posture(k) *= planUnitToSI(m, k);
+  }
+  return targetLaw(p, law, m.nj(), !(law.damping > 0), [](const auto& l, auto& pose) {
+    pose.path_time = l.path_time;
+    pose.gain = l.gain;
+    pose.damping = l.damping;
+    pose.posture = l.posture;
+    pose.posture_gain = l.posture_gain;
+  });
+}
+
+}  // namespace
 
 ControllerSpec spec_rns_pinv() {
   ControllerSpec c;
@@ -21,20 +46,10 @@ ControllerSpec spec_rns_pinv() {
        "the secondary task's posture, one value per joint (default: the phase-start posture)"},
   };
   c.goal = GoalKind::EndEffector;
+  c.goal_orientation = true;
   c.ptp = true;
-  c.make = [](const ControllerParams& p, const Model& m) {
-    RnsPinvLaw law;
-    law.target = p.target;
-    law.gain = p.number("gain");
-    law.path_time = p.has("path_time") ? p.number("path_time") : p.phase_duration;
-    law.damping = p.number("damping");
-    law.posture_gain = p.number("posture_gain");
-    if (p.vectors.count("posture_deg")) {
-      law.posture = p.vectors.at("posture_deg");
-      for (int k = 0; k < m.nj(); ++k) law.posture(k) *= planUnitToSI(m, k);
-    }
-    return BuiltController{makeLaw(law), {}};
-  };
+  c.make = make<2, Model>;
+  c.make_spatial = make<3, spatial::Model>;
   return c;
 }
 

@@ -37,7 +37,7 @@ CaseResult runCase(const SweepSpec& spec, const SweepCase& c) {
     EndEffectorTarget target;
     target.frame = TaskFrame::A;
     target.position = c.target_A;
-    ph[0].rate_law = sl.make(target, c.theta0);
+    ph[0].rate_law = makePtpLaw(sl, target, spec.model, c.theta0);
     Simulator sim(spec.model, opt);
     InitialState init;
     init.theta = c.theta0;

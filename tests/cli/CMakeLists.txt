@@ -26,7 +26,10 @@ bad_plan(inf_value 3 "inf_value.yaml:10:17: phases\\[0\\]\\.goal\\.ee\\[0\\]: ex
 bad_plan(unknown_controller 3 "unknown_controller.yaml:9:17: phases\\[0\\]\\.controller: unknown value 'split_pt'")
 bad_plan(unknown_link 3 "unknown_link.yaml:3:24: model\\.end_effector\\.link: .*end-effector link 'gripper' does not exist")
 bad_plan(urdf_missing 3 "urdf_missing.yaml:2:9: model\\.urdf: URDF file '.*no_such_robot\\.urdf' does not exist")
-bad_plan(urdf_nonplanar 3 "urdf_nonplanar.yaml:6:.*controller: 'hold' is a planar controller and this robot is spatial")
+# a URDF that leaves the plane makes the plan spatial (hold works in both backends); a
+# spatial-only controller on a planar robot names the backends
+cli_case(urdf_nonplanar 0 "^hold +hold +0-1 +0 " ${RNSIM} ${CASES}/urdf_nonplanar.yaml --no-csv)
+bad_plan(planar_joint_pd 3 "planar_joint_pd.yaml:8:.*phases\\[0\\]\\.controller: 'joint_pd' is a spatial controller and this robot is planar")
 bad_plan(urdf_nonplanar_forced 3 "urdf_nonplanar_forced.yaml:2:9: model\\.urdf: .*nonplanar\\.urdf: joint 'joint2': axis \\(0 1 0\\) is not \\+-z")
 bad_plan(target_unreachable 3 "target_unreachable.yaml:10:16: phases\\[0\\]\\.goal\\.ee: .*beyond the arm's reach")
 bad_plan(singular_start 3 "singular_start.yaml:4:15: initial\\.joints_deg: the start posture is singular")
@@ -43,7 +46,7 @@ bad_plan(sp_bad_wheel 3 "sp_bad_wheel.yaml:4:25: model\\.wheels\\[0\\]\\.axis: m
 bad_plan(sp_missing_wheels 3 "sp_missing_wheels.yaml:1:.*model\\.wheels: .*no_such_wheels\\.yaml: cannot open wheels file")
 bad_plan(sp_bad_payload 3 "sp_bad_payload.yaml:8:47: phases\\[0\\]\\.payload\\.inertia: .*triangle inequality")
 bad_plan(sp_unknown_frame 3 "sp_unknown_frame.yaml:4:.*payload\\.frame: model 'sat7': no frame named 'gripper' \\(frames: tool\\)")
-bad_plan(sp_planar_controller 3 "sp_planar_controller.yaml:4:44: phases\\[0\\]\\.controller: 'hold' is a planar controller")
+cli_case(sp_hold 0 "^still +hold +0-5 +0 " ${RNSIM} ${CASES}/sp_hold.yaml --no-csv)
 bad_plan(sp_rw_no_wheels 3 "sp_rw_no_wheels.yaml:4:43: phases\\[0\\]\\.controller: rw_attitude needs reaction wheels whose axes span 3-D space .*0 wheels")
 bad_plan(sp_rate_full 3 "sp_rate_full.yaml:5:.*phases\\[0\\]\\.controller: the rate law 'far_transpose' runs in the reduced formulation only")
 bad_plan(sp_kinematic_torque 3 "sp_kinematic_torque.yaml:5:.*phases\\[0\\]\\.controller: 'torque' is torque-driven: it needs simulation.mode: dynamic")

@@ -7,12 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "rnsim/backend.hpp"
 #include "rnsim/sim/spatial_simulator.hpp"
 
 namespace rnsim {
-
-/// Which backend reads a plan.
-enum class Backend { Planar, Spatial };
 
 /// The backend of the plan at @p path: model.backend if given (planar, spatial, auto),
 /// else (auto) planar if its URDF is planar (urdfIsPlanar), spatial otherwise. Throws
@@ -50,8 +48,15 @@ Plan loadPlan(const std::string& path);
 /// As loadPlan, from YAML text (@p path names the source and anchors relative paths).
 Plan loadPlanString(const std::string& yaml, const std::string& path);
 
-/// The spatial controllers a plan may name, with their keys (for --help and errors):
-/// "torque" (open-loop joint torques) and "joint_pd" (PD on a quintic joint reference).
+/// One phase mapping (YAML text, as in a plan's `phases`) for @p model, through the
+/// controller registry: PlanError as loadPlan. @p theta_start: the posture at the phase
+/// start if known (then `attitude_joints: auto` resolves and the attitude joints are
+/// checked there), else empty. Python's rnsim.spatial.make_controller reads laws so.
+TorquePhase loadPhaseString(const std::string& yaml, const std::string& path, const Model& model,
+                            const Eigen::VectorXd& theta_start = Eigen::VectorXd());
+
+/// The controllers a spatial plan may name (the registry's spatial ones, for --help and
+/// errors).
 std::vector<std::string> controllerNames();
 
 }  // namespace rnsim::spatial

@@ -32,10 +32,11 @@ struct SweepPlan {
   /// 16 hex digits identifying the sweep (FNV-1a of the sweep file's text and the URDF's):
   /// every CSV row carries it, so shards of different sweeps are never merged.
   std::string fingerprint;
-  /// Planar: the robot, laws and settings. Spatial: the name, the laws' names (kind only),
-  /// the settings, the tolerance and the reach; the robot is in `spatial`.
+  /// Planar: the robot, laws and settings. Spatial: the name, the laws, the settings, the
+  /// tolerance and the reach; the robot is in `spatial`.
   SweepSpec spec;
   Backend backend = Backend::Planar;
+  std::vector<std::string> notes;  ///< for the user (a deprecated spelling read); not in the outputs
   std::shared_ptr<const spatial::SweepSpec> spatial;  ///< spatial sweeps: robot, laws, settings
   std::vector<std::string> joint_names;  ///< the robot's joints in theta order
   std::vector<bool> prismatic;           ///< per joint: metres (else degrees) in the CSV

@@ -4,7 +4,6 @@
 /// The thread pool, the case order, the CSV and the summary are the planar sweeps'.
 #pragma once
 
-#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -14,14 +13,10 @@
 
 namespace rnsim::spatial {
 
-/// One PTP law of a spatial sweep: a registered controller whose goal is an end-effector
-/// point in frame {A} (far_transpose, eq. 6; split_ptp, eq. 8), with its keys read once;
-/// make() returns the law driving to a case's target from its start posture theta0 (a
-/// law may depend on it: automatic attitude joints; ControlError if it cannot start there).
-struct SweepLaw {
-  std::string kind;
-  std::function<std::shared_ptr<const RateLaw>(const EndEffectorTarget& target, const Eigen::VectorXd& theta0)> make;
-};
+/// A spatial sweep's laws are the planar sweeps' (rnsim::SweepLaw: a registered
+/// controller whose goal is an end-effector point in frame {A}, with its keys), built per
+/// case by rnsim::makePtpLaw through the registry's spatial factory.
+using rnsim::SweepLaw;
 
 /// Integrator steps a spatial sweep's case may take between two samples (by default): a
 /// case whose law drives the arm towards a posture where its rates grow without bound (the

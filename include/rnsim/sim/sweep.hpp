@@ -21,8 +21,13 @@ struct SweepLaw {
   ControllerParams params;         ///< its keys; unset keys take the registry's defaults
 };
 
-/// The phase law for @p law driving to @p target on @p model, through the registry.
-std::shared_ptr<const RateLaw> makePtpLaw(const SweepLaw& law, const EndEffectorTarget& target, const Model& model);
+/// The phase law for @p law driving to @p target on @p model (planar: D = 2, or
+/// spatial::Model: D = 3) from the start posture @p theta0 (where `attitude_joints: auto`
+/// chooses; empty: unknown), through the registry's factory of that backend. ParamError
+/// or ControlError if it cannot start there.
+template <int D, typename AnyModel>
+std::shared_ptr<const RateLawTpl<D>> makePtpLaw(const SweepLaw& law, const EndEffectorTargetTpl<D>& target,
+                                                const AnyModel& model, const Eigen::VectorXd& theta0 = Eigen::VectorXd());
 
 /// Where a target lies: planar sweeps relative to the accessible disc of eq. (10)
 /// (inside it, between it and the full reach, outside the reach); spatial sweeps, which

@@ -89,7 +89,7 @@ TEST(PlanParser, ErrorsNameFileLineAndKey) {
                 .find("controller 'rns_pinv' takes inertial targets only"),
             std::string::npos);
   EXPECT_NE(message(paperPlan("  - {duration: 1, controller: joint_pd_quintic, attitude_joint: 1, joints: [1, 2], goal: {joints_deg: [1, 2]}}\n"))
-                .find("phases[0].attitude_joint: the attitude joint cannot also be in 'joints'"),
+                .find("phases[0].attitude_joint: an attitude joint cannot also be in 'joints'"),
             std::string::npos);
 }
 

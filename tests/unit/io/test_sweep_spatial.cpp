@@ -131,7 +131,7 @@ TEST(SpatialSweep, BadSpatialSweepFilesNameTheKey) {
   fails(head + "laws: [{controller: far_transpose}]\ntargets: {grid: {x: [0, 1, 2], y: [0, 1, 2]}}\n",
         "targets.grid: missing key 'z': a spatial robot's target grid is x, y, z");  // a planar grid
   fails(head + "laws: [{controller: split_ptp, attitude_joint: 1}]\ntargets: {random: {count: 1}}\n",
-        "unknown key 'attitude_joint'");  // the planar key
+        "laws[0].attitude_joint: expected 3 joints (numbers or names), got '1'");  // the old planar spelling
   fails(head + "laws: [{controller: rns_pinv}]\ntargets: {random: {count: 1}}\n", "unknown value 'rns_pinv'");
   fails(head + "laws: [{controller: far_transpose}]\ntargets: {random: {count: 1, region: between}}\n",
         "unknown value 'between'");  // no accessible disc in 3-D

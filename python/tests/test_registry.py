@@ -1,0 +1,138 @@
+"""One controller registry for both backends (issue 28): the registry lists which backends
+have each controller and key, rnsim.spatial.make_controller builds laws through it exactly
+as a spatial plan does (cross-checked against the direct law constructors, which take
+their defaults from it), the deprecated key spelling still works with a note, and the
+controllers that were planar-only (hold) or spatial-only in their keys now work in both."""
+import json
+import os
+import pathlib
+import subprocess
+
+import numpy as np
+import pytest
+
+import rnsim
+import rnsim.spatial as sp
+
+ROOT = pathlib.Path(os.environ.get("RNSIM_SOURCE_DIR", pathlib.Path(__file__).resolve().parents[2]))
+SAT7 = str(ROOT / "models/sat7.urdf")
+PAPER = str(ROOT / "models/paper_3r.urdf")
+
+
+def _state(model, seed):
+    rng = np.random.default_rng(seed)
+    quat = rng.uniform(-1, 1, 4)
+    return np.r_[quat / np.linalg.norm(quat), rng.uniform(-1.5, 1.5, model.nj)]
+
+
+def test_registry_lists_backends_and_keys():
+    by_name = {c["name"]: c for c in rnsim.controllers()}
+    for name in ["far_transpose", "rns_pinv", "split_ptp", "joint_pd_quintic", "rw_attitude", "rns_joint_ptp",
+                 "hold", "torque"]:
+        assert by_name[name]["backends"] == ["planar", "spatial"], name
+    assert by_name["joint_pd"]["backends"] == ["spatial"] and by_name["joint_pd"]["needs_dynamic"]
+    keys = {k["key"]: k for k in by_name["far_transpose"]["keys"]}
+    assert keys["kw"]["backends"] == ["spatial"] and keys["kv"]["backends"] == ["planar", "spatial"]
+    split = {k["key"]: k for k in by_name["split_ptp"]["keys"]}
+    assert split["attitude_joints"]["deprecated_alias"] == "attitude_joint"
+
+
+@pytest.mark.parametrize("seed", [1, 2, 3])
+def test_make_controller_equals_the_direct_laws(seed):
+    """The registry's spatial factories (as a plan reads them) and the Python constructors
+    give the same rates for the same parameters, in both frames, with and without an
+    orientation (a PoseLaw)."""
+    m = sp.load_urdf(SAT7)
+    d = sp.Data(m)
+    s = _state(m, seed)
+    t = sp.floating_base_terms(m, d, s)
+    tA = sp.floating_base_terms(m, d, s, frame="A")
+    goal_i = t.x + [0.1, -0.05, 0.08]
+    goal_a = tA.x + [0.1, 0.05, -0.05]
+    R = sp.rpy_to_matrix([0.1, -0.2, 0.3])
+    rpy = list(np.degrees([0.1, -0.2, 0.3]))
+    pairs = [
+        (sp.make_controller(m, "far_transpose", goal={"ee": list(goal_a), "frame": "A"}, kv=[4, 5, 6], ramp_time=0.5),
+         sp.far_transpose_law(goal_a, frame="A", K_v=[4, 5, 6], ramp_time=0.5)),
+        (sp.make_controller(m, "far_transpose", goal={"ee": list(goal_i), "orientation_rpy_deg": rpy}, kv=8),
+         sp.far_transpose_law(goal_i, K_v=[8, 8, 8], orientation=R)),
+        (sp.make_controller(m, "rns_pinv", duration=3, goal={"ee": list(goal_i)}, damping=0.02, posture_gain=1.5),
+         sp.rns_pinv_law(goal_i, path_time=3, damping=0.02, posture_gain=1.5)),
+        (sp.make_controller(m, "split_ptp", goal={"ee": list(goal_a), "frame": "A"}, attitude_joints=[1, 2, 4], kp=7),
+         sp.split_ptp_law(goal_a, frame="A", attitude_joints=(1, 2, 4), K_p=7)),
+        (sp.make_controller(m, "rns_joint_ptp", goal={"joints_deg": [10, 20, 30]}, joints=[1, 3, 5], gain=2),
+         sp.rns_joint_ptp_law(np.radians([10, np.nan, 20, np.nan, 30, np.nan, np.nan]), gain=2)),
+    ]
+    for via_registry, direct in pairs:
+        assert type(via_registry) is type(direct) and via_registry.kind == direct.kind
+        for time in (0.0, 0.7, 2.5):
+            np.testing.assert_allclose(via_registry.rates(m, d, s, time), direct.rates(m, d, s, time),
+                                       rtol=1e-13, atol=1e-15, err_msg=direct.kind)
+
+
+def test_auto_attitude_joints_from_python():
+    m = sp.load_urdf(SAT7)
+    d = sp.Data(m)
+    s = _state(m, 5)
+    theta = s[4:]
+    t = sp.floating_base_terms(m, d, s)
+    best, _ = sp.best_attitude_joints(t.Hwm)
+    tA = sp.floating_base_terms(m, d, s, frame="A")
+    goal = {"ee": list(tA.x + [0.05, 0.05, 0.0]), "frame": "A"}
+    law = sp.make_controller(m, "split_ptp", goal=goal, attitude_joints="auto", theta=theta)
+    direct = sp.split_ptp_law(goal["ee"], frame="A", attitude_joints=best)
+    np.testing.assert_allclose(law.rates(m, d, s, 1.0), direct.rates(m, d, s, 1.0), rtol=1e-13, atol=1e-15)
+    with pytest.raises(rnsim.PlanError, match="auto needs the phase's start posture"):
+        sp.make_controller(m, "split_ptp", goal=goal, attitude_joints="auto")
+    with pytest.raises(ValueError, match="torque-driven: it has no joint-rate law"):
+        sp.make_controller(m, "torque", torques=[0] * 7)
+
+
+def test_hold_on_a_spatial_robot():
+    """`hold` (planar-only before): zero joint rates; in a plan the joints stay where they
+    start and, the system at rest, so does the base."""
+    m = sp.load_urdf(SAT7)
+    d = sp.Data(m)
+    s = _state(m, 4)
+    np.testing.assert_array_equal(sp.make_controller(m, "hold").rates(m, d, s, 0.3), np.zeros(7))
+    theta0 = [10, -20, 30, -40, 50, -60, 70]
+    for mode in ("dynamic", "kinematic"):
+        res = sp.run({"model": {"urdf": SAT7}, "initial": {"joints_deg": theta0},
+                      "simulation": {"mode": mode, "output_dt": 0.5},
+                      "phases": [{"name": "still", "duration": 2, "controller": "hold"}]})
+        names = m.joint_names
+        for k, j in enumerate(names):
+            np.testing.assert_allclose(res[f"{j}_deg"], theta0[k], atol=1e-9, err_msg=mode)
+        np.testing.assert_allclose(res["base_roll_deg"], 0, atol=1e-9)
+
+
+def test_deprecated_attitude_joint_still_works(paper):
+    """The planar spelling attitude_joint reads as attitude_joints (same law) with a note;
+    giving both is an error."""
+    goal = {"ee": [-0.4, 0.5], "frame": "A"}
+    old = rnsim.make_controller(paper, "split_ptp", goal=goal, attitude_joint=2)
+    new = rnsim.make_controller(paper, "split_ptp", goal=goal, attitude_joints=2)
+    listed = rnsim.make_controller(paper, "split_ptp", goal=goal, attitude_joints=[2])
+    d = rnsim.Data(paper)
+    r = np.radians([5, 20, 40, 30])
+    for law in (old, listed):
+        np.testing.assert_array_equal(law.rates(paper, d, r, 0.5), new.rates(paper, d, r, 0.5))
+    with pytest.raises(rnsim.PlanError, match="give 'attitude_joints' only"):
+        rnsim.make_controller(paper, "split_ptp", goal=goal, attitude_joint=2, attitude_joints=2)
+    plan = rnsim.plan_from_dict({"model": {"urdf": PAPER}, "initial": {"joints_deg": [0, 30, 30]},
+                                 "phases": [{"duration": 1, "controller": "split_ptp", "attitude_joint": 1,
+                                             "goal": goal}]})
+    assert any("deprecated spelling of 'attitude_joints'" in w for w in plan.warnings)
+
+
+def test_planar_auto_attitude_joint(paper):
+    """attitude_joints: auto (spatial-only before) picks the joint whose m~wm entry is
+    largest relative to the row at the start posture, and says so."""
+    theta = np.radians([0, 30, 30])
+    d = rnsim.Data(paper)
+    t = rnsim.floating_base_terms(paper, d, np.r_[0, theta])
+    best = int(np.argmax(np.abs(t.Hwm[0]))) + 1
+    plan = rnsim.plan_from_dict({"model": {"urdf": PAPER}, "initial": {"joints_deg": [0, 30, 30]},
+                                 "phases": [{"name": "p", "duration": 1, "controller": "split_ptp",
+                                             "attitude_joints": "auto", "goal": {"ee": [-0.4, 0.5], "frame": "A"}}]})
+    assert any(f"attitude_joints auto: [{paper.joint_names[best - 1]}]" in w for w in plan.warnings)
