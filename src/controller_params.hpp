@@ -28,13 +28,13 @@ constexpr int rotDimOf() {
   return backendOf<AnyModel>() == Backend::Spatial ? 3 : 1;
 }
 
-/// The spelling of @p ps that @p f uses: its key, its deprecated alias (a note in @p notes
-/// says so), or "" if neither is there.
-inline std::string spelling(const Field& f, const ParamSpec& ps, std::vector<std::string>& notes) {
+/// The spelling of @p ps that @p f uses: its key, its deprecated alias (a warning in
+/// @p warnings says so), or "" if neither is there.
+inline std::string spelling(const Field& f, const ParamSpec& ps, std::vector<std::string>& warnings) {
   const bool alias = !ps.deprecated_alias.empty() && f.has(ps.deprecated_alias);
   if (!alias) return f.has(ps.key) ? ps.key : std::string();
   if (f.has(ps.key)) f[ps.deprecated_alias].fail("give '" + ps.key + "' only ('" + ps.deprecated_alias + "' is its old spelling)");
-  notes.push_back(f[ps.deprecated_alias].where() + ": deprecated spelling of '" + ps.key + "' (it still works; rename it)");
+  warnings.push_back(f[ps.deprecated_alias].where() + ": deprecated spelling of '" + ps.key + "' (it still works; rename it)");
   return ps.deprecated_alias;
 }
 
@@ -89,14 +89,14 @@ void readAttitudeJoints(const Field& v, const std::string& key, const AnyModel& 
 
 /// Reads the keys @p spec declares for @p m's backend from @p f (which may hold other keys
 /// too: the caller checks the allowed set). Joint keys are 1-based numbers or names in the
-/// file and 0-based in the result; deprecated spellings add a note to p.notes.
+/// file and 0-based in the result; deprecated spellings add a warning to p.warnings.
 template <typename AnyModel>
 ControllerParams readControllerParams(const Field& f, const ControllerSpec& spec, const AnyModel& m) {
   ControllerParams p;
   p.spec = &spec;
   for (const ParamSpec& ps : spec.params) {
     if (!takes(ps.backends, backendOf<AnyModel>())) continue;
-    const std::string spelt = spelling(f, ps, p.notes);
+    const std::string spelt = spelling(f, ps, p.warnings);
     if (spelt.empty()) continue;
     const Field v = f[spelt];
     switch (ps.type) {

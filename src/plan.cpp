@@ -29,7 +29,7 @@ const std::vector<std::string> kPhaseKeys = {"name", "duration", "controller", "
 // The phase's controller keys and goal, through the registry. @p theta_start: the posture
 // at the phase start if known (the first phase), else empty.
 void parsePhaseController(const Field& f, const ControllerSpec& spec, const Model& m,
-                          const Eigen::VectorXd& theta_start, Phase& ph, std::vector<std::string>& warnings) {
+                          const Eigen::VectorXd& theta_start, Phase& ph, Plan& plan) {
   GoalTolerance tol;
   const ControllerParams params = readPhaseController(f, spec, m, kPhaseKeys, ph.duration, theta_start, tol);
   if (spec.goal == GoalKind::EndEffector) {
@@ -45,8 +45,8 @@ void parsePhaseController(const Field& f, const ControllerSpec& spec, const Mode
   if (spec.goal == GoalKind::Joints) ph.goal.joints = built.joint_goal;
   if (spec.drive == Drive::OpenLoopTorque) ph.torque = built.torque;
   ph.wheel = spec.uses_wheel;
-  warnings.insert(warnings.end(), params.notes.begin(), params.notes.end());
-  for (const std::string& n : built.notes) warnings.push_back("phase '" + ph.name + "': " + n);
+  plan.warnings.insert(plan.warnings.end(), params.warnings.begin(), params.warnings.end());
+  for (const std::string& n : built.notes) plan.notes.push_back("phase '" + ph.name + "': " + n);
 }
 
 // `joint_limits: {JOINT: {position_deg: [lo, hi], velocity_deg_s: v, effort: e}}`: overrides
@@ -123,7 +123,7 @@ Phase parsePhase(const Field& f, size_t i, Plan& plan, double max_att, double ma
   const ControllerSpec& spec = phaseController(f, Backend::Planar);
   if (spec.needsDynamic() && plan.options.mode == SimMode::Kinematic)
     f["controller"].fail("'" + spec.name + "' needs simulation.mode: dynamic");
-  parsePhaseController(f, spec, plan.model, i == 0 ? plan.theta0 : Eigen::VectorXd(), ph, plan.warnings);
+  parsePhaseController(f, spec, plan.model, i == 0 ? plan.theta0 : Eigen::VectorXd(), ph, plan);
   plan.goal_where.push_back(spec.goal == GoalKind::EndEffector ? f["goal"]["ee"].where() : std::string());
   if (f.has("payload")) {
     const Field p = f["payload"];

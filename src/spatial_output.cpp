@@ -129,7 +129,7 @@ std::string formatReport(const Plan& plan, const SimResult& r) {
     o << line;
   }
   for (const PhaseReport& p : r.phases) {
-    if (!p.goal_reached)
+    if (!p.goal_met)
       o << "goal: phase '" << p.name << "' ended " << num(p.final_ee_error, 4) << " m"
         << (std::isnan(p.final_orientation_error) ? "" : " and " + num(p.final_orientation_error * kRad2Deg, 4) + " deg")
         << " from its end-effector target"
@@ -170,7 +170,8 @@ std::string reportJson(const Plan& plan, const SimResult& r, const std::string& 
       << ", \"max_energy_drift_J\": " << n(p.max_energy_drift) << ", \"max_quaternion_norm_error\": "
       << n(p.max_quaternion_norm_error) << ", \"final_joint_error\": " << n(p.final_joint_error)
       << ", \"final_ee_error_m\": " << n(p.final_ee_error)
-      << ", \"final_orientation_error_deg\": " << n(p.final_orientation_error * kRad2Deg) << ", \"goal_reached\": " << (p.goal_reached ? "true" : "false")
+      << ", \"final_orientation_error_deg\": " << n(p.final_orientation_error * kRad2Deg) << ", \"goal_met\": " << (p.goal_met ? "true" : "false")
+      << ", \"goal_reached\": " << (p.goal_met ? "true" : "false")  // deprecated spelling of goal_met
       << ", \"stalled\": " << (p.stalled ? "true" : "false") << ", \"final_drive_m2\": " << n(p.final_drive)
       << ", \"min_sigma_m\": " << n(p.min_sigma) << ", \"min_manipulability\": " << n(p.min_manipulability)
       << ", \"peak_joint_rate_deg_s\": " << n(p.peak_joint_rate * 180 / M_PI)
@@ -180,7 +181,7 @@ std::string reportJson(const Plan& plan, const SimResult& r, const std::string& 
       << ", \"rhs_evals\": " << p.rhs_evals << ", \"wall_time_s\": " << n(p.wall_time) << "}";
   }
   bool ok = true;
-  for (const PhaseReport& p : r.phases) ok = ok && !p.wheel_momentum_exceeded && p.goal_reached;
+  for (const PhaseReport& p : r.phases) ok = ok && !p.wheel_momentum_exceeded && p.goal_met;
   o << "\n  ],\n  \"constraints_ok\": " << (ok ? "true" : "false") << ",\n  \"steps\": " << r.stats.steps << ",\n  \"rhs_evals\": " << r.stats.rhs_evals << ",\n  \"wall_time_s\": "
     << n(r.wall_time) << "\n}\n";
   return o.str();

@@ -205,9 +205,14 @@ void wheelAttitude(const Field& f, const Model& m, TorquePhase& ph) {
   }
 }
 
+// What a plan's parser tells the user: warnings (to fix) and notes (what it chose).
+struct Messages {
+  std::vector<std::string> warnings, notes;
+};
+
 // The phase's controller through the registry into @p ph.
 void parseController(const Field& f, const ControllerSpec& spec, const Model& m, const Eigen::VectorXd& theta_start,
-                     TorquePhase& ph, std::vector<std::string>& notes) {
+                     TorquePhase& ph, Messages& out) {
   std::vector<std::string> common = {"name", "duration", "controller", "wheel_torques_Nm", "payload"};
   if (spec.uses_wheel) common.push_back("wheel");
   GoalTolerance tol;
@@ -215,8 +220,8 @@ void parseController(const Field& f, const ControllerSpec& spec, const Model& m,
   if (spec.goal == GoalKind::EndEffector) checkReach(f["goal"], p.target, m);
   if (spec.uses_wheel) wheelAttitude(f, m, ph);
   const BuiltControllerTpl<3> b = buildController(f, spec, p, m);
-  notes.insert(notes.end(), p.notes.begin(), p.notes.end());
-  for (const std::string& n : b.notes) notes.push_back("phase '" + ph.name + "': " + n);
+  out.warnings.insert(out.warnings.end(), p.warnings.begin(), p.warnings.end());
+  for (const std::string& n : b.notes) out.notes.push_back("phase '" + ph.name + "': " + n);
   ph.goal = b.joint_goal;
   if (spec.drive == Drive::OpenLoopTorque) {
     ph.torque = b.torque;
@@ -236,12 +241,12 @@ void parseController(const Field& f, const ControllerSpec& spec, const Model& m,
 
 // @p theta_start: the posture at the phase start if known (the first phase), else empty.
 TorquePhase parsePhase(const Field& f, size_t i, const Model& m, const Eigen::VectorXd& theta_start,
-                       std::vector<std::string>& notes) {
+                       Messages& out) {
   f.requireMap();
   TorquePhase ph;
   ph.name = f.has("name") ? f["name"].text() : "phase" + std::to_string(i + 1);
   ph.duration = f["duration"].positive();
-  parseController(f, phaseController(f, Backend::Spatial), m, theta_start, ph, notes);
+  parseController(f, phaseController(f, Backend::Spatial), m, theta_start, ph, out);
   if (f.has("wheel_torques_Nm")) ph.wheel_torque = f["wheel_torques_Nm"].vector(m.nw());
   if (f.has("payload")) ph.payload = parsePayload(f["payload"], m);
   return ph;
@@ -273,9 +278,10 @@ Plan loadPlanString(const std::string& yaml, const std::string& path) {
   if (!phs.node().IsSequence() || phs.size() == 0) phs.fail("expected a non-empty list of phases, got " + phs.shown());
   double total = 0;
   std::set<std::string> names;
+  Messages messages;
   for (size_t i = 0; i < phs.size(); ++i) {
     plan.phases.push_back(
-        parsePhase(phs.at(i), i, plan.model, i == 0 ? plan.initial.theta : Eigen::VectorXd(), plan.notes));
+        parsePhase(phs.at(i), i, plan.model, i == 0 ? plan.initial.theta : Eigen::VectorXd(), messages));
     if (plan.phases.back().law != TorquePhase::Law::Rate && plan.options.mode == SimMode::Kinematic)
       phs.at(i)["controller"].fail("'" + plan.phases.back().controllerName() +
                                    "' is torque-driven: it needs simulation.mode: dynamic (the kinematic mode takes rate laws only)");
@@ -286,6 +292,8 @@ Plan loadPlanString(const std::string& yaml, const std::string& path) {
       phs.at(i)["name"].fail("duplicate phase name '" + plan.phases.back().name + "'");
     total += plan.phases.back().duration;
   }
+  plan.warnings = std::move(messages.warnings);
+  plan.notes = std::move(messages.notes);
   // 20 bytes per value is generous for "%.10g," fields
   const double cols = 30 + 3.0 * plan.model.nj() + 2.0 * plan.model.nw() + 3.0 * plan.model.frames.size();
   const double gb = (total / plan.options.output_dt + 2.0 * phs.size()) * cols * 20 / 1e9;
@@ -306,8 +314,8 @@ TorquePhase loadPhaseString(const std::string& yaml, const std::string& path, co
   if (theta_start.size() != 0 && theta_start.size() != model.nj())
     f.fail("the start posture has " + std::to_string(theta_start.size()) + " values, the robot " +
            std::to_string(model.nj()) + " joints");
-  std::vector<std::string> notes;
-  return parsePhase(f, 0, model, theta_start, notes);
+  Messages messages;
+  return parsePhase(f, 0, model, theta_start, messages);
 }
 
 }  // namespace rnsim::spatial

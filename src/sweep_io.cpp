@@ -98,7 +98,7 @@ std::vector<Law> parseLawList(const Field& lf, const std::vector<std::string>& n
 // zero target, so that its keys' errors name their file:line (`attitude_joints: auto` is
 // chosen per case, at its start).
 template <typename M>
-std::vector<SweepLaw> parseSweepLaws(const Field& lf, const M& m, std::vector<std::string>& notes) {
+std::vector<SweepLaw> parseSweepLaws(const Field& lf, const M& m, std::vector<std::string>& warnings) {
   constexpr Backend b = backendOf<M>();
   std::vector<std::string> sweepable;
   for (const ControllerSpec& c : controllers())
@@ -111,8 +111,8 @@ std::vector<SweepLaw> parseSweepLaws(const Field& lf, const M& m, std::vector<st
     allowed.insert(allowed.begin(), "controller");
     f.allowOnly(allowed);
     l.params = readControllerParams(f, cs, m);
-    notes.insert(notes.end(), l.params.notes.begin(), l.params.notes.end());
-    l.params.notes.clear();
+    warnings.insert(warnings.end(), l.params.warnings.begin(), l.params.warnings.end());
+    l.params.warnings.clear();
     ControllerParams probe = l.params;
     probe.automatic.clear();
     probe.target.frame = TaskFrame::A;
@@ -412,7 +412,7 @@ void loadSpatialSweep(const Field& top, SweepPlan& sp) {
     top["model"]["urdf"].fail(e.what());
   }
   parseSweepSettings(top, *s);
-  s->laws = parseSweepLaws(top["laws"], s->model, sp.notes);
+  s->laws = parseSweepLaws(top["laws"], s->model, sp.warnings);
   sp.starts = parseStarts(top["starts"], s->model);
   sp.targets = parseTargets(top["targets"], TargetSpace{3, 0, s->reach});
   jointColumns(s->model, sp);
@@ -463,7 +463,7 @@ SweepPlan loadSweepString(const std::string& yaml, const std::string& path) {
     }
     parseSweepSettings(top, spec);
     spec.stall_stop_window = nonNegativeOr(top, "stall_stop_window", spec.stall_stop_window);
-    spec.laws = parseSweepLaws(top["laws"], spec.model, sp.notes);
+    spec.laws = parseSweepLaws(top["laws"], spec.model, sp.warnings);
     sp.starts = parseStarts(top["starts"], spec.model);
     sp.targets = parseTargets(top["targets"], TargetSpace{2, std::max(spec.r_ex, 0.0), spec.reach});
     jointColumns(spec.model, sp);

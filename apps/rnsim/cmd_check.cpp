@@ -20,6 +20,7 @@ void setupCheck(CLI::App& app, std::function<int()>& action) {
         std::cout << *plan_path << ": ok: plan '" << plan.name << "', spatial robot '" << plan.model.name << "' ("
                   << plan.model.nj() << " joints, " << plan.model.nw() << " wheels), " << plan.phases.size() << " phases, "
                   << total << " s, " << rnsim::spatial::formulationName(plan.options.formulation) << " formulation\n";
+        for (const std::string& w : plan.warnings) std::cerr << "rnsim: warning: " << w << "\n";
         for (const std::string& n : plan.notes) std::cout << "  note: " << n << "\n";
         for (const auto& p : plan.phases)
           std::cout << "  " << p.name << ": " << p.controllerName() << ", " << p.duration << " s"
@@ -33,6 +34,7 @@ void setupCheck(CLI::App& app, std::function<int()>& action) {
       std::cout << *plan_path << ": ok: plan '" << plan.name << "', robot '" << plan.model.name << "' ("
                 << plan.model.nj() << " joints), " << plan.phases.size() << " phases, " << total << " s, "
                 << rnsim::simModeName(plan.options.mode) << " mode, " << plan.warnings.size() << " warning(s)\n";
+      for (const std::string& n : plan.notes) std::cout << "  note: " << n << "\n";
       for (const auto& p : plan.phases)
         std::cout << "  " << p.name << ": " << (p.law ? p.law->kind() : std::string("torque")) << ", " << p.duration
                   << " s" << (p.wheel ? ", wheel" : "") << (p.payload_mass ? ", payload " + std::to_string(p.payload_mass) + " kg" : "")

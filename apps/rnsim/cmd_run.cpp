@@ -32,6 +32,7 @@ void setupRun(CLI::App& app, std::function<int()>& action) {
         if (!p.law && plan.options.mode == rnsim::SimMode::Kinematic)
           throw rnsim::PlanError(opt->plan + ": phase '" + p.name + "': controller 'torque' needs --mode dynamic");
       for (const std::string& w : plan.warnings) std::cerr << "rnsim: warning: " << w << "\n";
+      for (const std::string& n : plan.notes) std::cerr << "rnsim: note: " << n << "\n";
       rnsim::protectInput(opt->plan);  // no output may replace an input of the run
       rnsim::protectInput(plan.urdf_path);
       const std::string csv_path = opt->csv.empty() ? plan.defaultCsvPath() : opt->csv;

@@ -18,6 +18,7 @@ int runSpatialPlan(const RunOptions& opt) {
         throw rnsim::PlanError(opt.plan + ": phase '" + p.name + "': controller '" + p.controllerName() +
                                "' is torque-driven: it needs --mode dynamic");
   }
+  for (const std::string& w : plan.warnings) std::cerr << "rnsim: warning: " << w << "\n";
   rnsim::protectInput(opt.plan);  // no output may replace an input of the run
   rnsim::protectInput(plan.urdf_path);
   if (!plan.wheels_path.empty()) rnsim::protectInput(plan.wheels_path);
@@ -44,7 +45,7 @@ int runSpatialPlan(const RunOptions& opt) {
   bool wheel = false, goal = false;
   for (const auto& p : res.phases) {
     wheel = wheel || p.wheel_momentum_exceeded;
-    goal = goal || !p.goal_reached;
+    goal = goal || !p.goal_met;
   }
   if ((wheel || goal) && opt.strict) {
     std::cerr << "rnsim: task failed (--strict): "

@@ -77,7 +77,7 @@ void parseShard(const std::string& s, int& k, int& n) {
 // rnsim sweep: cases streamed through the thread pool into the CSV, summary at the end.
 int runSweepCommand(const SweepOptions& o) {
   const rnsim::SweepPlan plan = rnsim::loadSweep(o.sweep);
-  for (const std::string& n : plan.notes) std::cerr << "rnsim: note: " << n << "\n";
+  for (const std::string& w : plan.warnings) std::cerr << "rnsim: warning: " << w << "\n";
   rnsim::Shard shard;
   if (!o.shard.empty()) parseShard(o.shard, shard.k, shard.n);
   std::string csv_path = o.csv;

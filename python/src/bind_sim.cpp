@@ -101,6 +101,7 @@ void bindPlan(py::module_& m) {
       .def_readonly("theta0", &rnsim::Plan::theta0, "initial joint positions [rad, m]")
       .def_readonly("phases", &rnsim::Plan::phases, "the phases in order")
       .def_readonly("warnings", &rnsim::Plan::warnings, "what the CLI prints as warnings (e.g. a target outside R_ex)")
+      .def_readonly("notes", &rnsim::Plan::notes, "what the parser chose (e.g. attitude_joints: auto), one line each")
       .def_property(
           "mode", [](const rnsim::Plan& p) { return p.options.mode == rnsim::SimMode::Dynamic ? "dynamic" : "kinematic"; },
           [](rnsim::Plan& p, const std::string& v) {

@@ -60,6 +60,8 @@ void bindSpatialModel(py::module_& m) {
                         "q = [p_b (3), quaternion (x, y, z, w), theta] (nq = 7 + n), v = [v_b, w_b (base frame), "
                         "theta_dot] (nv = 6 + n): Pinocchio's free-flyer convention.")
       .def_property_readonly("name", [](const sp::Model& s) { return s.name; })
+      .def("create_data", [](const sp::Model& s) { return sp::Data(s); },
+           "a Data (work buffers) for this model, as Data(model) (the planar Model's name)")
       .def_property_readonly("nq", &sp::Model::nq, "7 + nj")
       .def_property_readonly("nv", &sp::Model::nv, "6 + nj")
       .def_property_readonly("nr", &sp::Model::nr, "reduced velocities [w_b, theta_dot]: 3 + nj")

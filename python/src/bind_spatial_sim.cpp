@@ -77,6 +77,7 @@ void bindSpatialSim(py::module_& m) {
       .def_readonly("model", &sp::Plan::model, "the robot, with its wheels")
       .def_readonly("phases", &sp::Plan::phases)
       .def_readonly("notes", &sp::Plan::notes, "what the parser chose (e.g. attitude_joints: auto), one line each")
+      .def_readonly("warnings", &sp::Plan::warnings, "what the CLI prints as warnings (a deprecated spelling), as planar plans'")
       .def_property_readonly("theta0", [](const sp::Plan& p) { return p.initial.theta; }, "initial joints [rad or m]")
       .def_property_readonly("formulation", [](const sp::Plan& p) { return std::string(sp::formulationName(p.options.formulation)); })
       .def("default_csv_path", &sp::Plan::defaultCsvPath);

@@ -135,4 +135,22 @@ def test_planar_auto_attitude_joint(paper):
     plan = rnsim.plan_from_dict({"model": {"urdf": PAPER}, "initial": {"joints_deg": [0, 30, 30]},
                                  "phases": [{"name": "p", "duration": 1, "controller": "split_ptp",
                                              "attitude_joints": "auto", "goal": {"ee": [-0.4, 0.5], "frame": "A"}}]})
-    assert any(f"attitude_joints auto: [{paper.joint_names[best - 1]}]" in w for w in plan.warnings)
+    assert any(f"attitude_joints auto: [{paper.joint_names[best - 1]}]" in n for n in plan.notes)
+
+
+def test_one_vocabulary_in_both_backends(paper):
+    """The same names for the same things: Plan.warnings and Plan.notes, the report's
+    goal_met (spatial reports keep goal_reached, its old spelling), Model.create_data()."""
+    sat7 = sp.load_urdf(SAT7)
+    assert isinstance(sat7.create_data(), sp.Data) and isinstance(paper.create_data(), rnsim.Data)
+    spatial = sp.plan_from_dict({"model": {"urdf": SAT7}, "initial": {"joints_deg": [0, 30, 0, -60, 0, 40, 0]},
+                                 "phases": [{"name": "p", "duration": 1, "controller": "split_ptp",
+                                             "attitude_joint": "auto", "goal": {"ee": [0.4, 0.2, 1.5], "frame": "A"}}]})
+    assert any("deprecated spelling of 'attitude_joints'" in w for w in spatial.warnings)
+    assert any("attitude_joints auto:" in n for n in spatial.notes)
+    planar = rnsim.plan_from_dict({"model": {"urdf": PAPER}, "initial": {"joints_deg": [0, 30, 30]},
+                                   "phases": [{"duration": 1, "controller": "hold"}]})
+    assert planar.warnings == [] and planar.notes == []
+    rep = sp.run(spatial).report[0]
+    assert rep["goal_met"] == rep["goal_reached"]
+    assert "goal_met" in rnsim.run(planar).report[0]

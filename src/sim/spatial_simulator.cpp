@@ -509,12 +509,12 @@ void Simulator::Impl::finishTarget(const TorquePhase& ph, const Eigen::VectorXd&
     const auto& tt = terms(slot, y, target->frame);
     const Eigen::Matrix<double, D, 1> dx = target->error(tt);
     r.final_ee_error = dx.template head<3>().norm();
-    r.goal_reached = r.final_ee_error <= ph.goal_tolerance;
+    r.goal_met = r.final_ee_error <= ph.goal_tolerance;
     if constexpr (D == 6) {
       r.final_orientation_error = dx.template tail<3>().norm();
-      r.goal_reached = r.goal_reached && r.final_orientation_error <= ph.orientation_tolerance;
+      r.goal_met = r.goal_met && r.final_orientation_error <= ph.orientation_tolerance;
     }
-    if (r.goal_reached) return;
+    if (r.goal_met) return;
     const auto& J = slot.law->taskJacobian(tt, slot.ws);
     r.final_drive = (J.transpose() * dx).norm();
     r.stalled = isStalled(J, dx, ph.goal_tolerance, opt.stall_rel_tol);

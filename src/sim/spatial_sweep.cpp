@@ -52,7 +52,7 @@ CaseResult runCase(const SweepSpec& spec, const SweepCase& c) {
     out.final_drive = p.final_drive;
     out.steps = p.steps;
     out.rhs_evals = p.rhs_evals;
-    out.outcome = p.goal_reached ? Outcome::Reached : p.stalled ? Outcome::Stalled : Outcome::TimedOut;
+    out.outcome = p.goal_met ? Outcome::Reached : p.stalled ? Outcome::Stalled : Outcome::TimedOut;
   } catch (const Error& e) {
     out.outcome = Outcome::Failed;
     out.message = e.what();

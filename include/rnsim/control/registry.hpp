@@ -130,9 +130,9 @@ struct ControllerParams {
   /// Check the attitude joints' block at theta_start (plans; sweeps leave a bad start
   /// to the case, which then fails).
   bool check_start = false;
-  /// Notes for the user (a deprecated spelling read, with its file:line); planar plans
-  /// give them as warnings, spatial plans and sweeps as notes.
-  std::vector<std::string> notes;
+  /// Warnings for the user (a deprecated spelling read, with its file:line); the plans and
+  /// sweeps of both backends pass them on as their warnings.
+  std::vector<std::string> warnings;
 
   bool has(const std::string& key) const;
   /// A number key, or its declared default.

@@ -21,7 +21,8 @@ struct Plan {
   Eigen::VectorXd theta0;    ///< initial joint angles [rad]
   Eigen::VectorXd dtheta0;   ///< initial joint rates [rad/s]
   std::vector<Phase> phases;
-  std::vector<std::string> warnings;  ///< e.g. a PTP target outside the accessible area
+  std::vector<std::string> warnings;  ///< e.g. a PTP target outside the accessible area, a deprecated spelling
+  std::vector<std::string> notes;     ///< what the parser chose (e.g. attitude_joints: auto), one line each
   /// Source locations for validatePlan's messages ("FILE:LINE:COL: KEY"; empty when the
   /// plan was built in code): the initial joints, and each phase's end-effector goal.
   std::string initial_where;

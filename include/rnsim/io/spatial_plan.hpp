@@ -34,7 +34,8 @@ struct Plan {
   double max_output_gb = 4;  ///< largest trajectory CSV allowed [GB]
   /// What the parser chose for the user (e.g. `attitude_joints: auto`), one line each;
   /// `rnsim` and `rnsim check` print them.
-  std::vector<std::string> notes;
+  std::vector<std::string> warnings;  ///< what to fix (a deprecated spelling), one line each (as planar plans)
+  std::vector<std::string> notes;     ///< what the parser chose (e.g. attitude_joints: auto), one line each
   /// Default CSV path: the plan's directory and stem with ".csv".
   std::string defaultCsvPath() const;
 };

@@ -36,7 +36,7 @@ struct SweepPlan {
   /// tolerance and the reach; the robot is in `spatial`.
   SweepSpec spec;
   Backend backend = Backend::Planar;
-  std::vector<std::string> notes;  ///< for the user (a deprecated spelling read); not in the outputs
+  std::vector<std::string> warnings;  ///< for the user (a deprecated spelling read), as plans'; not in the outputs
   std::shared_ptr<const spatial::SweepSpec> spatial;  ///< spatial sweeps: robot, laws, settings
   std::vector<std::string> joint_names;  ///< the robot's joints in theta order
   std::vector<bool> prismatic;           ///< per joint: metres (else degrees) in the CSV

@@ -158,7 +158,7 @@ struct PhaseReport {
   double final_ee_error = std::numeric_limits<double>::quiet_NaN();     ///< Rate with a target: |x_des - x_e| at the end [m]
   /// Pose laws: the rotation angle from the end-effector's orientation to the target's at the end [rad].
   double final_orientation_error = std::numeric_limits<double>::quiet_NaN();
-  bool goal_reached = true;            ///< Rate with a target: final_ee_error <= goal_tolerance (and the orientation's)
+  bool goal_met = true;  ///< Rate with a target: final_ee_error <= goal_tolerance (and the orientation's); JSON: also goal_reached (deprecated)
   /// Rate with a target not reached: the transposed-Jacobian drive |J^T dx| vanishes
   /// relative to |dx| at the end (isStalled with SimOptions::stall_rel_tol): the law is at
   /// an equilibrium short of its target. final_drive is |J^T dx| there [m^2].
