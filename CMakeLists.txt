@@ -78,14 +78,16 @@ target_compile_definitions(rnsim_instances PUBLIC RNSIM_EXTERN_TEMPLATES)
 set_target_properties(rnsim_instances PROPERTIES EXPORT_NAME instances POSITION_INDEPENDENT_CODE ON)
 
 # --- URDF input (urdfdom stays private) ---
-add_library(rnsim_urdf src/urdf.cpp src/urdf_spatial.cpp)
+add_library(rnsim_urdf src/planar/urdf.cpp src/spatial/urdf.cpp)
 add_library(rnsim::urdf ALIAS rnsim_urdf)
+target_include_directories(rnsim_urdf PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rnsim_urdf PUBLIC rnsim_instances PRIVATE urdfdom::urdfdom_model)
 set_target_properties(rnsim_urdf PROPERTIES EXPORT_NAME urdf POSITION_INDEPENDENT_CODE ON)
 
 # --- CVODE integration (SUNDIALS stays private) ---
-add_library(rnsim_cvode src/integrator.cpp src/sim/small_vector.cpp src/sim/dense_lu.cpp)
+add_library(rnsim_cvode src/sim/integrator.cpp src/sim/small_vector.cpp src/sim/dense_lu.cpp)
 add_library(rnsim::cvode ALIAS rnsim_cvode)
+target_include_directories(rnsim_cvode PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rnsim_cvode PUBLIC rnsim_instances
   PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
           SUNDIALS::sunlinsoldense_shared SUNDIALS::sunnonlinsolfixedpoint_shared)
@@ -100,16 +102,16 @@ foreach(src IN LISTS RNSIM_CONTROLLER_SOURCES)
   string(APPEND _list "RNSIM_CONTROLLER(${_name})\n")
 endforeach()
 file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/src/rnsim_controllers_list.inc CONTENT "${_list}")
-add_library(rnsim_sim src/sim/simulator.cpp src/sim/spatial_simulator.cpp src/sim/spatial_sweep.cpp src/sim/equations.cpp src/sim/metrics.cpp src/sweep.cpp src/registry.cpp
+add_library(rnsim_sim src/planar/simulator.cpp src/planar/equations.cpp src/planar/metrics.cpp src/spatial/simulator.cpp src/spatial/sweep.cpp src/sim/sweep.cpp src/control/registry.cpp
             ${RNSIM_CONTROLLER_SOURCES})
-target_include_directories(rnsim_sim PRIVATE ${PROJECT_BINARY_DIR}/src)
+target_include_directories(rnsim_sim PRIVATE ${PROJECT_BINARY_DIR}/src ${PROJECT_SOURCE_DIR}/src)
 find_package(Threads REQUIRED)
 add_library(rnsim::sim ALIAS rnsim_sim)
 target_link_libraries(rnsim_sim PUBLIC rnsim_instances rnsim_cvode Threads::Threads)
 set_target_properties(rnsim_sim PROPERTIES EXPORT_NAME sim POSITION_INDEPENDENT_CODE ON)
 
 set(RNSIM_COMPILED_TARGETS rnsim_instances rnsim_urdf rnsim_cvode rnsim_sim)
-if(EXISTS ${PROJECT_SOURCE_DIR}/src/plan.cpp)
+if(EXISTS ${PROJECT_SOURCE_DIR}/src/planar/plan.cpp)
   include(${PROJECT_SOURCE_DIR}/cmake/plan_targets.cmake)
 endif()
 

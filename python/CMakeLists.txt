@@ -4,9 +4,10 @@
 # installed into RNSIM_PYTHON_INSTALL_DIR (relative to the prefix).
 set(RNSIM_PY_OUT ${PROJECT_BINARY_DIR}/python/rnsim)
 pybind11_add_module(rnsim_python MODULE
-  src/module.cpp src/bind_model.cpp src/bind_algorithms.cpp src/bind_control.cpp src/bind_sim.cpp src/bind_spatial.cpp
-  src/bind_spatial_sim.cpp src/bind_spatial_laws.cpp)
+  src/module.cpp src/planar/model.cpp src/planar/algorithms.cpp src/planar/control.cpp src/planar/sim.cpp
+  src/spatial/model.cpp src/spatial/sim.cpp src/spatial/laws.cpp)
 target_link_libraries(rnsim_python PRIVATE rnsim::rnsim)
+target_include_directories(rnsim_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 set_target_properties(rnsim_python PROPERTIES OUTPUT_NAME _rnsim LIBRARY_OUTPUT_DIRECTORY ${RNSIM_PY_OUT})
 target_compile_definitions(rnsim_python PRIVATE RNSIM_VERSION_STRING="${PROJECT_VERSION}")
 

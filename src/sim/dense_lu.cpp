@@ -1,5 +1,5 @@
 // rnsim's dense LU linear solver for CVODE (see dense_lu.hpp).
-#include "dense_lu.hpp"
+#include "sim/dense_lu.hpp"
 
 #include <sunmatrix/sunmatrix_dense.h>
 

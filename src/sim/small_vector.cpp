@@ -2,7 +2,7 @@
 // compiled with the project's flags. Each reproduces the arithmetic of the serial module
 // (bit-for-bit; test_integration compares whole integrations), so switching vectors
 // changes no result.
-#include "small_vector.hpp"
+#include "sim/small_vector.hpp"
 
 #include <Eigen/Core>
 #include <cmath>

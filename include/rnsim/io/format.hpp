@@ -1,6 +1,6 @@
 /// @file
 /// The one number formatter for messages and reports: the shortest of "%.*g". (CSV
-/// numbers use the exact %.10g writer of src/output.cpp.)
+/// numbers use the exact %.10g writer of src/planar/output.cpp.)
 #pragma once
 
 #include <cstdio>

@@ -31,7 +31,6 @@ struct Plan {
   SimOptions options;
   InitialState initial;
   std::vector<TorquePhase> phases;
-  double max_output_gb = 4;  ///< largest trajectory CSV allowed [GB]
   /// What the parser chose for the user (e.g. `attitude_joints: auto`), one line each;
   /// `rnsim` and `rnsim check` print them.
   std::vector<std::string> warnings;  ///< what to fix (a deprecated spelling), one line each (as planar plans)

@@ -103,6 +103,9 @@ struct SimOptions {
   /// If > 0: a rate-law phase with an end-effector target ends early at the first sample
   /// whose error is below this [m] (sweeps stop a converged case there).
   double stop_error = 0;
+  /// Largest trajectory CSV a plan may ask for [GB] (simulation.max_output_gb; checked
+  /// when the plan is read, as planar SimOptions::max_output_gb).
+  double max_output_gb = 4;
 };
 
 /// The state at t = 0.

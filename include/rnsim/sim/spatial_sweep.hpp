@@ -10,6 +10,7 @@
 
 #include "rnsim/sim/spatial_simulator.hpp"
 #include "rnsim/sim/sweep.hpp"
+#include "rnsim/spatial/terms.hpp"  // chainReach
 
 namespace rnsim::spatial {
 
@@ -48,12 +49,6 @@ struct SweepSpec {
   double tolerance = 1e-3;  ///< success: final error below this [m]
   double reach = 0;         ///< full reach from joint 1 (chainReach) [m]
 };
-
-/// The full reach of @p model's end effector from the origin of its joint 1 (frame {A}'s
-/// origin): the sum of the distances between successive joint origins on the path from
-/// joint 1 to the end-effector frame, and from the last to the frame. No posture puts the
-/// end effector farther from joint 1. Throws ModelError if no joint moves the end effector.
-double chainReach(const Model& model);
 
 /// Inside when |target_A| < reach, else OutsideReach (a spatial sweep has no eq. (10) disc).
 Region classifyTarget(const SweepSpec& spec, const Eigen::Vector3d& target_A);

@@ -31,6 +31,21 @@ int frameABody(const ModelTpl<Scalar>& model, int frame) {
   return first;
 }
 
+/// The full reach of @p model's end effector from the origin of its joint 1 (frame {A}'s
+/// origin) [m]: the sum of the distances between successive joint origins on the path from
+/// joint 1 to the end-effector frame, and from the last to the frame. No posture puts the
+/// end effector farther from joint 1. Throws ModelError if no joint moves the end effector.
+/// (Planar robots: accessibleArea in planar/geometry.hpp.)
+template <typename Scalar>
+Scalar chainReach(const ModelTpl<Scalar>& m) {
+  const FrameTpl<Scalar>& ee = m.endEffector();
+  const int first = frameABody(m, m.ee_frame);
+  Scalar reach = ee.origin.norm();
+  for (int b = ee.body; b != first; b = m.bodies[static_cast<size_t>(b)].parent)
+    reach += m.bodies[static_cast<size_t>(b)].joint_origin.norm();
+  return reach;
+}
+
 /// Frame {A}'s origin for the end-effector frame @p frame: joint 1's origin on its parent
 /// (fixed to the base), relative to the base origin, inertial axes [m]; so a point ^A x of
 /// frame {A} is data.base_position + frameAOrigin + R_b ^A x. Requires forwardKinematics.

@@ -5,12 +5,13 @@
 #include <filesystem>
 #include <set>
 
-#include "controller_params.hpp"
+#include "io/controller_params.hpp"
 #include "rnsim/control/wheel.hpp"
 #include "rnsim/io/urdf.hpp"
-#include "rnsim/sim/spatial_sweep.hpp"
+#include "rnsim/spatial/terms.hpp"
 #include "rnsim/spatial/rotation.hpp"
-#include "spatial_model_io.hpp"
+#include "io/model_keys.hpp"
+#include "spatial/model_io.hpp"
 
 namespace fs = std::filesystem;
 
@@ -141,7 +142,7 @@ void parseSimulation(const Field& s, Plan& plan) {
   if (s.has("mode")) o.mode = s["mode"].choice({"dynamic", "kinematic"}) == "kinematic" ? SimMode::Kinematic : SimMode::Dynamic;
   if (o.mode == SimMode::Kinematic && o.formulation == Formulation::Full)
     s["mode"].fail("the kinematic mode runs in the reduced formulation only (formulation: reduced)");
-  plan.max_output_gb = positiveOr(s, "max_output_gb", plan.max_output_gb);
+  o.max_output_gb = positiveOr(s, "max_output_gb", o.max_output_gb);
 }
 
 // payload: {mass, frame, com, inertia: [ixx, iyy, izz, ixy, ixz, iyz]}
@@ -297,10 +298,10 @@ Plan loadPlanString(const std::string& yaml, const std::string& path) {
   // 20 bytes per value is generous for "%.10g," fields
   const double cols = 30 + 3.0 * plan.model.nj() + 2.0 * plan.model.nw() + 3.0 * plan.model.frames.size();
   const double gb = (total / plan.options.output_dt + 2.0 * phs.size()) * cols * 20 / 1e9;
-  if (gb > plan.max_output_gb)
+  if (gb > plan.options.max_output_gb)
     (top.has("simulation") && top["simulation"].has("output_dt") ? top["simulation"]["output_dt"] : phs)
         .fail("the trajectory CSV would be about " + fmt(gb) + " GB (more than simulation.max_output_gb = " +
-              fmt(plan.max_output_gb) + "): raise output_dt or shorten the phases");
+              fmt(plan.options.max_output_gb) + "): raise output_dt or shorten the phases");
   return plan;
 }
 

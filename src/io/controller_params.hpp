@@ -8,7 +8,7 @@
 
 #include "rnsim/control/registry.hpp"
 #include "rnsim/spatial/rotation.hpp"
-#include "yaml_field.hpp"
+#include "io/yaml_field.hpp"
 
 namespace rnsim {
 namespace yamlio {

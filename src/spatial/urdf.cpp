@@ -4,7 +4,7 @@
 
 #include "rnsim/io/format.hpp"
 #include "rnsim/io/urdf.hpp"
-#include "urdf_parse.hpp"
+#include "io/urdf_parse.hpp"
 
 namespace rnsim {
 

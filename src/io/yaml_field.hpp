@@ -1,5 +1,6 @@
 // Internal (src/ only): strict YAML field access with file:line:col messages, shared by
-// the plan and sweep parsers. Includes yaml-cpp, so it must never be installed.
+// the plan and sweep parsers of both backends (the keys they share: io/model_keys.hpp).
+// Includes yaml-cpp, so it must never be installed.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -13,10 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "rnsim/errors.hpp"
 #include "rnsim/io/format.hpp"
-#include "rnsim/io/urdf.hpp"
-#include "rnsim/planar/model.hpp"
-#include "rnsim/sim/integrator.hpp"
 
 namespace rnsim {
 namespace yamlio {
@@ -271,66 +270,6 @@ inline std::string readTextFile(const std::string& path, const std::string& what
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
-}
-
-/// The URDF path of a `model` mapping (relative to the directory of @p source_path),
-/// checked to be an existing regular file (PlanError at model.urdf otherwise).
-inline std::string resolveUrdfPath(const Field& mf, const std::string& source_path) {
-  std::filesystem::path urdf = mf["urdf"].text();
-  if (urdf.is_relative()) urdf = std::filesystem::path(source_path).parent_path() / urdf;
-  const std::string out = urdf.lexically_normal().string();
-  std::error_code ec;
-  const auto st = std::filesystem::status(urdf, ec);  // no exception for an over-long name
-  if (ec && ec != std::errc::no_such_file_or_directory) mf["urdf"].fail("URDF file '" + out + "': " + ec.message());
-  if (!std::filesystem::exists(st)) mf["urdf"].fail("URDF file '" + out + "' does not exist");
-  if (!std::filesystem::is_regular_file(st)) mf["urdf"].fail("URDF file '" + out + "' is not a regular file");
-  return out;
-}
-
-/// Runs @p load (a URDF loader), turning its ModelError into a PlanError at model.urdf (or
-/// at model.end_effector.link when the message is about the end-effector link).
-template <typename Load>
-auto loadModelAt(const Field& mf, Load&& load) -> decltype(load()) {
-  try {
-    return load();
-  } catch (const ModelError& e) {
-    const std::string what = e.what();
-    if (what.find("end-effector link") != std::string::npos && mf.has("end_effector")) mf["end_effector"]["link"].fail(what);
-    mf["urdf"].fail(what);
-  }
-}
-
-/// The `model` mapping {urdf, backend, end_effector: {link, offset}} of a planar plan or
-/// sweep: loads the URDF. Sets @p urdf_out to its path.
-inline Model parseModel(const Field& mf, const std::string& source_path, std::string& urdf_out) {
-  mf.allowOnly({"urdf", "backend", "end_effector", "wheels"});
-  if (mf.has("backend") && mf["backend"].choice({"auto", "planar", "spatial"}) == "spatial")
-    mf["backend"].fail("this input is read by the planar backend; spatial robots run plans only (docs/spatial.md)");
-  if (mf.has("wheels")) mf["wheels"].fail("reaction-wheel arrays are for spatial robots (model.backend: spatial)");
-  urdf_out = resolveUrdfPath(mf, source_path);
-  UrdfOptions uo;
-  if (mf.has("end_effector")) {
-    const Field ee = mf["end_effector"];
-    ee.allowOnly({"link", "offset"});
-    uo.end_effector_link = ee["link"].text();
-    if (ee.has("offset")) uo.end_effector_offset = ee["offset"].vector(2);
-  }
-  return loadModelAt(mf, [&] { return loadUrdf(urdf_out, uo); });
-}
-
-/// The `integrator` mapping {method, nonlinear_solver, rtol, atol, max_step, max_num_steps} into @p o
-/// (keys not given keep o's values).
-inline void parseIntegrator(const Field& s, IntegratorOptions& o) {
-  s.allowOnly({"method", "nonlinear_solver", "rtol", "atol", "max_step", "max_num_steps"});
-  if (s.has("method")) o.method = s["method"].choice({"adams", "bdf"}) == "adams" ? Method::Adams : Method::Bdf;
-  if (s.has("nonlinear_solver"))
-    o.nonlinear_solver = s["nonlinear_solver"].choice({"newton", "fixed_point"}) == "newton" ? NonlinearSolver::Newton
-                                                                                           : NonlinearSolver::FixedPoint;
-  o.rtol = positiveOr(s, "rtol", o.rtol);
-  if (s.has("rtol") && o.rtol >= 1) s["rtol"].fail("must be < 1, got " + s["rtol"].shown());
-  o.atol = positiveOr(s, "atol", o.atol);
-  o.max_step = nonNegativeOr(s, "max_step", o.max_step);
-  if (s.has("max_num_steps")) o.max_num_steps = s["max_num_steps"].wholeNumber(1, 1000000000L);
 }
 
 }  // namespace yamlio

@@ -6,7 +6,7 @@
 
 #include "rnsim/backend.hpp"
 #include "rnsim/spatial/model.hpp"
-#include "yaml_field.hpp"
+#include "io/yaml_field.hpp"
 
 namespace rnsim::spatial {
 

@@ -4,7 +4,7 @@
 #include <chrono>
 #include <type_traits>
 
-#include "output_grid.hpp"
+#include "sim/output_grid.hpp"
 #include "rnsim/control/quintic.hpp"
 #include "rnsim/io/format.hpp"
 #include "rnsim/control/diagnostics.hpp"

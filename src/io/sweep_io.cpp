@@ -14,9 +14,10 @@
 #include "rnsim/io/output.hpp"
 #include "rnsim/io/sweep.hpp"
 #include "rnsim/io/urdf.hpp"
-#include "controller_params.hpp"
-#include "spatial_model_io.hpp"
-#include "yaml_field.hpp"
+#include "rnsim/spatial/terms.hpp"
+#include "io/controller_params.hpp"
+#include "spatial/model_io.hpp"
+#include "io/model_keys.hpp"
 
 namespace fs = std::filesystem;
 

@@ -9,15 +9,6 @@
 
 namespace rnsim::spatial {
 
-double chainReach(const Model& m) {
-  const FrameTpl<double>& ee = m.endEffector();
-  const int first = frameABody(m, m.ee_frame);
-  double reach = ee.origin.norm();
-  for (int b = ee.body; b != first; b = m.bodies[static_cast<size_t>(b)].parent)
-    reach += m.bodies[static_cast<size_t>(b)].joint_origin.norm();
-  return reach;
-}
-
 Region classifyTarget(const SweepSpec& spec, const Eigen::Vector3d& t) {
   return t.norm() < spec.reach ? Region::Inside : Region::OutsideReach;
 }

@@ -1,5 +1,5 @@
 // The equations of motion of one phase (kinematic and dynamic modes) and its samples.
-#include "equations.hpp"
+#include "planar/equations.hpp"
 
 #include "rnsim/planar/terms.hpp"
 #include "rnsim/control/servo.hpp"

@@ -22,7 +22,7 @@
 
 #include "rnsim/io/format.hpp"
 #include "rnsim/io/urdf.hpp"
-#include "urdf_parse.hpp"
+#include "io/urdf_parse.hpp"
 
 namespace rnsim {
 

@@ -7,9 +7,9 @@
 #include <chrono>
 #include <cmath>
 
-#include "equations.hpp"
-#include "output_grid.hpp"
-#include "metrics.hpp"
+#include "planar/equations.hpp"
+#include "sim/output_grid.hpp"
+#include "planar/metrics.hpp"
 #include "rnsim/planar/momentum.hpp"
 #include "rnsim/planar/reduced.hpp"
 #include "rnsim/io/format.hpp"

@@ -1,6 +1,6 @@
 // Per-phase report: figures accumulated over the samples, goal, stall, constraints and
 // joint limits at the end.
-#include "metrics.hpp"
+#include "planar/metrics.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -3,8 +3,8 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "controller_params.hpp"
-#include "yaml_field.hpp"
+#include "io/controller_params.hpp"
+#include "io/model_keys.hpp"
 
 #include <algorithm>
 #include <cmath>
