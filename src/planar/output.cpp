@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "io/columns.hpp"
 #include "rnsim/version.hpp"
 
 namespace rnsim {
@@ -46,27 +47,61 @@ std::string csvField(const std::string& field) {
   return q + "\"";
 }
 
-TrajectoryColumns::TrajectoryColumns(const Model& model, const std::vector<Phase>& phases) {
+namespace {
+
+// The trajectory CSV's columns, each declared once, on one line: its name (with its unit)
+// and its value (columns.hpp). @p scale: 1 for prismatic joints, 180/pi for revolute ones;
+// @p L0: the first sample's L_total.
+template <typename Sink>
+void declareColumns(Sink& c, const Model& m, const std::vector<double>& scale, double L0) {
+  using columns::Nan;
+  const auto joint = [&m](int k) { return m.jointName(k); };
+  c.add("t_s", [](const Sample& s) { return s.t; });
+  c.add("phase", [](const Sample& s) { return static_cast<double>(s.phase); });  // its index; the CSV its name
+  c.add("base_x_m", [](const Sample& s) { return s.base(0); });
+  c.add("base_y_m", [](const Sample& s) { return s.base(1); });
+  c.add("base_phi_deg", [](const Sample& s) { return s.phi_b * kRadToDeg; });
+  c.add("base_w_deg_s", [](const Sample& s) { return s.w_b * kRadToDeg; });
+  c.perJoint(m, "", "_deg", "_m", [&](const Sample& s, int k) { return s.theta(k) * scale[k]; });
+  c.perJoint(m, "", "_rate_deg_s", "_rate_m_s", [&](const Sample& s, int k) { return s.dtheta(k) * scale[k]; });
+  c.add("ee_x_m", [](const Sample& s) { return s.ee(0); });
+  c.add("ee_y_m", [](const Sample& s) { return s.ee(1); });
+  c.add("ee_A_x_m", [](const Sample& s) { return s.ee_A(0); });
+  c.add("ee_A_y_m", [](const Sample& s) { return s.ee_A(1); });
+  c.add("ee_error_m", [](const Sample& s) { return s.ee_error; }, Nan::Blank);
+  c.perJoint(m, "tau_", "_Nm", "_N", [](const Sample& s, int k) { return s.tau(k); });
+  c.add("tau_rw_Nm", [](const Sample& s) { return s.tau_rw; });
+  c.add("rw_saturated", [](const Sample& s) { return s.saturated ? 1.0 : 0.0; });
+  c.add("h_w_Nms", [](const Sample& s) { return s.h_w; });
+  c.add("L_total_Nms", [](const Sample& s) { return s.L_total; });
+  c.add("L_drift_Nms", [L0](const Sample& s) { return s.L_total - L0; });
+  c.add("sigma_min_m", [](const Sample& s) { return s.sigma_min; });
+  c.add("target_x_m", [](const Sample& s) { return s.target(0); }, Nan::Blank);
+  c.add("target_y_m", [](const Sample& s) { return s.target(1); }, Nan::Blank);
+  c.perItem(m.nj(), joint, {"_x_m", "_y_m"}, [](const Sample& s, int k, int a) { return s.joint_positions(a, k); });
+}
+
+std::vector<double> jointScale(const Model& m) {
+  std::vector<double> scale;
+  for (int k = 0; k < m.nj(); ++k) scale.push_back(m.bodies[m.dof_body[k]].joint == JointType::Prismatic ? 1.0 : kRadToDeg);
+  return scale;
+}
+
+}  // namespace
+
+int csvColumnCount(const Model& model) {
+  columns::Count c;
+  declareColumns(c, model, {}, 0);
+  return c.n;
+}
+
+TrajectoryColumns::TrajectoryColumns(const Model& model, const std::vector<Phase>& phases)
+    : model_(model), scale_(jointScale(model)) {
   for (const Phase& p : phases) phase_fields_.push_back(csvField(p.name));  // RFC 4180 quoting
-  names_ = {"t_s", "phase", "base_x_m", "base_y_m", "base_phi_deg", "base_w_deg_s"};
-  for (int k = 0; k < model.nj(); ++k) {
-    prismatic_.push_back(model.bodies[model.dof_body[k]].joint == JointType::Prismatic);
-    names_.push_back(model.jointName(k) + (prismatic_[k] ? "_m" : "_deg"));
-  }
-  for (int k = 0; k < model.nj(); ++k) names_.push_back(model.jointName(k) + (prismatic_[k] ? "_rate_m_s" : "_rate_deg_s"));
-  for (const char* c : {"ee_x_m", "ee_y_m", "ee_A_x_m", "ee_A_y_m", "ee_error_m"}) names_.push_back(c);
-  const int ee_error = size() - 1;
-  for (int k = 0; k < model.nj(); ++k) names_.push_back("tau_" + model.jointName(k) + (prismatic_[k] ? "_N" : "_Nm"));
-  for (const char* c : {"tau_rw_Nm", "rw_saturated", "h_w_Nms", "L_total_Nms", "L_drift_Nms", "sigma_min_m", "target_x_m",
-                        "target_y_m"})
-    names_.push_back(c);
-  const int target = size() - 2;
-  for (int k = 0; k < model.nj(); ++k) {
-    names_.push_back(model.jointName(k) + "_x_m");
-    names_.push_back(model.jointName(k) + "_y_m");
-  }
-  empty_if_nan_.assign(names_.size(), 0);
-  empty_if_nan_[ee_error] = empty_if_nan_[target] = empty_if_nan_[target + 1] = 1;
+  columns::Names c;
+  declareColumns(c, model, scale_, 0);
+  names_ = std::move(c.names);
+  empty_if_nan_ = std::move(c.blank_if_nan);
 }
 
 std::string csvHeaderLine(const std::vector<std::string>& names) {
@@ -99,23 +134,8 @@ void TrajectoryColumns::values(const Sample& s, double* o) {
     L0_ = s.L_total;
     first_ = false;
   }
-  *o++ = s.t;
-  *o++ = s.phase;
-  *o++ = s.base(0);
-  *o++ = s.base(1);
-  *o++ = s.phi_b * kRadToDeg;
-  *o++ = s.w_b * kRadToDeg;
-  for (int k = 0; k < s.theta.size(); ++k) *o++ = prismatic_[k] ? s.theta(k) : s.theta(k) * kRadToDeg;
-  for (int k = 0; k < s.dtheta.size(); ++k) *o++ = prismatic_[k] ? s.dtheta(k) : s.dtheta(k) * kRadToDeg;
-  for (double v : {s.ee(0), s.ee(1), s.ee_A(0), s.ee_A(1), s.ee_error}) *o++ = v;
-  for (int k = 0; k < s.tau.size(); ++k) *o++ = s.tau(k);
-  for (double v : {s.tau_rw, s.saturated ? 1.0 : 0.0, s.h_w, s.L_total, s.L_total - L0_, s.sigma_min, s.target(0),
-                   s.target(1)})
-    *o++ = v;
-  for (int k = 0; k < s.joint_positions.cols(); ++k) {
-    *o++ = s.joint_positions(0, k);
-    *o++ = s.joint_positions(1, k);
-  }
+  columns::Values<Sample> c{s, o};
+  declareColumns(c, model_, scale_, L0_);
 }
 
 void TrajectoryColumns::formatRow(const double* v, std::string& o) const {

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "io/columns.hpp"
 #include "rnsim/io/format.hpp"
 #include "rnsim/io/output.hpp"
 #include "rnsim/spatial.hpp"
@@ -21,28 +22,64 @@ std::string num(double v, int digits = 6) { return formatNumber(v, digits); }
 
 bool prismatic(const Model& m, int k) { return m.bodies[m.dof_body[k]].joint == JointType::Prismatic; }
 
+// The trajectory CSV's columns, each declared once, on one line: its name (with its unit)
+// and its value (columns.hpp). @p scale: 1 for prismatic joints, 180/pi for revolute ones;
+// @p P0, @p L0: the first sample's momenta. The last six are blank outside rate-law phases
+// with an end-effector target (the target inertial).
+template <typename Sink>
+void declareColumns(Sink& c, const Model& m, const std::vector<double>& scale, const Eigen::Vector3d& P0,
+                    const Eigen::Vector3d& L0) {
+  using columns::Nan;
+  const auto frame = [&m](int f) { return m.frames[static_cast<size_t>(f)].name; };
+  c.add("t_s", [](const Sample& s) { return s.t; });
+  c.add("phase", [](const Sample& s) { return static_cast<double>(s.phase); });  // its index; the CSV its name
+  c.perAxis("base", {"_x_m", "_y_m", "_z_m"}, [](const Sample& s) { return s.base_position; });
+  c.perAxis("base", {"_qx", "_qy", "_qz", "_qw"}, [](const Sample& s) { return s.quaternion; });
+  c.perAxis("base", {"_roll_deg", "_pitch_deg", "_yaw_deg"}, [](const Sample& s) {
+    return Eigen::Vector3d(matrixToRpy<double>(quaternionToMatrix<double>(s.quaternion)) * kRad2Deg);
+  });
+  c.perAxis("base", {"_wx_deg_s", "_wy_deg_s", "_wz_deg_s"}, [](const Sample& s) { return Eigen::Vector3d(s.w_b * kRad2Deg); });
+  c.perJoint(m, "", "_deg", "_m", [&](const Sample& s, int k) { return s.theta(k) * scale[k]; });
+  c.perJoint(m, "", "_rate_deg_s", "_rate_m_s", [&](const Sample& s, int k) { return s.dtheta(k) * scale[k]; });
+  c.perJoint(m, "tau_", "_Nm", "_N", [](const Sample& s, int k) { return s.tau(k); });
+  c.perItem(static_cast<int>(m.frames.size()), frame, {"_x_m", "_y_m", "_z_m"}, [](const Sample& s, int f, int i) { return s.frames(i, f); });
+  c.perItem(m.nw(), [&m](int k) { return "h_" + m.wheels[k].name; }, {"_Nms"}, [](const Sample& s, int k, int) { return s.h(k); });
+  c.perItem(m.nw(), [&m](int k) { return "tau_" + m.wheels[k].name; }, {"_Nm"}, [](const Sample& s, int k, int) { return s.tau_w(k); });
+  c.perAxis("com", {"_x_m", "_y_m", "_z_m"}, [](const Sample& s) { return s.com; });
+  c.perAxis("P", {"_x_Ns", "_y_Ns", "_z_Ns"}, [](const Sample& s) { return s.P; });
+  c.perAxis("L", {"_x_Nms", "_y_Nms", "_z_Nms"}, [](const Sample& s) { return s.L; });
+  c.add("P_drift_Ns", [&P0](const Sample& s) { return (s.P - P0).norm(); });
+  c.add("L_drift_Nms", [&L0](const Sample& s) { return (s.L - L0).norm(); });
+  c.add("energy_J", [](const Sample& s) { return s.energy; });
+  c.add("quat_norm_error", [](const Sample& s) { return s.quaternion_norm - 1; });
+  c.add("ee_error_m", [](const Sample& s) { return s.ee_error; }, Nan::Blank);
+  c.add("sigma_min_m", [](const Sample& s) { return s.sigma_min; }, Nan::Blank);
+  c.add("ee_orientation_error_deg", [](const Sample& s) { return s.ee_orientation_error * kRad2Deg; }, Nan::Blank);
+  c.add("target_x_m", [](const Sample& s) { return s.target(0); }, Nan::Blank);
+  c.add("target_y_m", [](const Sample& s) { return s.target(1); }, Nan::Blank);
+  c.add("target_z_m", [](const Sample& s) { return s.target(2); }, Nan::Blank);
+}
+
+std::vector<double> jointScale(const Model& m) {
+  std::vector<double> scale;
+  for (int k = 0; k < m.nj(); ++k) scale.push_back(prismatic(m, k) ? 1.0 : kRad2Deg);
+  return scale;
+}
+
 }  // namespace
 
-TrajectoryColumns::TrajectoryColumns(const Model& m, const std::vector<TorquePhase>& phases) {
-  names_ = {"t_s", "phase", "base_x_m", "base_y_m", "base_z_m", "base_qx", "base_qy", "base_qz", "base_qw",
-            "base_roll_deg", "base_pitch_deg", "base_yaw_deg", "base_wx_deg_s", "base_wy_deg_s", "base_wz_deg_s"};
-  const int n = m.nj();
-  for (int k = 0; k < n; ++k) names_.push_back(m.jointName(k) + (prismatic(m, k) ? "_m" : "_deg"));
-  for (int k = 0; k < n; ++k) joint_scale_.push_back(prismatic(m, k) ? 1.0 : kRad2Deg);
-  for (int k = 0; k < n; ++k) names_.push_back(m.jointName(k) + (prismatic(m, k) ? "_rate_m_s" : "_rate_deg_s"));
-  for (int k = 0; k < n; ++k) names_.push_back("tau_" + m.jointName(k) + (prismatic(m, k) ? "_N" : "_Nm"));
-  for (const Frame& f : m.frames)
-    for (const char* a : {"_x_m", "_y_m", "_z_m"}) names_.push_back(f.name + a);
-  for (const Wheel& w : m.wheels) names_.push_back("h_" + w.name + "_Nms");
-  for (const Wheel& w : m.wheels) names_.push_back("tau_" + w.name + "_Nm");
-  for (const char* c : {"com_x_m", "com_y_m", "com_z_m", "P_x_Ns", "P_y_Ns", "P_z_Ns", "L_x_Nms", "L_y_Nms", "L_z_Nms",
-                        "P_drift_Ns", "L_drift_Nms", "energy_J", "quat_norm_error"})
-    names_.push_back(c);
-  // rate-law phases with an end-effector target (empty elsewhere; the target inertial)
-  for (const char* c : {"ee_error_m", "sigma_min_m", "ee_orientation_error_deg", "target_x_m", "target_y_m", "target_z_m"})
-    names_.push_back(c);
-  empty_if_nan_.assign(names_.size(), 0);
-  for (size_t i = names_.size() - 6; i < names_.size(); ++i) empty_if_nan_[i] = 1;
+int csvColumnCount(const Model& model) {
+  columns::Count c;
+  declareColumns(c, model, {}, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  return c.n;
+}
+
+TrajectoryColumns::TrajectoryColumns(const Model& m, const std::vector<TorquePhase>& phases)
+    : model_(m), joint_scale_(jointScale(m)) {
+  columns::Names c;
+  declareColumns(c, m, joint_scale_, P0_, L0_);
+  names_ = std::move(c.names);
+  empty_if_nan_ = std::move(c.blank_if_nan);
   for (const TorquePhase& p : phases) phase_fields_.push_back(csvField(p.name));
 }
 
@@ -54,32 +91,8 @@ void TrajectoryColumns::values(const Sample& s, double* o) {
     L0_ = s.L;
     first_ = false;
   }
-  *o++ = s.t;
-  *o++ = s.phase;
-  for (int i = 0; i < 3; ++i) *o++ = s.base_position(i);
-  for (int i = 0; i < 4; ++i) *o++ = s.quaternion(i);
-  const Eigen::Vector3d rpy = matrixToRpy<double>(quaternionToMatrix<double>(s.quaternion));
-  for (int i = 0; i < 3; ++i) *o++ = rpy(i) * kRad2Deg;
-  for (int i = 0; i < 3; ++i) *o++ = s.w_b(i) * kRad2Deg;
-  const int n = static_cast<int>(s.theta.size());
-  for (int k = 0; k < n; ++k) *o++ = s.theta(k) * joint_scale_[k];  // degrees, or metres for prismatic joints
-  for (int k = 0; k < n; ++k) *o++ = s.dtheta(k) * joint_scale_[k];
-  for (int k = 0; k < n; ++k) *o++ = s.tau(k);
-  for (int f = 0; f < s.frames.cols(); ++f)
-    for (int i = 0; i < 3; ++i) *o++ = s.frames(i, f);
-  for (int k = 0; k < s.h.size(); ++k) *o++ = s.h(k);
-  for (int k = 0; k < s.tau_w.size(); ++k) *o++ = s.tau_w(k);
-  for (int i = 0; i < 3; ++i) *o++ = s.com(i);
-  for (int i = 0; i < 3; ++i) *o++ = s.P(i);
-  for (int i = 0; i < 3; ++i) *o++ = s.L(i);
-  *o++ = (s.P - P0_).norm();
-  *o++ = (s.L - L0_).norm();
-  *o++ = s.energy;
-  *o++ = s.quaternion_norm - 1;
-  *o++ = s.ee_error;
-  *o++ = s.sigma_min;
-  *o++ = s.ee_orientation_error * kRad2Deg;
-  for (int i = 0; i < 3; ++i) *o++ = s.target(i);
+  columns::Values<Sample> c{s, o};
+  declareColumns(c, model_, joint_scale_, P0_, L0_);
 }
 
 void TrajectoryColumns::formatRow(const double* v, std::string& o) const {

@@ -7,6 +7,7 @@
 
 #include "io/controller_params.hpp"
 #include "rnsim/control/wheel.hpp"
+#include "rnsim/io/spatial_output.hpp"
 #include "rnsim/io/urdf.hpp"
 #include "rnsim/spatial/terms.hpp"
 #include "rnsim/spatial/rotation.hpp"
@@ -296,7 +297,7 @@ Plan loadPlanString(const std::string& yaml, const std::string& path) {
   plan.warnings = std::move(messages.warnings);
   plan.notes = std::move(messages.notes);
   // 20 bytes per value is generous for "%.10g," fields
-  const double cols = 30 + 3.0 * plan.model.nj() + 2.0 * plan.model.nw() + 3.0 * plan.model.frames.size();
+  const double cols = csvColumnCount(plan.model);
   const double gb = (total / plan.options.output_dt + 2.0 * phs.size()) * cols * 20 / 1e9;
   if (gb > plan.options.max_output_gb)
     (top.has("simulation") && top["simulation"].has("output_dt") ? top["simulation"]["output_dt"] : phs)

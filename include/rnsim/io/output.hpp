@@ -32,8 +32,9 @@ class TrajectoryColumns {
   void formatRow(const double* v, std::string& line) const;
 
  private:
+  Model model_;                              // for the per-joint columns
+  std::vector<double> scale_;                // per joint: 1 (prismatic: m) or 180/pi (revolute: deg)
   std::vector<std::string> names_, phase_fields_;
-  std::vector<bool> prismatic_;
   std::vector<unsigned char> empty_if_nan_;  // per column: written as an empty field when NaN
   double L0_ = 0;
   bool first_ = true;
@@ -57,8 +58,9 @@ class CsvWriter {
   long rows_ = 0;
 };
 
-/// Number of columns of the trajectory CSV for @p model (19 + 5 n).
-inline int csvColumnCount(const Model& model) { return 19 + 5 * model.nj(); }
+/// Number of columns of the trajectory CSV for @p model (19 + 5 n), from the column set
+/// TrajectoryColumns writes.
+int csvColumnCount(const Model& model);
 
 /// @p field as one CSV field (RFC 4180): quoted, with quotes doubled, if it holds a comma,
 /// a quote, a carriage return or a newline; unchanged otherwise.

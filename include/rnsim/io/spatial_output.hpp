@@ -32,12 +32,17 @@ class TrajectoryColumns {
   void formatRow(const double* v, std::string& line) const;
 
  private:
-  std::vector<std::string> names_, phase_fields_;
+  Model model_;                      // for the per-joint, per-frame and per-wheel columns
   std::vector<double> joint_scale_;  // per joint: rad -> deg, or 1 (prismatic)
+  std::vector<std::string> names_, phase_fields_;
   std::vector<unsigned char> empty_if_nan_;  // per column: NaN written as an empty field
   Eigen::Vector3d P0_ = Eigen::Vector3d::Zero(), L0_ = Eigen::Vector3d::Zero();
   bool first_ = true;
 };
+
+/// Number of columns of the trajectory CSV for @p model (34 + 3 n + 3 frames + 2 wheels),
+/// from the column set TrajectoryColumns writes.
+int csvColumnCount(const Model& model);
 
 /// Streams samples as CSV rows, header first.
 class CsvWriter {
