@@ -26,11 +26,7 @@ void setupRun(CLI::App& app, std::function<int()>& action) {
     action = [opt]() -> int {
       if (rnsim::planBackend(opt->plan) == rnsim::Backend::Spatial) return runSpatialPlan(*opt);
       rnsim::Plan plan = rnsim::loadPlan(opt->plan);
-      if (!opt->mode.empty())
-        plan.options.mode = opt->mode == "kinematic" ? rnsim::SimMode::Kinematic : rnsim::SimMode::Dynamic;
-      for (const auto& p : plan.phases)
-        if (!p.law && plan.options.mode == rnsim::SimMode::Kinematic)
-          throw rnsim::PlanError(opt->plan + ": phase '" + p.name + "': controller 'torque' needs --mode dynamic");
+      if (!opt->mode.empty()) rnsim::overrideSimMode(plan, rnsim::simModeFromName(opt->mode), "--mode");
       for (const std::string& w : plan.warnings) std::cerr << "rnsim: warning: " << w << "\n";
       for (const std::string& n : plan.notes) std::cerr << "rnsim: note: " << n << "\n";
       rnsim::protectInput(opt->plan);  // no output may replace an input of the run

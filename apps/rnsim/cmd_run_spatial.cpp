@@ -9,15 +9,7 @@ namespace rnsim_cli {
 int runSpatialPlan(const RunOptions& opt) {
   namespace sp = rnsim::spatial;
   sp::Plan plan = sp::loadPlan(opt.plan);
-  if (!opt.mode.empty()) {  // as for planar plans: the kinematic mode takes rate laws in the reduced formulation only
-    plan.options.mode = opt.mode == "kinematic" ? rnsim::SimMode::Kinematic : rnsim::SimMode::Dynamic;
-    if (plan.options.mode == rnsim::SimMode::Kinematic && plan.options.formulation == sp::Formulation::Full)
-      throw rnsim::PlanError(opt.plan + ": simulation.formulation: full: --mode kinematic needs the reduced formulation");
-    for (const auto& p : plan.phases)
-      if (p.law != sp::TorquePhase::Law::Rate && plan.options.mode == rnsim::SimMode::Kinematic)
-        throw rnsim::PlanError(opt.plan + ": phase '" + p.name + "': controller '" + p.controllerName() +
-                               "' is torque-driven: it needs --mode dynamic");
-  }
+  if (!opt.mode.empty()) sp::overrideSimMode(plan, rnsim::simModeFromName(opt.mode), "--mode");
   for (const std::string& w : plan.warnings) std::cerr << "rnsim: warning: " << w << "\n";
   rnsim::protectInput(opt.plan);  // no output may replace an input of the run
   rnsim::protectInput(plan.urdf_path);

@@ -105,6 +105,10 @@ def _as_plan(plan_or_path, model=None):
     if isinstance(plan_or_path, (Plan, spatial.Plan)):
         return plan_or_path
     if isinstance(plan_or_path, dict):
+        # the backend chosen once, as for plan files: model.backend, else whether the URDF is planar
+        if model is None and "model" in plan_or_path and _rnsim.spatial._plan_backend_text(
+                _json.dumps(plan_or_path, allow_nan=True), "<dict>") == "spatial":
+            return spatial.plan_from_dict(plan_or_path)
         return plan_from_dict(plan_or_path, model)
     if isinstance(plan_or_path, (str, _os.PathLike)):
         return load_plan(_os.fspath(plan_or_path))
@@ -172,16 +176,17 @@ class Result:
 
 
 def run(plan_or_path, mode=None, controllers=None, model=None):
-    """Simulates a plan (a Plan, a plan file path, or a dict as plan_from_dict takes) and
-    returns a Result. ``mode`` overrides the plan's simulation mode ('kinematic' or
-    'dynamic'); ``controllers`` maps phase names to Laws (make_controller or
-    python_controller) that replace the plan's. The GIL is released while C++ runs;
+    """Simulates a plan of either backend (a Plan, a plan file path, or a dict as
+    plan_from_dict takes; for files and dicts model.backend or the URDF choose the backend,
+    as in the CLI) and returns a Result. ``mode`` overrides the plan's simulation mode
+    ('kinematic' or 'dynamic', as ``rnsim run --mode``); ``controllers`` maps phase names
+    to Laws (make_controller or python_controller) that replace a planar plan's. The GIL is released while C++ runs;
     Ctrl-C raises KeyboardInterrupt. Nothing is written to disk."""
     plan = _as_plan(plan_or_path, model)
     if isinstance(plan, spatial.Plan):
-        if mode is not None or controllers:
-            raise ValueError("mode and controllers are for planar plans; a spatial plan is torque-driven")
-        return spatial.run(plan)
+        if controllers:
+            raise ValueError("controllers (Python laws replacing a phase's) are for planar plans (yet)")
+        return spatial.run(plan, mode=mode)
     return Result(_rnsim._run(plan, mode, dict(controllers or {})))
 
 

@@ -111,10 +111,12 @@ def plan_from_dict(plan, source="<dict>"):
     return _sp._plan_from_text(_json.dumps(plan, allow_nan=True), source)
 
 
-def run(plan_or_path):
+def run(plan_or_path, mode=None):
     """Simulates a spatial plan (a Plan, a plan file path or a dict) and returns an
     rnsim.Result (the CSV's columns, e.g. result["base_roll_deg"], result["L_drift_Nms"];
-    result.report: the per-phase figures). Nothing is written to disk."""
+    result.report: the per-phase figures). ``mode`` overrides the plan's simulation mode
+    ('kinematic' or 'dynamic'), as for planar plans and ``rnsim run --mode``. Nothing is
+    written to disk."""
     from . import Result
 
     if isinstance(plan_or_path, dict):
@@ -125,4 +127,4 @@ def run(plan_or_path):
         plan = plan_or_path
     else:
         raise TypeError(f"expected a spatial Plan, a plan file path or a dict, got {type(plan_or_path).__name__}")
-    return Result(_sp._run(plan))
+    return Result(_sp._run(plan, mode))

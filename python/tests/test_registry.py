@@ -154,3 +154,25 @@ def test_one_vocabulary_in_both_backends(paper):
     rep = sp.run(spatial).report[0]
     assert rep["goal_met"] == rep["goal_reached"]
     assert "goal_met" in rnsim.run(planar).report[0]
+
+
+def test_one_mode_override_in_both_backends(paper):
+    """rnsim.run(mode=...) overrides the simulation mode of spatial plans too (it was
+    refused), with the same check as `rnsim run --mode` (overrideSimMode): a torque-driven
+    phase needs the dynamic mode. The kinematic mode holds the base exactly."""
+    plan = {"model": {"urdf": SAT7}, "initial": {"joints_deg": [0, 30, 0, -60, 0, 40, 0]},
+            "simulation": {"mode": "dynamic", "output_dt": 0.5},
+            "phases": [{"name": "line", "duration": 2, "controller": "rns_pinv",
+                        "goal": {"ee": [0.58, 0.11, 2.68]}}]}
+    kin, dyn = rnsim.run(plan, mode="kinematic"), rnsim.run(plan)
+    taus = [c for c in kin.columns if c.startswith("tau_joint")]
+    assert len(taus) == 7
+    # the kinematic mode reports zero joint torques; the dynamic one the servo's
+    assert all(np.all(kin[c] == 0) for c in taus) and any(np.any(dyn[c] != 0) for c in taus)
+    assert kin.report[0]["max_attitude_change_deg"] < 1e-9
+    np.testing.assert_allclose(kin["ee_error_m"][-1], dyn["ee_error_m"][-1], atol=1e-4)
+    torque = dict(plan, phases=[{"name": "push", "duration": 1, "controller": "torque", "torques": [0] * 7}])
+    with pytest.raises(rnsim.PlanError, match="phase 'push': controller 'torque' is torque-driven: it needs mode='dynamic'"):
+        sp.run(torque, mode="kinematic")
+    with pytest.raises(ValueError, match="mode must be 'kinematic' or 'dynamic'"):
+        sp.run(plan, mode="fast")

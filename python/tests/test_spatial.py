@@ -111,7 +111,7 @@ def test_run_equals_the_cli(tmp_path):
     cli_csv = tmp_path / "cli.csv"
     subprocess.run([CLI, str(PLAN), "-o", str(cli_csv), "-q"], check=True)
     assert py_csv.read_bytes() == cli_csv.read_bytes()
-    with pytest.raises(ValueError, match="torque-driven"):
+    with pytest.raises(rnsim.PlanError, match="'joint_pd' is torque-driven: it needs mode='dynamic'"):
         rnsim.run(PLAN, mode="kinematic")
 
 

@@ -209,4 +209,12 @@ Phase loadPhaseString(const std::string& yaml, const std::string& path, const Mo
 
 Plan loadPlan(const std::string& path) { return loadPlanString(readTextFile(path, "plan"), path); }
 
+void overrideSimMode(Plan& plan, SimMode mode, const std::string& option) {
+  for (const Phase& p : plan.phases)
+    if (!p.law && mode == SimMode::Kinematic)
+      throw PlanError(plan.path + ": phase '" + p.name + "': controller 'torque' is torque-driven: it needs " +
+                      modeOverrideText(option, SimMode::Dynamic));
+  plan.options.mode = mode;
+}
+
 }  // namespace rnsim

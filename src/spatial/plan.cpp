@@ -22,8 +22,10 @@ namespace {
 using namespace yamlio;
 }  // namespace
 
-Backend planBackend(const std::string& path) {
-  const YAML::Node root = parseYaml(readTextFile(path, "plan"), path);
+Backend planBackend(const std::string& path) { return planBackendString(readTextFile(path, "plan"), path); }
+
+Backend planBackendString(const std::string& yaml, const std::string& path) {
+  const YAML::Node root = parseYaml(yaml, path);
   const Field top(path, root, "", root.Mark());
   if (!root.IsMap() || !top.has("model") || !top["model"].node().IsMap()) return Backend::Planar;  // the parser explains
   return modelBackend(top["model"], path);
@@ -307,6 +309,17 @@ Plan loadPlanString(const std::string& yaml, const std::string& path) {
 }
 
 Plan loadPlan(const std::string& path) { return loadPlanString(readTextFile(path, "plan"), path); }
+
+void overrideSimMode(Plan& plan, SimMode mode, const std::string& option) {
+  if (mode == SimMode::Kinematic && plan.options.formulation == Formulation::Full)
+    throw PlanError(plan.path + ": simulation.formulation: full: " + modeOverrideText(option, mode) +
+                    " needs the reduced formulation");
+  for (const TorquePhase& p : plan.phases)
+    if (p.law != TorquePhase::Law::Rate && mode == SimMode::Kinematic)
+      throw PlanError(plan.path + ": phase '" + p.name + "': controller '" + p.controllerName() +
+                      "' is torque-driven: it needs " + modeOverrideText(option, SimMode::Dynamic));
+  plan.options.mode = mode;
+}
 
 TorquePhase loadPhaseString(const std::string& yaml, const std::string& path, const Model& model,
                             const Eigen::VectorXd& theta_start) {

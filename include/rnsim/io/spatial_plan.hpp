@@ -16,6 +16,8 @@ namespace rnsim {
 /// else (auto) planar if its URDF is planar (urdfIsPlanar), spatial otherwise. Throws
 /// PlanError for unreadable YAML or a missing model.urdf (the full parse reports the rest).
 Backend planBackend(const std::string& path);
+/// As planBackend, for the plan text @p yaml read from @p path (relative URDF paths).
+Backend planBackendString(const std::string& yaml, const std::string& path);
 
 }  // namespace rnsim
 
@@ -47,6 +49,10 @@ Plan loadPlan(const std::string& path);
 
 /// As loadPlan, from YAML text (@p path names the source and anchors relative paths).
 Plan loadPlanString(const std::string& yaml, const std::string& path);
+
+/// Overrides @p plan's simulation mode as rnsim::overrideSimMode does for planar plans;
+/// also PlanError if the kinematic mode meets `formulation: full`.
+void overrideSimMode(Plan& plan, SimMode mode, const std::string& option);
 
 /// One phase mapping (YAML text, as in a plan's `phases`) for @p model, through the
 /// controller registry: PlanError as loadPlan. @p theta_start: the posture at the phase

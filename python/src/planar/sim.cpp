@@ -19,35 +19,26 @@ struct RunOutput {
   std::shared_ptr<const rnsim::Plan> plan;
 };
 
-void checkModes(const rnsim::Plan& plan) {
-  for (const auto& p : plan.phases)
-    if (!p.law && plan.options.mode == rnsim::SimMode::Kinematic)
-      throw rnsim::PlanError(plan.path + ": phase '" + p.name + "': controller 'torque' needs mode='dynamic'");
-}
-
 using LawMap = std::map<std::string, LawHandle>;
 
 // A copy of @p plan_in with the mode and phase laws overridden.
 std::shared_ptr<const rnsim::Plan> withOverrides(const rnsim::Plan& plan_in, const std::optional<std::string>& mode,
                                                  const LawMap& laws) {
   auto plan = std::make_shared<rnsim::Plan>(plan_in);
-  if (mode) {
-    if (*mode != "kinematic" && *mode != "dynamic")
-      throw py::value_error("mode must be 'kinematic' or 'dynamic', got '" + *mode + "'");
-    plan->options.mode = *mode == "dynamic" ? rnsim::SimMode::Dynamic : rnsim::SimMode::Kinematic;
-  }
+  const rnsim::SimMode m = mode ? rnsim::simModeFromName(*mode) : plan->options.mode;
   for (const auto& entry : laws) {
     const std::string& name = entry.first;
     auto it = std::find_if(plan->phases.begin(), plan->phases.end(), [&](const rnsim::Phase& p) { return p.name == name; });
     if (it == plan->phases.end()) throw py::key_error("controllers: no phase '" + name + "' in plan '" + plan->name + "'");
     it->law = entry.second.law;
   }
+  // the override, or the plan's own mode checked again (Plan.mode may have been set), with the laws given
+  rnsim::overrideSimMode(*plan, m, "mode");
   return plan;
 }
 
 RunOutput runPlan(const rnsim::Plan& plan_in, const std::optional<std::string>& mode, const LawMap& laws) {
   std::shared_ptr<const rnsim::Plan> plan = withOverrides(plan_in, mode, laws);
-  checkModes(*plan);
   RunOutput out;
   out.plan = plan;
   rnsim::TrajectoryColumns cols(plan->model, plan->phases);

@@ -1,6 +1,8 @@
 // rnsim._rnsim.spatial: spatial plans and runs. The GIL is released while C++ simulates;
 // Ctrl-C is polled. The result object has the planar run's attributes, so rnsim.Result
 // serves both.
+#include <optional>
+
 #include "bindings.hpp"
 
 namespace rnsim_py {
@@ -17,9 +19,11 @@ struct SpatialRunOutput {
   std::shared_ptr<const sp::Plan> plan;
 };
 
-SpatialRunOutput runSpatial(const sp::Plan& plan_in) {
+SpatialRunOutput runSpatial(const sp::Plan& plan_in, const std::optional<std::string>& mode) {
   SpatialRunOutput out;
-  out.plan = std::make_shared<sp::Plan>(plan_in);
+  auto copy = std::make_shared<sp::Plan>(plan_in);
+  if (mode) sp::overrideSimMode(*copy, rnsim::simModeFromName(*mode), "mode");  // as rnsim run --mode
+  out.plan = copy;
   const sp::Plan& plan = *out.plan;
   sp::TrajectoryColumns cols(plan.model, plan.phases);
   out.columns = cols.names();
@@ -91,7 +95,10 @@ void bindSpatialSim(py::module_& m) {
       .def_readonly("report_json", &SpatialRunOutput::report_json)
       .def_readonly("report_text", &SpatialRunOutput::report_text)
       .def("write_csv", &writeSpatialCsv, py::arg("path"));
-  m.def("_run", &runSpatial, py::arg("plan"));
+  m.def("_run", &runSpatial, py::arg("plan"), py::arg("mode") = py::none());
+  m.def("_plan_backend_text", [](const std::string& yaml, const std::string& source) {
+    return rnsim::backendName(rnsim::planBackendString(yaml, source));
+  });
   m.def("_plan_backend", [](const std::string& path) { return rnsim::planBackend(path) == rnsim::Backend::Spatial ? "spatial" : "planar"; },
         py::arg("path"));
 }
