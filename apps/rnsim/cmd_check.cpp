@@ -15,12 +15,12 @@ void setupCheck(CLI::App& app, std::function<int()>& action) {
     action = [plan_path]() -> int {
       if (rnsim::planBackend(*plan_path) == rnsim::Backend::Spatial) {
         const rnsim::spatial::Plan plan = rnsim::spatial::loadPlan(*plan_path);
+        for (const std::string& w : plan.warnings) std::cerr << "rnsim: warning: " << w << "\n";
         double total = 0;
         for (const auto& p : plan.phases) total += p.duration;
         std::cout << *plan_path << ": ok: plan '" << plan.name << "', spatial robot '" << plan.model.name << "' ("
                   << plan.model.nj() << " joints, " << plan.model.nw() << " wheels), " << plan.phases.size() << " phases, "
                   << total << " s, " << rnsim::spatial::formulationName(plan.options.formulation) << " formulation\n";
-        for (const std::string& w : plan.warnings) std::cerr << "rnsim: warning: " << w << "\n";
         for (const std::string& n : plan.notes) std::cout << "  note: " << n << "\n";
         for (const auto& p : plan.phases)
           std::cout << "  " << p.name << ": " << p.controllerName() << ", " << p.duration << " s"

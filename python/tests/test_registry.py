@@ -176,3 +176,30 @@ def test_one_mode_override_in_both_backends(paper):
         sp.run(torque, mode="kinematic")
     with pytest.raises(ValueError, match="mode must be 'kinematic' or 'dynamic'"):
         sp.run(plan, mode="fast")
+
+
+def test_column_sets(paper):
+    """Each backend's trajectory columns, declared once (issue 28 item 4): the names in
+    order, their count (planar 19 + 5 n; spatial 34 + 3 n + 3 frames + 2 wheels, which the
+    output-size check uses), and the columns that are blank (NaN) outside a goal."""
+    planar = rnsim.run({"model": {"urdf": PAPER}, "initial": {"joints_deg": [0, 30, 30]},
+                        "simulation": {"output_dt": 0.5},
+                        "phases": [{"name": "still", "duration": 1, "controller": "hold"}]})
+    j = paper.joint_names
+    assert planar.columns == (["t_s", "phase", "base_x_m", "base_y_m", "base_phi_deg", "base_w_deg_s"] +
+                              [f"{n}_deg" for n in j] + [f"{n}_rate_deg_s" for n in j] +
+                              ["ee_x_m", "ee_y_m", "ee_A_x_m", "ee_A_y_m", "ee_error_m"] + [f"tau_{n}_Nm" for n in j] +
+                              ["tau_rw_Nm", "rw_saturated", "h_w_Nms", "L_total_Nms", "L_drift_Nms", "sigma_min_m",
+                               "target_x_m", "target_y_m"] + [f"{n}_{a}_m" for n in j for a in "xy"])
+    assert len(planar.columns) == 19 + 5 * paper.nj
+    assert all(np.isnan(planar[c]).all() for c in ("ee_error_m", "target_x_m", "target_y_m"))
+    res = sp.run(str(ROOT / "models/plans/capture3d.yaml"))
+    m = sp.load_plan(str(ROOT / "models/plans/capture3d.yaml")).model
+    assert len(res.columns) == 34 + 3 * m.nj + 3 * len(m.frame_names) + 2 * m.nw
+    wheels = [w.name for w in m.wheels]
+    i = res.columns.index("com_x_m")
+    assert res.columns[i - 2 * len(wheels):i] == [f"h_{w}_Nms" for w in wheels] + [f"tau_{w}_Nm" for w in wheels]
+    assert res.columns[-6:] == ["ee_error_m", "sigma_min_m", "ee_orientation_error_deg", "target_x_m", "target_y_m",
+                                "target_z_m"]
+    unfold = res["phase"] == res.report[0]["name"]  # a joint-goal phase: no end-effector target
+    assert np.isnan(res["target_x_m"][unfold]).all() and not np.isnan(res["target_x_m"]).all()

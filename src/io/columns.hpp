@@ -93,7 +93,7 @@ struct Values {
   }
   template <typename F>
   void perAxis(const char*, std::initializer_list<const char*> suffixes, F&& value) {
-    const auto v = value(s);  // evaluated once for all its columns
+    const auto v = value(s).eval();  // evaluated once for all its columns (never an expression over a temporary)
     for (int a = 0; a < static_cast<int>(suffixes.size()); ++a) *out++ = v(a);
   }
   template <typename NameOf, typename F>

@@ -1,5 +1,5 @@
-// Internal (src/): the URDF reading shared by the planar (urdf.cpp) and the spatial
-// (urdf_spatial.cpp) loaders. Includes urdfdom; src/ only.
+// Internal (src/): the URDF reading shared by the planar (src/planar/urdf.cpp) and the spatial
+// (src/spatial/urdf.cpp) loaders. Includes urdfdom; src/ only.
 #pragma once
 
 #include <string>

@@ -1,6 +1,6 @@
 // The phase runner: a run's start checks and initial state, phase starts (payload
 // capture, law state), the CVODE loop with samples on the output grid, and the
-// per-phase reports (src/sim/metrics.cpp). The equations are in src/sim/equations.cpp.
+// per-phase reports (src/planar/metrics.cpp). The equations are in src/planar/equations.cpp.
 #include "rnsim/sim/simulator.hpp"
 #include "rnsim/sim/stall_watch.hpp"
 

@@ -1,5 +1,5 @@
 // Internal (src/ only): the `model` mapping of spatial plans and sweeps, and which backend
-// reads an input (src/spatial_plan.cpp).
+// reads an input (src/spatial/plan.cpp).
 #pragma once
 
 #include <string>

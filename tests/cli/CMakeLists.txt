@@ -64,6 +64,8 @@ bad_plan(sp_pose_quat 3 "sp_pose_quat.yaml:9:.*goal\\.quaternion: must be a unit
 bad_plan(sp_kw_position 3 "sp_kw_position.yaml:9:9: phases\\[0\\]\\.kw: kw is the orientation gain of a goal with an orientation")
 bad_plan(sp_dup_phase 3 "sp_dup_phase.yaml:5:12: phases\\[1\\]\\.name: duplicate phase name 'a'")
 bad_plan(sp_huge_output 3 "sp_huge_output.yaml:3:25: simulation\\.output_dt: the trajectory CSV would be about")
+cli_case(mode_torque 3 "torque_dynamic.yaml: phase 'push': controller 'torque' is torque-driven: it needs --mode dynamic" ${RNSIM} ${CASES}/torque_dynamic.yaml --mode kinematic -o out.csv)
+cli_case(sp_mode_full 3 "sp_full_torque.yaml: simulation\\.formulation: full: --mode kinematic needs the reduced formulation" ${RNSIM} ${CASES}/sp_full_torque.yaml --mode kinematic -o out.csv)
 cli_case(sp_mode_torque 3 "sat7_slew.yaml: phase 'slew': controller 'joint_pd' is torque-driven: it needs --mode dynamic" ${RNSIM} ${PLANS}/sat7_slew.yaml --mode kinematic -o out.csv)
 cli_case(model_sat7 0 "every joint at 0\\.5 rad .*: dimension 4 \\(n = 7, rank H~_wm = 3\\)" ${RNSIM} model ${PROJECT_SOURCE_DIR}/models/sat7.urdf)
 cli_case(model_ets_vii 0 "robot 'ets_vii' \\(spatial\\): 7 bodies, 6 moving joints" ${RNSIM} model ${PROJECT_SOURCE_DIR}/models/ets_vii.urdf)

@@ -57,13 +57,13 @@ Phase loadPhaseString(const std::string& yaml, const std::string& path, const Mo
 ///  - a warning for a transposed-Jacobian PTP target outside the accessible area (eq. 10);
 ///  - the trajectory CSV's estimated size (samples x columns) within
 ///    options.max_output_gb (PlanError otherwise: a tiny output_dt or a huge duration).
+/// Returns the warnings.
+std::vector<std::string> validatePlan(const Plan& plan);
+
 /// Overrides @p plan's simulation mode (`rnsim run --mode`, `rnsim.run(mode=...)`; the
 /// spatial backend's overrideSimMode is the same check): PlanError "PLAN: phase 'P':
 /// controller 'C' is torque-driven: it needs --mode dynamic" if a phase cannot run in
 /// @p mode. @p option names the override in the message ("--mode" or "mode").
 void overrideSimMode(Plan& plan, SimMode mode, const std::string& option);
-
-/// Returns the warnings.
-std::vector<std::string> validatePlan(const Plan& plan);
 
 }  // namespace rnsim

@@ -18,7 +18,9 @@ namespace rnsim::spatial {
 /// <frame>_x_m, <frame>_y_m, <frame>_z_m per frame, h_<wheel>_Nms..., tau_<wheel>_Nm...,
 /// com_x_m, com_y_m, com_z_m, P_x_Ns, P_y_Ns, P_z_Ns, L_x_Nms, L_y_Nms, L_z_Nms,
 /// P_drift_Ns, L_drift_Nms (|P - P0|, |L - L0| from the first sample), energy_J,
-/// quat_norm_error. As values, `phase` is the phase index.
+/// quat_norm_error, and for rate-law phases with an end-effector target (blank elsewhere)
+/// ee_error_m, sigma_min_m, ee_orientation_error_deg, target_x_m, target_y_m, target_z_m.
+/// As values, `phase` is the phase index. Declared once, in src/spatial/output.cpp.
 class TrajectoryColumns {
  public:
   TrajectoryColumns(const Model& model, const std::vector<TorquePhase>& phases);

@@ -33,10 +33,12 @@ struct Plan {
   SimOptions options;
   InitialState initial;
   std::vector<TorquePhase> phases;
+  /// What to fix (a deprecated spelling), one line each, as planar plans' warnings;
+  /// `rnsim` and `rnsim check` print them to stderr ("rnsim: warning: ...").
+  std::vector<std::string> warnings;
   /// What the parser chose for the user (e.g. `attitude_joints: auto`), one line each;
-  /// `rnsim` and `rnsim check` print them.
-  std::vector<std::string> warnings;  ///< what to fix (a deprecated spelling), one line each (as planar plans)
-  std::vector<std::string> notes;     ///< what the parser chose (e.g. attitude_joints: auto), one line each
+  /// the report and `rnsim check` print them ("note: ...").
+  std::vector<std::string> notes;
   /// Default CSV path: the plan's directory and stem with ".csv".
   std::string defaultCsvPath() const;
 };

@@ -95,11 +95,8 @@ void bindPlan(py::module_& m) {
       .def_readonly("notes", &rnsim::Plan::notes, "what the parser chose (e.g. attitude_joints: auto), one line each")
       .def_property(
           "mode", [](const rnsim::Plan& p) { return p.options.mode == rnsim::SimMode::Dynamic ? "dynamic" : "kinematic"; },
-          [](rnsim::Plan& p, const std::string& v) {
-            if (v != "kinematic" && v != "dynamic") throw py::value_error("mode must be 'kinematic' or 'dynamic', got '" + v + "'");
-            p.options.mode = v == "dynamic" ? rnsim::SimMode::Dynamic : rnsim::SimMode::Kinematic;
-          },
-          "simulation mode, 'kinematic' or 'dynamic'")
+          [](rnsim::Plan& p, const std::string& v) { p.options.mode = rnsim::simModeFromName(v); },
+          "simulation mode, 'kinematic' or 'dynamic' (run() checks that every phase can run in it)")
       .def("default_csv_path", &rnsim::Plan::defaultCsvPath, "where the CLI writes the CSV by default");
   m.def("load_plan", &rnsim::loadPlan, py::arg("path"),
         "Reads and validates a plan file: PlanError / ModelError with the CLI's FILE:LINE:COL: KEY messages.");
@@ -155,6 +152,7 @@ void bindSweep(py::module_& m) {
   py::class_<rnsim::SweepPlan>(m, "SweepPlan", "A parsed sweep file (docs/sweeps.md)")
       .def_readonly("path", &rnsim::SweepPlan::path, "the sweep file")
       .def_readonly("fingerprint", &rnsim::SweepPlan::fingerprint, "16 hex digits of the sweep file and its URDF")
+      .def_readonly("warnings", &rnsim::SweepPlan::warnings, "what to fix (a deprecated spelling), as a plan's")
       .def_property_readonly("name", [](const rnsim::SweepPlan& p) { return p.spec.name; }, "sweep name")
       .def_property_readonly(
           "model",
