@@ -41,6 +41,17 @@ auto loadModelAt(const Field& mf, Load&& load) -> decltype(load()) {
   }
 }
 
+/// `model.end_effector: {link, offset}` into @p uo, the planar or the spatial UrdfOptions
+/// (the offset has the coordinates of its own type: 2 or 3).
+template <typename Options>
+void readEndEffector(const Field& mf, Options& uo) {
+  if (!mf.has("end_effector")) return;
+  const Field ee = mf["end_effector"];
+  ee.allowOnly({"link", "offset"});
+  uo.end_effector_link = ee["link"].text();
+  if (ee.has("offset")) uo.end_effector_offset = ee["offset"].vector(static_cast<int>(uo.end_effector_offset.size()));
+}
+
 /// The `model` mapping {urdf, backend, end_effector: {link, offset}} of a planar plan or
 /// sweep: loads the URDF. Sets @p urdf_out to its path.
 inline Model parseModel(const Field& mf, const std::string& source_path, std::string& urdf_out) {
@@ -50,12 +61,7 @@ inline Model parseModel(const Field& mf, const std::string& source_path, std::st
   if (mf.has("wheels")) mf["wheels"].fail("reaction-wheel arrays are for spatial robots (model.backend: spatial)");
   urdf_out = resolveUrdfPath(mf, source_path);
   UrdfOptions uo;
-  if (mf.has("end_effector")) {
-    const Field ee = mf["end_effector"];
-    ee.allowOnly({"link", "offset"});
-    uo.end_effector_link = ee["link"].text();
-    if (ee.has("offset")) uo.end_effector_offset = ee["offset"].vector(2);
-  }
+  readEndEffector(mf, uo);
   return loadModelAt(mf, [&] { return loadUrdf(urdf_out, uo); });
 }
 

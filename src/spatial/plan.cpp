@@ -94,12 +94,7 @@ Model parseSpatialModel(const Field& mf, const std::string& source_path, std::st
   if (mf.has("backend")) mf["backend"].choice({"auto", "planar", "spatial"});
   urdf_path = resolveUrdfPath(mf, source_path);
   UrdfOptions uo;
-  if (mf.has("end_effector")) {
-    const Field ee = mf["end_effector"];
-    ee.allowOnly({"link", "offset"});
-    uo.end_effector_link = ee["link"].text();
-    if (ee.has("offset")) uo.end_effector_offset = ee["offset"].vector(3);
-  }
+  readEndEffector(mf, uo);
   Model m = loadModelAt(mf, [&] { return loadUrdf(urdf_path, uo); });
   if (m.nj() < 1) mf["urdf"].fail("the robot has no moving joint");
   if (!mf.has("wheels")) return m;
