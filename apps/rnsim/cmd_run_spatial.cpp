@@ -34,14 +34,10 @@ int runSpatialPlan(const RunOptions& opt) {
     if (csv) rep << csv->summary() << "\n";
     if (json_file) rep << "json: " << opt.json << "\n";
   }
-  bool wheel = false, goal = false;
-  for (const auto& p : res.phases) {
-    wheel = wheel || p.wheel_momentum_exceeded;
-    goal = goal || !p.goal_met;
-  }
-  if ((wheel || goal) && opt.strict) {
-    std::cerr << "rnsim: task failed (--strict): "
-              << (wheel ? "a wheel exceeded its momentum limit" : "a phase ended outside its goal tolerance") << "\n";
+  bool failed = !res.constraints_ok();  // as the planar run: a constraint violated or a goal missed
+  for (const auto& p : res.phases) failed = failed || !p.goal_met;
+  if (failed && opt.strict) {
+    std::cerr << "rnsim: task failed (--strict): a constraint was violated or a goal missed\n";
     return kTaskFailed;
   }
   return kOk;

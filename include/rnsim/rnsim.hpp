@@ -43,6 +43,7 @@
 #include "rnsim/planar/terms.hpp"
 #include "rnsim/sim/integrator.hpp"
 #include "rnsim/sim/mode.hpp"
+#include "rnsim/sim/report.hpp"
 #include "rnsim/sim/simulator.hpp"
 #include "rnsim/sim/spatial_simulator.hpp"
 #include "rnsim/sim/spatial_sweep.hpp"

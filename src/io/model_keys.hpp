@@ -1,6 +1,6 @@
 // Internal (src/ only): the input keys the plan and sweep parsers share: the `model`
-// mapping's URDF (its path, loading it with errors at the key) and the `integrator`
-// mapping. The YAML access itself is io/yaml_field.hpp.
+// mapping's URDF (its path, loading it with errors at the key), the `integrator`
+// mapping, and the plans' `joint_limits` and `constraints` (both backends). The YAML access itself is io/yaml_field.hpp.
 #pragma once
 
 #include <filesystem>
@@ -10,6 +10,7 @@
 #include "rnsim/io/urdf.hpp"
 #include "rnsim/planar/model.hpp"
 #include "rnsim/sim/integrator.hpp"
+#include "rnsim/sim/report.hpp"
 
 namespace rnsim {
 namespace yamlio {
@@ -78,6 +79,40 @@ inline void parseIntegrator(const Field& s, IntegratorOptions& o) {
   o.atol = positiveOr(s, "atol", o.atol);
   o.max_step = nonNegativeOr(s, "max_step", o.max_step);
   if (s.has("max_num_steps")) o.max_num_steps = s["max_num_steps"].wholeNumber(1, 1000000000L);
+}
+
+/// `joint_limits: {JOINT: {position_deg: [lo, hi], velocity_deg_s: v, effort: e}}` into
+/// @p m (either backend's Model): overrides of the URDF's <limit> per joint (name or
+/// number); *_deg keys are metres for prismatic joints, effort is N m or N. `.inf`
+/// removes a limit.
+template <typename AnyModel>
+void parseJointLimits(const Field& f, AnyModel& m) {
+  f.requireUniqueKeys();
+  for (auto it = f.node().begin(); it != f.node().end(); ++it) {
+    const Field key(f.file(), it->first, f.key() + "." + it->first.Scalar(), it->first.Mark());
+    const int k = jointRef(key, m);
+    const Field lim = f[it->first.Scalar()];
+    lim.allowOnly({"position_deg", "velocity_deg_s", "effort"});
+    JointLimits& l = m.bodies[m.dof_body[k]].limits;
+    const double sc = planUnitToSI(m, k);
+    if (lim.has("position_deg")) {
+      const Field pf = lim["position_deg"];
+      if (!pf.node().IsSequence() || pf.size() != 2) pf.fail("expected [lower, upper], got " + pf.shown());
+      l.lower = pf.at(0).numberOrInfinity() * sc;
+      l.upper = pf.at(1).numberOrInfinity() * sc;
+      if (!(l.lower <= l.upper)) pf.fail("lower must be <= upper");
+    }
+    if (lim.has("velocity_deg_s")) l.velocity = lim["velocity_deg_s"].positiveOrInfinity() * sc;
+    if (lim.has("effort")) l.effort = lim["effort"].positiveOrInfinity();
+  }
+}
+
+/// `constraints: {max_attitude_error_deg, max_wheel_torque}` (a plan's or a phase's) into
+/// @p c, on top of what it holds.
+inline void parseConstraints(const Field& f, TaskConstraints& c) {
+  f.allowOnly({"max_attitude_error_deg", "max_wheel_torque"});
+  c.max_attitude_deg = positiveOr(f, "max_attitude_error_deg", c.max_attitude_deg);
+  c.max_wheel_torque = positiveOr(f, "max_wheel_torque", c.max_wheel_torque);
 }
 
 }  // namespace yamlio

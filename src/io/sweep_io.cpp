@@ -413,6 +413,7 @@ void loadSpatialSweep(const Field& top, SweepPlan& sp) {
     top["model"]["urdf"].fail(e.what());
   }
   parseSweepSettings(top, *s);
+  s->stall_stop_window = nonNegativeOr(top, "stall_stop_window", s->stall_stop_window);
   s->laws = parseSweepLaws(top["laws"], s->model, sp.warnings);
   sp.starts = parseStarts(top["starts"], s->model);
   sp.targets = parseTargets(top["targets"], TargetSpace{3, 0, s->reach});
@@ -425,6 +426,7 @@ void loadSpatialSweep(const Field& top, SweepPlan& sp) {
   c.options.integrator = s->options.integrator;
   c.options.output_dt = s->options.output_dt;
   c.laws = s->laws;
+  c.stall_stop_window = s->stall_stop_window;
   sp.spatial = s;
 }
 
@@ -452,8 +454,6 @@ SweepPlan loadSweepString(const std::string& yaml, const std::string& path) {
   spec.name = top.has("name") ? top["name"].text() : fs::path(path).stem().string();
   const Field mf = top["model"];
   if (mf.node().IsMap() && modelBackend(mf, path) == Backend::Spatial) {
-    if (top.has("stall_stop_window"))
-      top["stall_stop_window"].fail("ending stalled cases early is implemented for planar sweeps only (yet)");
     loadSpatialSweep(top, sp);
   } else {
     spec.model = parseModel(mf, path, sp.urdf_path);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "rnsim/sim/simulator.hpp"
+#include "sim/phase_checks.hpp"
 
 namespace rnsim::sim {
 
@@ -19,16 +20,14 @@ class PhaseMetrics {
                      double drift_tolerance);
 
  private:
-  void limit(int joint, const char* what, double value, double bound, double t);
   void finishGoal(const Sample& last, const PlanarTerms& terms, LawWorkspace& ws, double stall_rel_tol);
-  void finishConstraints(double drift_tolerance);
 
   const Phase& phase_;
   const Model& model_;
   PhaseReport rep_;
   double phi_start_, L0_, t_prev_ = 0;
   bool first_ = true, sat_prev_ = false;
-  bool has_limits_ = false;  // any joint limit to check (none: the per-sample loop is skipped)
+  JointLimitWatch<Model> limits_;
 };
 
 }  // namespace rnsim::sim

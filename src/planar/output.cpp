@@ -25,6 +25,18 @@ std::string num(double v, int prec = 6) { return formatNumber(v, prec); }
 
 std::string jsonNum(double v) { return std::isfinite(v) ? formatNumber(v, 12) : "null"; }
 
+std::string phaseChecksJson(const PhaseChecks& p) {
+  std::string o = ", \"constraint_violated\": " + std::string(p.constraint_violated ? "true" : "false") +
+                  ", \"constraint_message\": " + jsonStr(p.constraint_message) + ", \"limit_violations\": [";
+  for (size_t j = 0; j < p.limit_violations.size(); ++j) {
+    const LimitViolation& v = p.limit_violations[j];
+    o += (j ? ", " : "") + std::string("{\"joint\": ") + jsonStr(v.joint_name) + ", \"kind\": " + jsonStr(v.kind) +
+         ", \"first_time_s\": " + jsonNum(v.first_time) + ", \"worst_si\": " + jsonNum(v.worst) +
+         ", \"limit_si\": " + jsonNum(v.limit) + "}";
+  }
+  return o + "], \"stopped_stalled\": " + (p.stopped_stalled ? "true" : "false");
+}
+
 std::string jsonStr(const std::string& s) {
   std::string o = "\"";
   for (char c : s) {
@@ -358,7 +370,7 @@ std::string formatReport(const Plan& plan, const SimResult& r) {
       o << "stall: phase '" << p.name << "' came to rest " << num(p.final_error, 4)
         << " m short of its target with |J^T dx_e| = " << num(p.final_drive, 3)
         << " (the error lies in the null space of J^T: an equilibrium of the law, not the goal)\n";
-    if (p.constraint_violated) o << "constraint violated: phase '" << p.name << "': " << p.constraint_message << "\n";
+    o << constraintLine(p.name, p);
   }
   std::snprintf(line, sizeof line, "total: %ld steps, %ld rhs evaluations, %ld error-test failures, wall %.2f ms\n",
                 r.stats.steps, r.stats.rhs_evals, r.stats.error_test_failures, r.wall_time * 1e3);
@@ -387,15 +399,7 @@ std::string reportJson(const Plan& plan, const SimResult& r, const std::string& 
       << ", \"min_sigma_m\": " << jsonNum(p.min_sigma) << ", \"momentum_drift_Nms\": " << jsonNum(p.momentum_drift)
       << ", \"momentum_scale_Nms\": " << jsonNum(p.momentum_scale)
       << ", \"steps\": " << p.steps << ", \"rhs_evals\": " << p.rhs_evals << ", \"wall_time_s\": " << jsonNum(p.wall_time)
-      << ", \"constraint_violated\": " << (p.constraint_violated ? "true" : "false")
-      << ", \"constraint_message\": " << jsonStr(p.constraint_message) << ", \"limit_violations\": [";
-    for (size_t j = 0; j < p.limit_violations.size(); ++j) {
-      const LimitViolation& v = p.limit_violations[j];
-      o << (j ? ", " : "") << "{\"joint\": " << jsonStr(v.joint_name) << ", \"kind\": " << jsonStr(v.kind)
-        << ", \"first_time_s\": " << jsonNum(v.first_time) << ", \"worst_si\": " << jsonNum(v.worst)
-        << ", \"limit_si\": " << jsonNum(v.limit) << "}";
-    }
-    o << "]}";
+      << phaseChecksJson(p) << "}";
   }
   o << "\n  ],\n  \"steps\": " << r.stats.steps << ",\n  \"rhs_evals\": " << r.stats.rhs_evals
     << ",\n  \"wall_time_s\": " << jsonNum(r.wall_time) << "\n}\n";

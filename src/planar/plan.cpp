@@ -49,30 +49,6 @@ void parsePhaseController(const Field& f, const ControllerSpec& spec, const Mode
   for (const std::string& n : built.notes) plan.notes.push_back("phase '" + ph.name + "': " + n);
 }
 
-// `joint_limits: {JOINT: {position_deg: [lo, hi], velocity_deg_s: v, effort: e}}`: overrides
-// of the URDF's <limit> per joint (name or number); *_deg keys are metres for prismatic
-// joints, effort is N m or N. `.inf` removes a limit.
-void parseJointLimits(const Field& f, Model& m) {
-  f.requireUniqueKeys();
-  for (auto it = f.node().begin(); it != f.node().end(); ++it) {
-    const Field key(f.file(), it->first, f.key() + "." + it->first.Scalar(), it->first.Mark());
-    const int k = jointRef(key, m);
-    const Field lim = f[it->first.Scalar()];
-    lim.allowOnly({"position_deg", "velocity_deg_s", "effort"});
-    JointLimits& l = m.bodies[m.dof_body[k]].limits;
-    const double sc = planUnitToSI(m, k);
-    if (lim.has("position_deg")) {
-      const Field pf = lim["position_deg"];
-      if (!pf.node().IsSequence() || pf.size() != 2) pf.fail("expected [lower, upper], got " + pf.shown());
-      l.lower = pf.at(0).numberOrInfinity() * sc;
-      l.upper = pf.at(1).numberOrInfinity() * sc;
-      if (!(l.lower <= l.upper)) pf.fail("lower must be <= upper");
-    }
-    if (lim.has("velocity_deg_s")) l.velocity = lim["velocity_deg_s"].positiveOrInfinity() * sc;
-    if (lim.has("effort")) l.effort = lim["effort"].positiveOrInfinity();
-  }
-}
-
 }  // namespace
 
 std::string Plan::defaultCsvPath() const {
@@ -107,15 +83,8 @@ void parseSimulation(const Field& s, SimOptions& o) {
   o.max_output_gb = positiveOr(s, "max_output_gb", o.max_output_gb);
 }
 
-// constraints: {max_attitude_error_deg, max_wheel_torque}, on top of @p att, @p tau
-void parseConstraints(const Field& c, double& att, double& tau) {
-  c.allowOnly({"max_attitude_error_deg", "max_wheel_torque"});
-  att = positiveOr(c, "max_attitude_error_deg", att);
-  tau = positiveOr(c, "max_wheel_torque", tau);
-}
-
 // One phase: name, duration, controller (through the registry), payload, wheel, constraints.
-Phase parsePhase(const Field& f, size_t i, Plan& plan, double max_att, double max_tau) {
+Phase parsePhase(const Field& f, size_t i, Plan& plan, const TaskConstraints& constraints) {
   f.requireMap();
   Phase ph;
   ph.name = f.has("name") ? f["name"].text() : "phase" + std::to_string(i + 1);
@@ -139,9 +108,8 @@ Phase parsePhase(const Field& f, size_t i, Plan& plan, double max_att, double ma
     ph.wheel_params.kd = nonNegativeOr(w, "kd", ph.wheel_params.kd);
     ph.wheel_params.tau_max = positiveOr(w, "tau_max", ph.wheel_params.tau_max);
   }
-  if (f.has("constraints")) parseConstraints(f["constraints"], max_att, max_tau);
-  ph.max_attitude_deg = max_att;
-  ph.max_wheel_torque = max_tau;
+  static_cast<TaskConstraints&>(ph) = constraints;
+  if (f.has("constraints")) parseConstraints(f["constraints"], ph);
   return ph;
 }
 
@@ -173,13 +141,13 @@ Plan parsePlan(const std::string& yaml, const std::string& path, const Model* gi
     plan.output_where = top["simulation"].has("output_dt") ? top["simulation"]["output_dt"].where() : "";
   }
   if (top.has("integrator")) parseIntegrator(top["integrator"], plan.options.integrator);
-  double max_att = std::numeric_limits<double>::infinity(), max_tau = std::numeric_limits<double>::infinity();
-  if (top.has("constraints")) parseConstraints(top["constraints"], max_att, max_tau);
+  TaskConstraints constraints;
+  if (top.has("constraints")) parseConstraints(top["constraints"], constraints);
   const Field phs = top["phases"];
   if (!phs.node().IsSequence() || phs.size() == 0) phs.fail("expected a non-empty list of phases, got " + phs.shown());
   std::set<std::string> names;
   for (size_t i = 0; i < phs.size(); ++i) {
-    Phase ph = parsePhase(phs.at(i), i, plan, max_att, max_tau);
+    Phase ph = parsePhase(phs.at(i), i, plan, constraints);
     if (!names.insert(ph.name).second) phs.at(i)["name"].fail("duplicate phase name '" + ph.name + "'");
     plan.phases.push_back(std::move(ph));
   }
@@ -203,8 +171,7 @@ Phase loadPhaseString(const std::string& yaml, const std::string& path, const Mo
   Plan plan;
   plan.path = path;
   plan.model = model;
-  const double inf = std::numeric_limits<double>::infinity();
-  return parsePhase(f, 0, plan, inf, inf);
+  return parsePhase(f, 0, plan, TaskConstraints());
 }
 
 Plan loadPlan(const std::string& path) { return loadPlanString(readTextFile(path, "plan"), path); }

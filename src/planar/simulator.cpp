@@ -2,7 +2,6 @@
 // capture, law state), the CVODE loop with samples on the output grid, and the
 // per-phase reports (src/planar/metrics.cpp). The equations are in src/planar/equations.cpp.
 #include "rnsim/sim/simulator.hpp"
-#include "rnsim/sim/stall_watch.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -10,6 +9,7 @@
 #include "planar/equations.hpp"
 #include "sim/output_grid.hpp"
 #include "planar/metrics.hpp"
+#include "sim/phase_checks.hpp"
 #include "rnsim/planar/momentum.hpp"
 #include "rnsim/planar/reduced.hpp"
 #include "rnsim/io/format.hpp"
@@ -121,18 +121,13 @@ PhaseReport Simulator::Impl::runPhase(const Phase& ph, int index, Integrator& in
     metrics.record(smp);
     if (on_sample) on_sample(smp);
   };
-  const bool watch = opt.stall_stop_window > 0 && ph.law && ph.law->target();
-  StallWatch stall(watch ? opt.stall_stop_window : 0, opt.stall_stop_after, ph.duration, ph.goal.tolerance,
-                   opt.stall_rel_tol, opt.output_dt);
+  sim::PhaseStop stop(opt.stop_error, ph.law && ph.law->target(), opt.stall_stop_window, opt.stall_stop_after,
+                      ph.duration, ph.goal.tolerance, opt.stall_rel_tol, opt.output_dt);
   const double t_phase = t;
-  bool stopped_stalled = false;
-  sim::integrateOnGrid(integ, t, t + ph.duration, k, opt.output_dt, y, record, [&] {
-    if (opt.stop_error > 0 && smp.ee_error < opt.stop_error) return true;
-    stopped_stalled = stall.update(smp.t - t_phase, smp.ee_error, smp.drive_ratio);
-    return stopped_stalled;
-  });
+  sim::integrateOnGrid(integ, t, t + ph.duration, k, opt.output_dt, y, record,
+                       [&] { return stop.update(smp.t - t_phase, smp.ee_error, smp.drive_ratio); });
   PhaseReport rep = metrics.finish(smp, eq.terms(), eq.workspace(), opt.stall_rel_tol, opt.momentum_drift_tolerance);
-  rep.stopped_stalled = stopped_stalled;
+  rep.stopped_stalled = stop.stopped_stalled;
   const IntegratorStats st1 = integ.stats();
   rep.steps = st1.steps - st0.steps;
   rep.rhs_evals = st1.rhs_evals - st0.rhs_evals;
@@ -175,19 +170,9 @@ SimResult Simulator::run(const Eigen::VectorXd& theta0, const Eigen::VectorXd& d
   SimResult result;
   double t = 0;
   long k = 1;
-  for (size_t i = 0; i < phases.size(); ++i) {
-    const Phase& ph = phases[i];
-    const std::string where = "phase '" + ph.name + "' at t = ";
-    try {
-      result.phases.push_back(s.runPhase(ph, static_cast<int>(i), integ, t, k, y, on_sample));
-    } catch (const ControlError& e) {
-      throw ControlError(where + formatNumber(t, 6) + " s: " + e.what());
-    } catch (const IntegrationError& e) {
-      throw IntegrationError(where + formatNumber(t, 6) + " s: " + e.what());
-    } catch (const ModelError& e) {
-      throw ModelError(where + formatNumber(t, 6) + " s: " + e.what());
-    }
-  }
+  sim::runPhases(
+      phases.size(), [&](size_t i) -> const std::string& { return phases[i].name; }, t,
+      [&](size_t i) { result.phases.push_back(s.runPhase(phases[i], static_cast<int>(i), integ, t, k, y, on_sample)); });
   started_ = false;
   result.stats = integ.stats();
   result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

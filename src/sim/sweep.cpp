@@ -74,7 +74,7 @@ CaseResult runCase(const SweepSpec& spec, const SweepCase& c) {
   opt.stop_error = spec.tolerance;  // a reached case ends at the first sample within tolerance
   opt.stall_stop_window = spec.stall_stop_window;  // a stalled one, once StallWatch says so
   opt.lean_samples = true;                         // the row below needs no torques, no L_total
-  opt.stall_stop_after = sl.params.spec && sl.params.spec->param("ramp_time") ? sl.params.number("ramp_time") : 0;
+  opt.stall_stop_after = sl.stallStopAfter();
   try {
     ph[0].law = makePtpLaw(sl, target, spec.model, c.theta0);  // a law that cannot start here: the case fails
     Simulator sim(spec.model, opt);

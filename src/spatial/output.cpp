@@ -155,10 +155,7 @@ std::string formatReport(const Plan& plan, const SimResult& r) {
         << " m, manipulability " << num(p.min_manipulability, 3) << " (minima), peak joint rate "
         << num(p.peak_joint_rate * 180 / M_PI, 3) << " deg/s\n";
   }
-  for (const PhaseReport& p : r.phases)
-    if (p.wheel_momentum_exceeded)
-      o << "wheel momentum: phase '" << p.name << "' reached |h| = " << num(p.peak_wheel_momentum, 4)
-        << " N m s, beyond a wheel's max_momentum\n";
+  for (const PhaseReport& p : r.phases) o << constraintLine(p.name, p);
   std::snprintf(line, sizeof line, "total: %ld steps, %ld rhs evaluations, %ld error-test failures, wall %.2f ms\n",
                 r.stats.steps, r.stats.rhs_evals, r.stats.error_test_failures, r.wall_time * 1e3);
   o << line;
@@ -190,12 +187,11 @@ std::string reportJson(const Plan& plan, const SimResult& r, const std::string& 
       << ", \"peak_joint_rate_deg_s\": " << n(p.peak_joint_rate * 180 / M_PI)
       << ", \"peak_wheel_torque_Nm\": " << n(p.peak_wheel_torque) << ", \"peak_wheel_momentum_Nms\": " << n(p.peak_wheel_momentum)
       << ", \"wheel_momentum_exceeded\": " << (p.wheel_momentum_exceeded ? "true" : "false")
-      << ", \"wheel_saturation_time_s\": " << n(p.wheel_saturation_time) << ", \"steps\": " << p.steps
-      << ", \"rhs_evals\": " << p.rhs_evals << ", \"wall_time_s\": " << n(p.wall_time) << "}";
+      << ", \"wheel_saturation_time_s\": " << n(p.wheel_saturation_time) << ", \"max_attitude_deg\": "
+      << n(p.max_attitude_deg) << ", \"steps\": " << p.steps << ", \"rhs_evals\": " << p.rhs_evals
+      << ", \"wall_time_s\": " << n(p.wall_time) << phaseChecksJson(p) << "}";
   }
-  bool ok = true;
-  for (const PhaseReport& p : r.phases) ok = ok && !p.wheel_momentum_exceeded && p.goal_met;
-  o << "\n  ],\n  \"constraints_ok\": " << (ok ? "true" : "false") << ",\n  \"steps\": " << r.stats.steps << ",\n  \"rhs_evals\": " << r.stats.rhs_evals << ",\n  \"wall_time_s\": "
+  o << "\n  ],\n  \"constraints_ok\": " << (r.constraints_ok() ? "true" : "false") << ",\n  \"steps\": " << r.stats.steps << ",\n  \"rhs_evals\": " << r.stats.rhs_evals << ",\n  \"wall_time_s\": "
     << n(r.wall_time) << "\n}\n";
   return o.str();
 }

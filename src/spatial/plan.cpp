@@ -131,7 +131,8 @@ void parseInitial(const Field& in, Plan& plan) {
 }
 
 void parseSimulation(const Field& s, Plan& plan) {
-  s.allowOnly({"mode", "formulation", "output_dt", "quaternion_gain", "servo_time_constant", "max_output_gb"});
+  s.allowOnly({"mode", "formulation", "output_dt", "quaternion_gain", "servo_time_constant", "momentum_drift_tolerance",
+               "max_output_gb"});
   SimOptions& o = plan.options;
   if (s.has("formulation")) o.formulation = s["formulation"].choice({"reduced", "full"}) == "full" ? Formulation::Full : Formulation::Reduced;
   o.output_dt = positiveOr(s, "output_dt", o.output_dt);
@@ -141,6 +142,7 @@ void parseSimulation(const Field& s, Plan& plan) {
   if (o.mode == SimMode::Kinematic && o.formulation == Formulation::Full)
     s["mode"].fail("the kinematic mode runs in the reduced formulation only (formulation: reduced)");
   o.max_output_gb = positiveOr(s, "max_output_gb", o.max_output_gb);
+  o.momentum_drift_tolerance = positiveOr(s, "momentum_drift_tolerance", o.momentum_drift_tolerance);
 }
 
 // payload: {mass, frame, com, inertia: [ixx, iyy, izz, ixy, ixz, iyz]}
@@ -212,7 +214,7 @@ struct Messages {
 // The phase's controller through the registry into @p ph.
 void parseController(const Field& f, const ControllerSpec& spec, const Model& m, const Eigen::VectorXd& theta_start,
                      TorquePhase& ph, Messages& out) {
-  std::vector<std::string> common = {"name", "duration", "controller", "wheel_torques_Nm", "payload"};
+  std::vector<std::string> common = {"name", "duration", "controller", "wheel_torques_Nm", "payload", "constraints"};
   if (spec.uses_wheel) common.push_back("wheel");
   GoalTolerance tol;
   const ControllerParams p = readPhaseController(f, spec, m, common, ph.duration, theta_start, tol);
@@ -238,16 +240,19 @@ void parseController(const Field& f, const ControllerSpec& spec, const Model& m,
   }
 }
 
-// @p theta_start: the posture at the phase start if known (the first phase), else empty.
+// @p theta_start: the posture at the phase start if known (the first phase), else empty;
+// @p constraints: the plan's (a phase's `constraints` adds to them).
 TorquePhase parsePhase(const Field& f, size_t i, const Model& m, const Eigen::VectorXd& theta_start,
-                       Messages& out) {
+                       const TaskConstraints& constraints, Messages& out) {
   f.requireMap();
   TorquePhase ph;
+  static_cast<TaskConstraints&>(ph) = constraints;
   ph.name = f.has("name") ? f["name"].text() : "phase" + std::to_string(i + 1);
   ph.duration = f["duration"].positive();
   parseController(f, phaseController(f, Backend::Spatial), m, theta_start, ph, out);
   if (f.has("wheel_torques_Nm")) ph.wheel_torque = f["wheel_torques_Nm"].vector(m.nw());
   if (f.has("payload")) ph.payload = parsePayload(f["payload"], m);
+  if (f.has("constraints")) parseConstraints(f["constraints"], ph);
   return ph;
 }
 
@@ -265,11 +270,12 @@ Plan loadPlanString(const std::string& yaml, const std::string& path) {
   const YAML::Node root = parseYaml(yaml, path);
   const Field top(path, root, "", root.Mark());
   if (!root.IsMap()) top.fail("a plan must be a mapping with keys model, initial, phases, ...");
-  top.allowOnly({"name", "model", "initial", "simulation", "integrator", "phases"});
+  top.allowOnly({"name", "model", "initial", "simulation", "integrator", "constraints", "joint_limits", "phases"});
   Plan plan;
   plan.path = path;
   plan.name = top.has("name") ? top["name"].text() : fs::path(path).stem().string();
   plan.model = parseSpatialModel(top["model"], plan.path, plan.urdf_path, plan.wheels_path);
+  if (top.has("joint_limits")) parseJointLimits(top["joint_limits"], plan.model);
   parseInitial(top["initial"], plan);
   if (top.has("simulation")) parseSimulation(top["simulation"], plan);
   if (top.has("integrator")) parseIntegrator(top["integrator"], plan.options.integrator);
@@ -278,9 +284,11 @@ Plan loadPlanString(const std::string& yaml, const std::string& path) {
   double total = 0;
   std::set<std::string> names;
   Messages messages;
+  TaskConstraints constraints;
+  if (top.has("constraints")) parseConstraints(top["constraints"], constraints);
   for (size_t i = 0; i < phs.size(); ++i) {
-    plan.phases.push_back(
-        parsePhase(phs.at(i), i, plan.model, i == 0 ? plan.initial.theta : Eigen::VectorXd(), messages));
+    plan.phases.push_back(parsePhase(phs.at(i), i, plan.model, i == 0 ? plan.initial.theta : Eigen::VectorXd(),
+                                     constraints, messages));
     if (plan.phases.back().law != TorquePhase::Law::Rate && plan.options.mode == SimMode::Kinematic)
       phs.at(i)["controller"].fail("'" + plan.phases.back().controllerName() +
                                    "' is torque-driven: it needs simulation.mode: dynamic (the kinematic mode takes rate laws only)");
@@ -325,7 +333,7 @@ TorquePhase loadPhaseString(const std::string& yaml, const std::string& path, co
     f.fail("the start posture has " + std::to_string(theta_start.size()) + " values, the robot " +
            std::to_string(model.nj()) + " joints");
   Messages messages;
-  return parsePhase(f, 0, model, theta_start, messages);
+  return parsePhase(f, 0, model, theta_start, TaskConstraints(), messages);
 }
 
 }  // namespace rnsim::spatial

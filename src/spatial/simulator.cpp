@@ -5,6 +5,7 @@
 #include <type_traits>
 
 #include "sim/output_grid.hpp"
+#include "sim/phase_checks.hpp"
 #include "rnsim/control/quintic.hpp"
 #include "rnsim/io/format.hpp"
 #include "rnsim/control/diagnostics.hpp"
@@ -72,6 +73,7 @@ struct Simulator::Impl {
   Eigen::Vector3d L0 = Eigen::Vector3d::Zero(), wb_kin = Eigen::Vector3d::Zero();
   // three-axis wheel attitude control: the attitude held, the wheel axes (3 x nw)
   Eigen::Matrix3d R_hold = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d R_run = Eigen::Matrix3d::Identity();  // the base attitude at t = 0 (the attitude constraint's reference)
   Eigen::Matrix3Xd A;
   bool wheel_saturated = false;
   Eigen::VectorXd h_null, h_kin;  // kinematic mode: the wheels' momentum outside A's row space, and h
@@ -139,6 +141,7 @@ struct Simulator::Impl {
   Sample sample(double t, const Eigen::Ref<const Eigen::VectorXd>& y);
   void taskFigures(const Eigen::Ref<const Eigen::VectorXd>& y, Sample& s);
   void finishTarget(const TorquePhase& ph, const Eigen::VectorXd& y, PhaseReport& r);
+  void finishChecks(const TorquePhase& ph, PhaseReport& r, const sim::JointLimitWatch<Model>& limits) const;
   PhaseReport runPhase(const TorquePhase& ph, int index, Integrator& integ, double& t, long& k, Eigen::VectorXd& y,
                        const std::function<void(const Sample&)>& on_sample, const Sample& first);
 };
@@ -391,6 +394,7 @@ void Simulator::Impl::taskFigures(const Eigen::Ref<const Eigen::VectorXd>& y, Sa
     const auto& J = slot.law->taskJacobian(tt, slot.ws);
     s.sigma_min = smallestSingularValue<D>(J);
     s.manipulability = manipulability<D>(J);
+    s.drive_ratio = driveRatio(J, e);
   });
 }
 
@@ -451,7 +455,9 @@ PhaseReport Simulator::Impl::runPhase(const TorquePhase& ph, int index, Integrat
   double E0 = 0;
   Eigen::Vector3d com0 = Eigen::Vector3d::Zero();
   bool started = false;
-  double ee_error = std::numeric_limits<double>::infinity();
+  double ee_error = std::numeric_limits<double>::infinity(), drive_ratio = std::numeric_limits<double>::quiet_NaN();
+  double t_sample = t;
+  const sim::JointLimitWatch<Model> limits(model);
   auto record = [&](double tt) {
     Sample s = sample(tt, y);
     s.phase = index;
@@ -462,6 +468,7 @@ PhaseReport Simulator::Impl::runPhase(const TorquePhase& ph, int index, Integrat
     }
     const Eigen::Matrix3d R = quaternionToMatrix<double>(s.quaternion);
     r.max_attitude_change_deg = std::max(r.max_attitude_change_deg, matrixToRotationVector<double>(R0.transpose() * R).norm() * 180 / M_PI);
+    r.max_attitude_deg = std::max(r.max_attitude_deg, matrixToRotationVector<double>(R_run.transpose() * R).norm() * 180 / M_PI);
     r.max_P_drift = std::max(r.max_P_drift, (s.P - first.P).norm());
     r.max_L_drift = std::max(r.max_L_drift, (s.L - first.L).norm());
     r.max_com_drift = std::max(r.max_com_drift, (s.com - com0).norm());
@@ -483,21 +490,35 @@ PhaseReport Simulator::Impl::runPhase(const TorquePhase& ph, int index, Integrat
     if (!std::isnan(s.manipulability))
       r.min_manipulability = std::isnan(r.min_manipulability) ? s.manipulability : std::min(r.min_manipulability, s.manipulability);
     if (!std::isnan(s.ee_error)) ee_error = s.ee_error;
+    drive_ratio = s.drive_ratio;
+    t_sample = tt;
+    limits.record(s.t, s.theta, s.dtheta, s.tau, r.limit_violations);
     for (int j = 0; j < L.n; ++j)
       if (model.bodies[model.dof_body[j]].joint == JointType::Revolute)
         r.peak_joint_rate = std::max(r.peak_joint_rate, std::abs(s.dtheta(j)));
     if (on_sample) on_sample(s);
   };
+  sim::PhaseStop stop(opt.stop_error, ph.hasTarget(), opt.stall_stop_window, opt.stall_stop_after, ph.duration,
+                      ph.goal_tolerance, opt.stall_rel_tol, opt.output_dt);
   sim::integrateOnGrid(integ, t, t + ph.duration, k, opt.output_dt, y, record,
-                       [&] { return opt.stop_error > 0 && ee_error < opt.stop_error; });
+                       [&] { return stop.update(t_sample - r.t_start, ee_error, drive_ratio); });
   r.t_end = t;
+  r.stopped_stalled = stop.stopped_stalled;
   if (kinematic()) setKinematicVelocities(t, y);  // what the next phase (and a capture) starts from
   if (ph.hasTarget()) finishTarget(ph, y, r);
+  finishChecks(ph, r, limits);
   const IntegratorStats st1 = integ.stats();
   r.steps = st1.steps - st0.steps;
   r.rhs_evals = st1.rhs_evals - st0.rhs_evals;
   r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
   return r;
+}
+
+// The checks both backends make (sim/phase_checks.hpp) and the wheels' momentum limits.
+void Simulator::Impl::finishChecks(const TorquePhase& ph, PhaseReport& r, const sim::JointLimitWatch<Model>& limits) const {
+  sim::finishChecks(r, ph, r.peak_wheel_torque, r.max_L_drift, r.momentum_scale, opt.momentum_drift_tolerance, limits);
+  if (r.wheel_momentum_exceeded)
+    r.violate("peak |h| " + formatNumber(r.peak_wheel_momentum, 6) + " N m s beyond a wheel's max_momentum");
 }
 
 // The end of a phase with an end-effector target: reached, or stalled (isStalled; pose
@@ -590,22 +611,16 @@ SimResult Simulator::run(const InitialState& initial, const std::vector<TorquePh
   s.t0 = 0;
   s.state(y);  // the angular momentum the kinematic mode keeps: that of the initial state
   s.L0 = centroidalMomentum(s.model, *s.data, y.tail(s.L.nw)).tail<3>();
+  s.R_run = quaternionToMatrix<double>(y.segment<4>(s.L.quat()));
   s.startLaw(phases[0], y);
   if (s.kinematic()) s.setKinematicVelocities(0.0, y);
   const Sample first = s.sample(0.0, y);
   SimResult res;
   double t = 0;
   long k = 1;
-  for (size_t i = 0; i < phases.size(); ++i) {
-    const std::string where = "phase '" + phases[i].name + "' at t = ";
-    try {
-      res.phases.push_back(s.runPhase(phases[i], static_cast<int>(i), integ, t, k, y, on_sample, first));
-    } catch (const IntegrationError& e) {
-      throw IntegrationError(where + formatNumber(t, 6) + " s: " + e.what());
-    } catch (const ModelError& e) {
-      throw ModelError(where + formatNumber(t, 6) + " s: " + e.what());
-    }
-  }
+  sim::runPhases(
+      phases.size(), [&](size_t i) -> const std::string& { return phases[i].name; }, t,
+      [&](size_t i) { res.phases.push_back(s.runPhase(phases[i], static_cast<int>(i), integ, t, k, y, on_sample, first)); });
   res.stats = integ.stats();
   res.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
   return res;

@@ -23,6 +23,8 @@ CaseResult runCase(const SweepSpec& spec, const SweepCase& c) {
   ph[0].goal_tolerance = spec.tolerance;
   SimOptions opt = spec.options;
   opt.stop_error = spec.tolerance;  // a reached case ends at the first sample within tolerance
+  opt.stall_stop_window = spec.stall_stop_window;  // a stalled one, once StallWatch says so
+  opt.stall_stop_after = sl.stallStopAfter();
   try {
     if (c.target_A.size() != 3) throw ModelError("spatial::runCase: a spatial sweep's target has 3 coordinates");
     EndEffectorTarget target;

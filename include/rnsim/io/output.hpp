@@ -93,6 +93,17 @@ std::string jsonNum(double v);
 /// @p s as a JSON string (quoted, escaped).
 std::string jsonStr(const std::string& s);
 
+/// What a phase's checks found (either backend's PhaseReport) as JSON fields, each
+/// preceded by ", ": constraint_violated, constraint_message, limit_violations,
+/// stopped_stalled.
+std::string phaseChecksJson(const PhaseChecks& p);
+
+/// The report's line for phase @p name's violated constraints ("constraint violated:
+/// phase 'NAME': ...\n"; empty if none).
+inline std::string constraintLine(const std::string& name, const PhaseChecks& p) {
+  return p.constraint_violated ? "constraint violated: phase '" + name + "': " + p.constraint_message + "\n" : "";
+}
+
 /// Human-readable per-phase report (a fixed-width table and notes).
 std::string formatReport(const Plan& plan, const SimResult& result);
 

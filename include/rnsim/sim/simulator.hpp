@@ -20,6 +20,7 @@
 #include "rnsim/math/dual.hpp"
 #include "rnsim/sim/integrator.hpp"
 #include "rnsim/sim/mode.hpp"
+#include "rnsim/sim/report.hpp"
 
 namespace rnsim {
 
@@ -32,8 +33,8 @@ struct PhaseGoal {
   double tolerance = 1e-3;         ///< [m] or [rad]
 };
 
-/// One phase of a plan.
-struct Phase {
+/// One phase of a plan (with its task constraints: TaskConstraints, rnsim/sim/report.hpp).
+struct Phase : TaskConstraints {
   std::string name;
   double duration = 0;                 ///< [s], > 0
   std::shared_ptr<const RateLaw> law;  ///< joint-rate command; null: open-loop torque
@@ -42,10 +43,6 @@ struct Phase {
   WheelParams wheel_params;
   double payload_mass = 0;             ///< point mass added at the end-effector at the start [kg]
   PhaseGoal goal;
-  /// Task constraint: max |base attitude change| allowed [deg] (infinity: none).
-  double max_attitude_deg = std::numeric_limits<double>::infinity();
-  /// Task constraint: max |tau_RW| allowed [N m] (infinity: none).
-  double max_wheel_torque = std::numeric_limits<double>::infinity();
 };
 
 /// Simulation settings.
@@ -102,21 +99,11 @@ struct Sample {
   double drive_ratio = std::numeric_limits<double>::quiet_NaN();
 };
 
-/// A joint limit (URDF <limit> or the plan's joint_limits) exceeded in a phase.
-struct LimitViolation {
-  int joint = 0;            ///< 0-based joint index
-  std::string joint_name;
-  std::string kind;         ///< "position", "velocity" or "effort"
-  double first_time = 0;    ///< first sample beyond the limit [s]
-  double worst = 0;         ///< the value furthest beyond it (SI: rad, rad/s, N m or m, m/s, N)
-  double limit = 0;         ///< the bound it crossed (SI)
-};
-
-/// Per-phase figures.
-struct PhaseReport {
+/// Per-phase figures (with what the checks found: PhaseChecks, rnsim/sim/report.hpp:
+/// max_attitude_deg = max |phi_b - phi_b(0)|, constraints, joint limits, stopped_stalled).
+struct PhaseReport : PhaseChecks {
   std::string name, controller;
   double t_start = 0, t_end = 0;
-  double max_attitude_deg = 0;        ///< max |phi_b - phi_b(0)| over the phase [deg]
   double max_attitude_change_deg = 0; ///< max |phi_b - phi_b(phase start)| [deg]
   double peak_wheel_torque = 0;       ///< max |tau_RW| [N m]
   double time_saturated = 0;          ///< time with the wheel at its limit [s] (sampled)
@@ -124,16 +111,12 @@ struct PhaseReport {
   std::string error_unit;             ///< "m", "rad" or ""
   bool has_goal = false, goal_met = false, stalled = false;
   double final_drive = 0;             ///< |J^T dx_e| at the end (stall measure)
-  bool stopped_stalled = false;       ///< ended early by SimOptions::stall_stop_window
   double min_abs_last_joint_deg = 0;  ///< min |theta_n| wrapped to [-180, 180] (theta_3 for the paper) [deg]
   double min_sigma = 0;               ///< min smallest singular value [m]
   double momentum_drift = 0;          ///< max |L_total - L_total(0)| [N m s]
   double momentum_scale = 0;          ///< max Sample::L_scale over the phase [N m s]
   long steps = 0, rhs_evals = 0;
   double wall_time = 0;               ///< [s]
-  bool constraint_violated = false;   ///< a task constraint or a joint limit was exceeded
-  std::string constraint_message;
-  std::vector<LimitViolation> limit_violations;  ///< one per joint and kind, in order of first time
 };
 
 /// Result of a run.

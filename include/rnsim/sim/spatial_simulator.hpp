@@ -25,6 +25,7 @@
 #include "rnsim/control/wheel.hpp"
 #include "rnsim/sim/integrator.hpp"
 #include "rnsim/sim/mode.hpp"
+#include "rnsim/sim/report.hpp"
 #include "rnsim/spatial/model.hpp"
 
 namespace rnsim::spatial {
@@ -44,8 +45,9 @@ struct Payload {
 };
 
 /// One phase: a joint torque law (open loop, joint PD, or the servo of a reactionless rate
-/// law) and the wheels' motor torques.
-struct TorquePhase {
+/// law) and the wheels' motor torques, with its task constraints (TaskConstraints,
+/// rnsim/sim/report.hpp).
+struct TorquePhase : TaskConstraints {
   /// OpenLoop: tau = torque. JointPd: PD on a quintic reference. Rate: the joints follow
   /// the rate law's command through the servo of CONVENTIONS.md (joint accelerations
   /// d/dt(cmd) + (cmd - theta_dot) / T_s, the feed-forward exact from a Dual evaluation of
@@ -103,6 +105,16 @@ struct SimOptions {
   /// If > 0: a rate-law phase with an end-effector target ends early at the first sample
   /// whose error is below this [m] (sweeps stop a converged case there).
   double stop_error = 0;
+  /// If > 0: a rate-law phase with an end-effector target ends early as stalled once it
+  /// has met the stall test for this long [s] without progress (StallWatch,
+  /// rnsim/sim/stall_watch.hpp; sweeps' `stall_stop_window`), as planar SimOptions.
+  double stall_stop_window = 0;
+  /// Phase time before which StallWatch never ends a phase [s] (the law's ramp).
+  double stall_stop_after = 0;
+  /// A phase whose angular momentum drifts by more than this fraction of the system's
+  /// momentum scale (PhaseReport::momentum_scale, plus 1e-9 N m s) violates a constraint:
+  /// the integration is not to be trusted (tighten rtol). As planar SimOptions.
+  double momentum_drift_tolerance = 1e-6;
   /// Largest trajectory CSV a plan may ask for [GB] (simulation.max_output_gb; checked
   /// when the plan is read, as planar SimOptions::max_output_gb).
   double max_output_gb = 4;
@@ -144,10 +156,16 @@ struct Sample {
   /// at this sample) [m]; NaN without a target.
   Eigen::Vector3d target = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   double momentum_scale = 0;  ///< sum over bodies of |I w| + |m (c - g) x cdot| + sum |h_k| [N m s] (drift reference)
+  /// The law's drive ratio |J^T dx| / (sqrt(trace J J^T) |dx|) (its task Jacobian J and
+  /// error dx, metres and radians; the stall measure of isStalled); NaN without a target.
+  double drive_ratio = std::numeric_limits<double>::quiet_NaN();
 };
 
-/// Per-phase figures.
-struct PhaseReport {
+/// Per-phase figures (with what the checks found: PhaseChecks, rnsim/sim/report.hpp:
+/// max_attitude_deg = the base's largest rotation angle from its attitude at t = 0, the
+/// task constraints, joint limits, the momentum drift and the wheels' momentum limits,
+/// stopped_stalled).
+struct PhaseReport : PhaseChecks {
   std::string name, controller;
   double t_start = 0, t_end = 0;
   double max_attitude_change_deg = 0;  ///< max rotation angle of the base from its phase-start attitude [deg]
@@ -183,11 +201,18 @@ struct SimResult {
   std::vector<PhaseReport> phases;
   IntegratorStats stats;
   double wall_time = 0;
+  /// No phase violated a constraint (PhaseReport::constraint_violated).
+  bool constraints_ok() const {
+    for (const auto& p : phases)
+      if (p.constraint_violated) return false;
+    return true;
+  }
 };
 
 /// Runs a sequence of torque phases. Samples go to a callback at every multiple of
 /// output_dt and at each phase's start and end. Errors (IntegrationError, ModelError,
-/// ArgumentError for inputs of the wrong size) are prefixed with the phase and time.
+/// ControlError from a law) are prefixed with the phase and time; inputs of the wrong
+/// size throw ArgumentError.
 class Simulator {
  public:
   Simulator(Model model, SimOptions options);

@@ -48,6 +48,9 @@ struct SweepSpec {
   double time_limit = 60;   ///< [s]
   double tolerance = 1e-3;  ///< success: final error below this [m]
   double reach = 0;         ///< full reach from joint 1 (chainReach) [m]
+  /// SimOptions::stall_stop_window of every case [s] (0: each case runs to its time limit
+  /// unless it reaches); the wait before it is the law's ramp_time. As the planar SweepSpec.
+  double stall_stop_window = 0;
 };
 
 /// Inside when |target_A| < reach, else OutsideReach (a spatial sweep has no eq. (10) disc).
@@ -55,8 +58,8 @@ Region classifyTarget(const SweepSpec& spec, const Eigen::Vector3d& target_A);
 
 /// Simulates one case (thread-safe: builds its own simulator): one rate-law phase of
 /// time_limit from the start posture at rest, ended at the first sample within the
-/// tolerance; stalled when the law's drive J^T dx vanishes short of the target
-/// (PhaseReport::stalled). max_attitude_deg is the base's largest rotation angle from its
+/// tolerance (or, with stall_stop_window, once StallWatch calls it stalled); stalled when
+/// the law's drive J^T dx vanishes short of the target (PhaseReport::stalled). max_attitude_deg is the base's largest rotation angle from its
 /// start attitude; a law or model error gives Outcome::Failed with the message.
 CaseResult runCase(const SweepSpec& spec, const SweepCase& c);
 

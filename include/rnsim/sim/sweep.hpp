@@ -19,6 +19,9 @@ namespace rnsim {
 struct SweepLaw {
   std::string kind = "split_ptp";  ///< registry name, e.g. "split_ptp" (eq. 8), "far_transpose" (eq. 6)
   ControllerParams params;         ///< its keys; unset keys take the registry's defaults
+  /// The phase time before which a sweep's StallWatch never ends a case [s]: the law's
+  /// ramp_time (0 without one). Both backends' runCase.
+  double stallStopAfter() const { return params.spec && params.spec->param("ramp_time") ? params.number("ramp_time") : 0; }
 };
 
 /// The phase law for @p law driving to @p target on @p model (planar: D = 2, or

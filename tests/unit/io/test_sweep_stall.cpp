@@ -1,12 +1,14 @@
-// Ending stalled sweep cases early (StallWatch, SimOptions::stall_stop_window) and the
-// lean samples of sweeps (SimOptions::lean_samples).
+// Ending stalled sweep cases early (StallWatch, SimOptions::stall_stop_window; both
+// backends) and the lean samples of sweeps (SimOptions::lean_samples).
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "rnsim/io/plan.hpp"
+#include "rnsim/io/spatial_plan.hpp"
 #include "rnsim/io/sweep.hpp"
 #include "rnsim/sim/simulator.hpp"
+#include "rnsim/sim/spatial_simulator.hpp"
 #include "rnsim/sim/stall_watch.hpp"
 
 using namespace rnsim;
@@ -142,10 +144,37 @@ TEST(StallWatch, SweepFilesTakeTheWindowAndRefuseBadValues) {
   const std::string spatial =
       "model: {urdf: ../sat7.urdf}\nstall_stop_window: 1\nlaws: [{controller: far_transpose}]\n"
       "starts: {random: {count: 2}}\ntargets: {random: {count: 2}}\n";
-  try {
-    loadSweepString(spatial, path);
-    FAIL() << "a spatial sweep accepted stall_stop_window";
-  } catch (const PlanError& e) {
-    EXPECT_NE(std::string(e.what()).find("planar sweeps only"), std::string::npos) << e.what();
-  }
+  const SweepPlan sp = loadSweepString(spatial, path);  // spatial sweeps take it too
+  ASSERT_TRUE(sp.spatial);
+  EXPECT_EQ(sp.spatial->stall_stop_window, 1);
+  EXPECT_EQ(sp.spec.stall_stop_window, 1);  // what the CSV's fingerprint and the summary read
+}
+
+// The stall plan's task on the planar robot read by the spatial backend (its far_transpose
+// stalls 0.261 m short, as the planar one does): the spatial phase runner's StallWatch ends
+// it early as stalled, with the same verdict, as the planar runner does.
+TEST(StallWatch, ASpatialPhaseEndsEarlyWithTheSameVerdict) {
+  const spatial::Plan p = spatial::loadPlanString(
+      "model: {urdf: ../paper_3r.urdf, backend: spatial}\ninitial: {joints_deg: [61.794, 33.501, 61.393]}\n"
+      "simulation: {mode: kinematic, output_dt: 0.05}\nintegrator: {method: bdf, rtol: 1.0e-10, atol: 1.0e-12}\n"
+      "phases:\n  - {name: ptp, duration: 60, controller: far_transpose, kv: 10, ramp_time: 2,\n"
+      "     goal: {ee: [1.2387, -0.7667, 0], frame: A, tolerance: 0.001}}\n",
+      RNSIM_MODELS_DIR "/plans/inline.yaml");
+  auto run = [&](double window) {
+    spatial::SimOptions o = p.options;
+    o.stall_stop_window = window;
+    o.stall_stop_after = 2.0;
+    spatial::Simulator sim(p.model, o);
+    return sim.run(p.initial, p.phases).phases[0];
+  };
+  const spatial::PhaseReport full = run(0), early = run(1.0);
+  ASSERT_TRUE(full.stalled);
+  EXPECT_FALSE(full.stopped_stalled);
+  EXPECT_DOUBLE_EQ(full.t_end, 60);
+  EXPECT_TRUE(early.stalled);
+  EXPECT_TRUE(early.stopped_stalled);
+  EXPECT_FALSE(early.goal_met);
+  EXPECT_LT(early.t_end, 30) << "stopped at " << early.t_end << " s";
+  EXPECT_LT(early.steps, full.steps);
+  EXPECT_LT(early.final_ee_error - full.final_ee_error, 0.1 * (early.final_ee_error - 1e-3));
 }
