@@ -33,7 +33,11 @@ rnsim_unit_test(test_algorithm unit/planar/test_dynamics.cpp unit/planar/test_re
 if(NOT RNSIM_SANITIZE)
   rnsim_unit_test(test_no_alloc unit/planar/test_no_alloc.cpp)
 endif()
-rnsim_unit_test(test_float unit/planar/test_float.cpp)
+# The float instantiations: sanitized builds leave them out (38 s of CPU under ASan for the
+# same templates the sanitized tests run in double and Dual).
+if(NOT RNSIM_SANITIZE)
+  rnsim_unit_test(test_float unit/planar/test_float.cpp)
+endif()
 # The headers alone (rnsim::core, no compiled instances) and a scalar the library does not
 # compile (long double). Sanitized builds leave it out: it runs the templates the sanitized
 # tests already run through rnsim::instances, and instantiating them all again under ASan
@@ -45,7 +49,7 @@ if(NOT RNSIM_SANITIZE)
 endif()
 # GCC 12 reports a false -Wstringop-overread inside Eigen's vectorized float assignment
 # (a 16-byte packet over a 12-byte Vector3f, guarded at run time); keep the build quiet.
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND TARGET test_float)
   target_compile_options(test_float PRIVATE -Wno-stringop-overread)
 endif()
 rnsim_unit_test(test_integration unit/sim/test_integration.cpp)

@@ -1,12 +1,89 @@
-// `rnsim run PLAN.yaml`: simulate, write the CSV, print the per-phase report.
+// `rnsim run PLAN.yaml`: simulate, write the CSV, print the per-phase report; one driver
+// (runPlan) for both backends.
 #include <memory>
 
 #include "commands.hpp"
 #include "rnsim/io/output.hpp"
 #include "rnsim/io/plan.hpp"
+#include "rnsim/io/spatial_output.hpp"
 #include "rnsim/io/spatial_plan.hpp"
 
 namespace rnsim_cli {
+
+namespace {
+
+// What the one run driver (runPlan) needs of a backend: its plan, columns and CSV writer,
+// the inputs an output may not replace, the simulation, and what a missed goal is.
+struct PlanarRun {
+  using Plan = rnsim::Plan;
+  using File = TrajectoryFile<rnsim::TrajectoryColumns, rnsim::CsvWriter>;
+  static Plan load(const std::string& path) { return rnsim::loadPlan(path); }
+  static std::vector<std::string> inputs(const Plan& p) { return {p.urdf_path}; }
+  template <class OnSample>
+  static rnsim::SimResult simulate(const Plan& p, OnSample&& on_sample) {
+    rnsim::Simulator sim(p.model, p.options);
+    return sim.run(p.theta0, p.dtheta0, p.phases, on_sample);
+  }
+  static bool goalMissed(const rnsim::PhaseReport& r) { return r.has_goal && !r.goal_met; }
+};
+
+struct SpatialRun {
+  using Plan = rnsim::spatial::Plan;
+  using File = TrajectoryFile<rnsim::spatial::TrajectoryColumns, rnsim::spatial::CsvWriter>;
+  static Plan load(const std::string& path) { return rnsim::spatial::loadPlan(path); }
+  static std::vector<std::string> inputs(const Plan& p) {
+    std::vector<std::string> in{p.urdf_path};
+    if (!p.wheels_path.empty()) in.push_back(p.wheels_path);
+    return in;
+  }
+  template <class OnSample>
+  static rnsim::spatial::SimResult simulate(const Plan& p, OnSample&& on_sample) {
+    rnsim::spatial::Simulator sim(p.model, p.options);
+    return sim.run(p.initial, p.phases, on_sample);
+  }
+  static bool goalMissed(const rnsim::spatial::PhaseReport& r) { return !r.goal_met; }
+};
+
+// `rnsim run` for a plan of backend B: load (with the --mode override), warnings and notes
+// to stderr, the trajectory file and the JSON report committed atomically, the report
+// table, exit 5 under --strict when a constraint is violated or a goal missed.
+template <class B>
+int runPlan(const RunOptions& opt) {
+  typename B::Plan plan = B::load(opt.plan);
+  if (!opt.mode.empty()) overrideSimMode(plan, rnsim::simModeFromName(opt.mode), "--mode");
+  for (const std::string& w : plan.warnings) std::cerr << "rnsim: warning: " << w << "\n";
+  for (const std::string& n : plan.notes) std::cerr << "rnsim: note: " << n << "\n";
+  rnsim::protectInput(opt.plan);  // no output may replace an input of the run
+  for (const std::string& in : B::inputs(plan)) rnsim::protectInput(in);
+  const std::string csv_path = opt.csv.empty() ? plan.defaultCsvPath() : opt.csv;
+  std::unique_ptr<typename B::File> csv;
+  if (!opt.no_csv) csv = std::make_unique<typename B::File>(csv_path, plan.model, plan.phases);
+  std::unique_ptr<rnsim::AtomicFile> json_file;
+  if (!opt.json.empty()) json_file = std::make_unique<rnsim::AtomicFile>(opt.json);
+  const auto res = B::simulate(plan, [&](const auto& s) {
+    if (csv) csv->write(s);
+  });
+  if (csv) csv->commit();
+  if (json_file) {
+    json_file->write(reportJson(plan, res, opt.no_csv ? "" : csv_path));
+    json_file->commit();
+  }
+  if (!opt.quiet) {  // to stderr when an output goes to standard output
+    std::ostream& rep = (csv && csv_path == "-") || opt.json == "-" ? std::cerr : std::cout;
+    rep << formatReport(plan, res);
+    if (csv) rep << csv->summary() << "\n";
+    if (json_file) rep << "json: " << opt.json << "\n";
+  }
+  bool failed = !res.constraints_ok();
+  for (const auto& p : res.phases) failed = failed || B::goalMissed(p);
+  if (failed && opt.strict) {
+    std::cerr << "rnsim: task failed (--strict): a constraint was violated or a goal missed\n";
+    return kTaskFailed;
+  }
+  return kOk;
+}
+
+}  // namespace
 
 void setupRun(CLI::App& app, std::function<int()>& action) {
   auto opt = std::make_shared<RunOptions>();
@@ -24,40 +101,7 @@ void setupRun(CLI::App& app, std::function<int()>& action) {
   run->add_flag("-q,--quiet", opt->quiet, "Do not print the report table (warnings and errors still go to stderr)");
   run->callback([&action, opt] {
     action = [opt]() -> int {
-      if (rnsim::planBackend(opt->plan) == rnsim::Backend::Spatial) return runSpatialPlan(*opt);
-      rnsim::Plan plan = rnsim::loadPlan(opt->plan);
-      if (!opt->mode.empty()) rnsim::overrideSimMode(plan, rnsim::simModeFromName(opt->mode), "--mode");
-      for (const std::string& w : plan.warnings) std::cerr << "rnsim: warning: " << w << "\n";
-      for (const std::string& n : plan.notes) std::cerr << "rnsim: note: " << n << "\n";
-      rnsim::protectInput(opt->plan);  // no output may replace an input of the run
-      rnsim::protectInput(plan.urdf_path);
-      const std::string csv_path = opt->csv.empty() ? plan.defaultCsvPath() : opt->csv;
-      std::unique_ptr<TrajectoryFile<rnsim::TrajectoryColumns, rnsim::CsvWriter>> csv;
-      if (!opt->no_csv) csv = std::make_unique<TrajectoryFile<rnsim::TrajectoryColumns, rnsim::CsvWriter>>(csv_path, plan.model, plan.phases);
-      std::unique_ptr<rnsim::AtomicFile> json_file;
-      if (!opt->json.empty()) json_file = std::make_unique<rnsim::AtomicFile>(opt->json);
-      rnsim::Simulator sim(plan.model, plan.options);
-      const rnsim::SimResult res = sim.run(plan.theta0, plan.dtheta0, plan.phases, [&](const rnsim::Sample& s) {
-        if (csv) csv->write(s);
-      });
-      if (csv) csv->commit();
-      if (json_file) {
-        json_file->write(rnsim::reportJson(plan, res, opt->no_csv ? "" : csv_path));
-        json_file->commit();
-      }
-      if (!opt->quiet) {  // to stderr when an output goes to standard output
-        std::ostream& rep = (csv && csv_path == "-") || opt->json == "-" ? std::cerr : std::cout;
-        rep << rnsim::formatReport(plan, res);
-        if (csv) rep << csv->summary() << "\n";
-        if (json_file) rep << "json: " << opt->json << "\n";
-      }
-      bool failed = !res.constraints_ok();
-      for (const auto& p : res.phases) failed = failed || (p.has_goal && !p.goal_met);
-      if (failed && opt->strict) {
-        std::cerr << "rnsim: task failed (--strict): a constraint was violated or a goal missed\n";
-        return kTaskFailed;
-      }
-      return kOk;
+      return rnsim::planBackend(opt->plan) == rnsim::Backend::Spatial ? runPlan<SpatialRun>(*opt) : runPlan<PlanarRun>(*opt);
     };
   });
 }

@@ -106,9 +106,6 @@ class TrajectoryFile {
   std::optional<rnsim::NpyWriter> npy_;
 };
 
-/// `rnsim run` for a spatial plan (cmd_run_spatial.cpp).
-int runSpatialPlan(const RunOptions& opt);
-
 void setupRun(CLI::App& app, std::function<int()>& action);
 void setupCheck(CLI::App& app, std::function<int()>& action);
 void setupModel(CLI::App& app, std::function<int()>& action);

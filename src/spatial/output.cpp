@@ -118,7 +118,6 @@ std::string formatReport(const Plan& plan, const SimResult& r) {
     << formulationName(plan.options.formulation) << " formulation, " << simModeName(plan.options.mode) << " mode, "
     << integratorName(io) << " rtol " << num(io.rtol)
     << " atol " << num(io.atol) << ")\n";
-  for (const std::string& n : plan.notes) o << "note: " << n << "\n";
   int wn = 8, wc = 10;
   for (const PhaseReport& p : r.phases) {
     wn = std::max(wn, static_cast<int>(p.name.size()));

@@ -143,7 +143,10 @@ set_tests_properties(tools.plot PROPERTIES LABELS cli)
 add_test(NAME cli.sweep_determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_determinism.sh ${RNSIM} ${CASES}/small_sweep.yaml)
 set_tests_properties(cli.sweep_determinism PROPERTIES LABELS cli)
 add_test(NAME cli.sweep_determinism_spatial COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_determinism.sh ${RNSIM} ${CASES}/small_sweep3d.yaml)
-set_tests_properties(cli.sweep_determinism_spatial PROPERTIES LABELS cli)
+# (label long: the sanitizer stage, tools/fuzz --tests, leaves it out: it runs small_sweep3d
+# five times for a property of the thread pool and the shard arithmetic, which
+# cli.sweep_determinism checks there on the planar sweep; 43 s under ASan)
+set_tests_properties(cli.sweep_determinism_spatial PROPERTIES LABELS "cli;long")
 cli_case(sweep_unknown_key 3 "bad_sweep.yaml:5:29: laws\\[0\\]\\.kpp: unknown key 'kpp'" ${RNSIM} sweep ${CASES}/bad_sweep.yaml -o out.csv)
 cli_case(sweep_bad_region 3 "bad_sweep_region.yaml:5:47: targets\\.random\\.region: unknown value 'middle'" ${RNSIM} sweep ${CASES}/bad_sweep_region.yaml -o out.csv)
 cli_case(sweep_missing_file 3 "nope.yaml: cannot open sweep file" ${RNSIM} sweep nope.yaml -o out.csv)
@@ -194,7 +197,9 @@ add_test(NAME tools.plot_sweep_spatial
          COMMAND sh -c "d=$(mktemp -d) && ${RNSIM} sweep '${CASES}/small_sweep3d.yaml' -q -j 1 -o \"$d/s.csv\" && \
 '${PROJECT_SOURCE_DIR}/tools/plot' --sweep \"$d/s.csv\" > \"$d/out.txt\" && cat \"$d/out.txt\" && \
 grep -q 'full reach = 2.297 m' \"$d/out.txt\" && test -s \"$d/s-map.png\"; s=$?; rm -rf \"$d\"; exit $s")
-set_tests_properties(tools.plot_sweep_spatial PROPERTIES LABELS cli)
+# (label long: left out under the sanitizers, 24 s there; the spatial sweep code runs under
+# them in SpatialSweep.*, the figure code in tools.plot_sweep_other_robot)
+set_tests_properties(tools.plot_sweep_spatial PROPERTIES LABELS "cli;long")
 # docs/plan.md's controller table is the registry's (rnsim controllers)
 add_test(NAME cli.docs_controller_table COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_docs_table.sh ${RNSIM} ${PROJECT_SOURCE_DIR}/docs/plan.md)
 set_tests_properties(cli.docs_controller_table PROPERTIES LABELS cli)
