@@ -73,3 +73,18 @@ def test_strict_means_the_same_in_both_backends(plan, tmp_path):
     assert "a constraint was violated or a goal missed" in r.stderr
     r = subprocess.run([CLI, str(path), "--no-csv"], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
+
+
+@pytest.mark.parametrize("plan", [PLANAR, SPATIAL], ids=["planar", "spatial"])
+def test_joint_goals_take_tolerance_deg_in_both_backends(plan, tmp_path):
+    met = rnsim.run(plan).report[0]
+    assert met["goal_met"]  # within the default 0.1 deg
+    tight = json.loads(json.dumps(plan))
+    tight["phases"][0]["goal"]["tolerance_deg"] = 1e-9
+    ph = rnsim.run(tight).report[0]
+    err = ph["final_error"] if "final_error" in ph else ph["final_joint_error"]
+    assert not ph["goal_met"] and err > 1e-9 * 3.141592653589793 / 180
+    path = tmp_path / "plan.yaml"
+    path.write_text(json.dumps(tight))
+    r = subprocess.run([CLI, str(path), "--no-csv", "--strict"], capture_output=True, text=True)
+    assert r.returncode == 5 and "a constraint was violated or a goal missed" in r.stderr, (r.returncode, r.stderr)

@@ -115,9 +115,8 @@ const char* backendsText(BackendSet b) {
 
 std::string goalText(const ControllerSpec& c) {
   if (c.goal == GoalKind::Joints)
-    return "`joints_deg` (one per controlled joint; metres for prismatic ones)" +
-           std::string(c.supports(Backend::Planar) ? ", `tolerance_deg` (" + num(kDefaultJointToleranceDeg) + ", planar)"
-                                                   : "");
+    return "`joints_deg` (one per controlled joint; metres for prismatic ones), `tolerance_deg` (" +
+           num(kDefaultJointToleranceDeg) + ")";
   if (c.goal != GoalKind::EndEffector) return "none";
   std::string s = "`ee` [x, y] m (planar) or [x, y, z] m (spatial)";
   s += c.goal_frame_A ? ", `frame` (`inertial` or `A`)" : " (inertial)";

@@ -168,18 +168,14 @@ GoalTarget readEndEffectorGoal(const Field& goal, const ControllerSpec& spec, Go
 }
 
 /// The phase's `goal` into @p p by the controller's GoalKind (none: no goal key).
-/// Planar joint goals take tolerance_deg; spatial ones do not (their phases have no
-/// joint goal test).
+/// Joint goals take tolerance_deg in both backends.
 template <typename AnyModel>
 void readGoal(const Field& f, const ControllerSpec& spec, ControllerParams& p, GoalTolerance& tol) {
   if (spec.goal == GoalKind::EndEffector) {
     p.target = readEndEffectorGoal<AnyModel>(f["goal"], spec, tol);
   } else if (spec.goal == GoalKind::Joints) {
     const Field goal = f["goal"];
-    if (backendOf<AnyModel>() == Backend::Planar)
-      goal.allowOnly({"joints_deg", "tolerance_deg"});
-    else
-      goal.allowOnly({"joints_deg"});
+    goal.allowOnly({"joints_deg", "tolerance_deg"});
     p.goal_joints = goal["joints_deg"].vector();
     tol.joints = positiveOr(goal, "tolerance_deg", kDefaultJointToleranceDeg) * kDeg;
   }

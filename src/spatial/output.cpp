@@ -141,7 +141,10 @@ std::string formatReport(const Plan& plan, const SimResult& r) {
     o << line;
   }
   for (const PhaseReport& p : r.phases) {
-    if (!p.goal_met)
+    if (!p.goal_met && std::isnan(p.final_ee_error))
+      o << "goal: phase '" << p.name << "' ended " << num(p.final_joint_error, 4)
+        << " rad (m for a prismatic joint) from its joint goal, beyond goal.tolerance_deg\n";
+    else if (!p.goal_met)
       o << "goal: phase '" << p.name << "' ended " << num(p.final_ee_error, 4) << " m"
         << (std::isnan(p.final_orientation_error) ? "" : " and " + num(p.final_orientation_error * kRad2Deg, 4) + " deg")
         << " from its end-effector target"

@@ -224,6 +224,7 @@ void parseController(const Field& f, const ControllerSpec& spec, const Model& m,
   out.warnings.insert(out.warnings.end(), p.warnings.begin(), p.warnings.end());
   for (const std::string& n : b.notes) out.notes.push_back("phase '" + ph.name + "': " + n);
   ph.goal = b.joint_goal;
+  ph.joint_tolerance = tol.joints;
   if (spec.drive == Drive::OpenLoopTorque) {
     ph.torque = b.torque;
   } else if (spec.drive == Drive::JointPd) {

@@ -140,6 +140,7 @@ struct Simulator::Impl {
   void state(const Eigen::Ref<const Eigen::VectorXd>& y);  // data.q, data.vfull and the kinematics at y
   Sample sample(double t, const Eigen::Ref<const Eigen::VectorXd>& y);
   void taskFigures(const Eigen::Ref<const Eigen::VectorXd>& y, Sample& s);
+  void fullSample(Sample& s);
   void finishTarget(const TorquePhase& ph, const Eigen::VectorXd& y, PhaseReport& r);
   void finishChecks(const TorquePhase& ph, PhaseReport& r, const sim::JointLimitWatch<Model>& limits) const;
   PhaseReport runPhase(const TorquePhase& ph, int index, Integrator& integ, double& t, long& k, Eigen::VectorXd& y,
@@ -358,6 +359,21 @@ Sample Simulator::Impl::sample(double t, const Eigen::Ref<const Eigen::VectorXd>
   s.tau = tau;
   s.tau_w = tau_w;
   s.h = y.tail(L.nw);
+  if (opt.lean_samples) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    s.com = s.P = s.L = Eigen::Vector3d::Constant(nan);
+    s.energy = s.momentum_scale = nan;
+  } else {
+    fullSample(s);
+  }
+  taskFigures(y, s);
+  return s;
+}
+
+// What only the trajectory output and the drift figures need (skipped by lean samples):
+// the frames, the CoM, the momenta, the energy and the momentum scale at data's state.
+void Simulator::Impl::fullSample(Sample& s) {
+  Data& d = *data;
   s.frames.resize(3, static_cast<Eigen::Index>(model.frames.size()));
   for (int f = 0; f < static_cast<int>(model.frames.size()); ++f) s.frames.col(f) = framePosition(model, d, f);
   s.com = centerOfMass(model, d);
@@ -372,8 +388,6 @@ Sample Simulator::Impl::sample(double t, const Eigen::Ref<const Eigen::VectorXd>
                         model.bodies[i].mass * (d.com[i] - gr).cross(vc).norm();
   }
   s.momentum_scale += s.h.cwiseAbs().sum();
-  taskFigures(y, s);
-  return s;
 }
 
 // A rate-law phase with an end-effector target: the error (position; pose laws also the
@@ -506,6 +520,7 @@ PhaseReport Simulator::Impl::runPhase(const TorquePhase& ph, int index, Integrat
   r.stopped_stalled = stop.stopped_stalled;
   if (kinematic()) setKinematicVelocities(t, y);  // what the next phase (and a capture) starts from
   if (ph.hasTarget()) finishTarget(ph, y, r);
+  if (!std::isnan(r.final_joint_error)) r.goal_met = r.final_joint_error <= ph.joint_tolerance;
   finishChecks(ph, r, limits);
   const IntegratorStats st1 = integ.stats();
   r.steps = st1.steps - st0.steps;

@@ -77,6 +77,10 @@ struct TorquePhase : TaskConstraints {
   WheelAttitudeParams wheel_gains;
   double goal_tolerance = 1e-3;       ///< Rate with an end-effector target: reached within this [m]
   double orientation_tolerance = 1e-3;  ///< pose_law: and the orientation within this [rad]
+  /// Joint goals (JointPd, Rate with `goal`): reached when every driven joint ends within
+  /// this of its goal [rad or m] (goal.tolerance_deg; 0.1 deg, the registry's
+  /// kDefaultJointToleranceDeg, as planar joint goals).
+  double joint_tolerance = 0.1 * M_PI / 180;
   /// Controller name for reports ("torque", "joint_pd" or the rate law's kind).
   std::string controllerName() const {
     return law == Law::OpenLoop ? "torque"
@@ -111,6 +115,11 @@ struct SimOptions {
   double stall_stop_window = 0;
   /// Phase time before which StallWatch never ends a phase [s] (the law's ramp).
   double stall_stop_after = 0;
+  /// Lean samples (sweeps), as planar SimOptions::lean_samples: skip what only the
+  /// trajectory output and the drift figures need -- the frames, the CoM, the momenta, the
+  /// energy and the momentum scale (Sample::frames empty, the rest NaN; the drift figures
+  /// and the momentum-drift check then see nothing); the rest is as usual.
+  bool lean_samples = false;
   /// A phase whose angular momentum drifts by more than this fraction of the system's
   /// momentum scale (PhaseReport::momentum_scale, plus 1e-9 N m s) violates a constraint:
   /// the integration is not to be trusted (tighten rtol). As planar SimOptions.
@@ -179,7 +188,10 @@ struct PhaseReport : PhaseChecks {
   double final_ee_error = std::numeric_limits<double>::quiet_NaN();     ///< Rate with a target: |x_des - x_e| at the end [m]
   /// Pose laws: the rotation angle from the end-effector's orientation to the target's at the end [rad].
   double final_orientation_error = std::numeric_limits<double>::quiet_NaN();
-  bool goal_met = true;  ///< Rate with a target: final_ee_error <= goal_tolerance (and the orientation's); JSON: also goal_reached (deprecated)
+  /// Rate with a target: final_ee_error <= goal_tolerance (and the orientation's); joint
+  /// goals: final_joint_error <= joint_tolerance; true without a goal. JSON: also
+  /// goal_reached (deprecated).
+  bool goal_met = true;
   /// Rate with a target not reached: the transposed-Jacobian drive |J^T dx| vanishes
   /// relative to |dx| at the end (isStalled with SimOptions::stall_rel_tol): the law is at
   /// an equilibrium short of its target. final_drive is |J^T dx| there [m^2].

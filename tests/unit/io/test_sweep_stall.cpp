@@ -150,16 +150,58 @@ TEST(StallWatch, SweepFilesTakeTheWindowAndRefuseBadValues) {
   EXPECT_EQ(sp.spec.stall_stop_window, 1);  // what the CSV's fingerprint and the summary read
 }
 
-// The stall plan's task on the planar robot read by the spatial backend (its far_transpose
-// stalls 0.261 m short, as the planar one does): the spatial phase runner's StallWatch ends
-// it early as stalled, with the same verdict, as the planar runner does.
-TEST(StallWatch, ASpatialPhaseEndsEarlyWithTheSameVerdict) {
-  const spatial::Plan p = spatial::loadPlanString(
+namespace {
+// The stall plan's task (far_transpose, a target outside R_ex) on the planar robot read by
+// the spatial backend.
+spatial::Plan spatialStallPlan() {
+  return spatial::loadPlanString(
       "model: {urdf: ../paper_3r.urdf, backend: spatial}\ninitial: {joints_deg: [61.794, 33.501, 61.393]}\n"
       "simulation: {mode: kinematic, output_dt: 0.05}\nintegrator: {method: bdf, rtol: 1.0e-10, atol: 1.0e-12}\n"
       "phases:\n  - {name: ptp, duration: 60, controller: far_transpose, kv: 10, ramp_time: 2,\n"
       "     goal: {ee: [1.2387, -0.7667, 0], frame: A, tolerance: 0.001}}\n",
       RNSIM_MODELS_DIR "/plans/inline.yaml");
+}
+}  // namespace
+
+// Spatial lean samples skip the frames, momenta and energy; what a sweep row reads is
+// bit-identical.
+TEST(LeanSamples, SpatialSweepFiguresAreBitIdentical) {
+  const spatial::Plan p = spatialStallPlan();
+  std::vector<spatial::TorquePhase> ph = p.phases;
+  ph[0].duration = 10;
+  auto run = [&](bool lean) {
+    spatial::SimOptions o = p.options;
+    o.lean_samples = lean;
+    spatial::Simulator sim(p.model, o);
+    std::vector<spatial::Sample> samples;
+    const spatial::SimResult r = sim.run(p.initial, ph, [&](const spatial::Sample& s) { samples.push_back(s); });
+    return std::make_pair(r, samples);
+  };
+  const auto full = run(false), lean = run(true);
+  ASSERT_EQ(full.second.size(), lean.second.size());
+  for (size_t i = 0; i < full.second.size(); ++i) {
+    const spatial::Sample &a = full.second[i], &b = lean.second[i];
+    ASSERT_EQ(a.t, b.t);
+    ASSERT_TRUE((a.quaternion.array() == b.quaternion.array()).all());
+    ASSERT_TRUE((a.theta.array() == b.theta.array()).all());
+    ASSERT_EQ(a.ee_error, b.ee_error);
+    ASSERT_EQ(a.sigma_min, b.sigma_min);
+    ASSERT_EQ(a.drive_ratio, b.drive_ratio);
+    EXPECT_TRUE(std::isnan(b.energy) && b.L.array().isNaN().all() && b.frames.size() == 0);
+    EXPECT_TRUE(std::isfinite(a.energy));
+  }
+  const spatial::PhaseReport &a = full.first.phases[0], &b = lean.first.phases[0];
+  EXPECT_EQ(a.final_ee_error, b.final_ee_error);
+  EXPECT_EQ(a.steps, b.steps);
+  EXPECT_EQ(a.max_attitude_change_deg, b.max_attitude_change_deg);
+  EXPECT_EQ(a.min_sigma, b.min_sigma);
+}
+
+// The stall plan's task on the planar robot read by the spatial backend (its far_transpose
+// stalls 0.261 m short, as the planar one does): the spatial phase runner's StallWatch ends
+// it early as stalled, with the same verdict, as the planar runner does.
+TEST(StallWatch, ASpatialPhaseEndsEarlyWithTheSameVerdict) {
+  const spatial::Plan p = spatialStallPlan();
   auto run = [&](double window) {
     spatial::SimOptions o = p.options;
     o.stall_stop_window = window;
