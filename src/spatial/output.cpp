@@ -124,19 +124,20 @@ std::string formatReport(const Plan& plan, const SimResult& r) {
     wc = std::max(wc, static_cast<int>(p.controller.size()));
   }
   char line[1024];
-  std::snprintf(line, sizeof line, "%-*s %-*s %-11s %10s %10s %10s %10s %10s %10s %10s %10s %8s %8s\n", wn, "phase", wc,
-                "controller", "t [s]", "max turn", "P drift", "L drift", "L scale", "E drift", "joint err", "ee err",
-                "peak|tRW|", "steps", "wall");
+  std::snprintf(line, sizeof line, "%-*s %-*s %-11s %10s %10s %10s %10s %10s %10s %10s %-7s %10s %8s %8s\n", wn, "phase",
+                wc, "controller", "t [s]", "max turn", "P drift", "L drift", "L scale", "E drift", "joint err", "ee err",
+                "goal", "peak|tRW|", "steps", "wall");
   o << line;
-  std::snprintf(line, sizeof line, "%-*s %-*s %-11s %10s %10s %10s %10s %10s %10s %10s %10s %8s %8s\n", wn, "", wc, "", "",
-                "[deg]", "[N s]", "[N m s]", "[N m s]", "[J]", "[rad|m]", "[m]", "[N m]", "", "[ms]");
+  std::snprintf(line, sizeof line, "%-*s %-*s %-11s %10s %10s %10s %10s %10s %10s %10s %-7s %10s %8s %8s\n", wn, "", wc, "",
+                "", "[deg]", "[N s]", "[N m s]", "[N m s]", "[J]", "[rad|m]", "[m]", "", "[N m]", "", "[ms]");
   o << line;
   auto opt = [](double v) { return std::isnan(v) ? std::string("-") : num(v, 3); };
   for (const PhaseReport& p : r.phases) {
-    std::snprintf(line, sizeof line, "%-*s %-*s %-11s %10.4g %10.3g %10.3g %10.4g %10s %10s %10s %10.4g %8ld %8.2f\n", wn,
-                  p.name.c_str(), wc, p.controller.c_str(), (num(p.t_start, 4) + "-" + num(p.t_end, 4)).c_str(),
+    const char* goal = !p.hasGoal() ? "-" : p.goal_met ? "met" : p.stalled ? "STALLED" : "MISSED";  // as planar
+    std::snprintf(line, sizeof line, "%-*s %-*s %-11s %10.4g %10.3g %10.3g %10.4g %10s %10s %10s %-7s %10.4g %8ld %8.2f\n",
+                  wn, p.name.c_str(), wc, p.controller.c_str(), (num(p.t_start, 4) + "-" + num(p.t_end, 4)).c_str(),
                   p.max_attitude_change_deg, p.max_P_drift, p.max_L_drift, p.momentum_scale, opt(p.max_energy_drift).c_str(),
-                  opt(p.final_joint_error).c_str(), opt(p.final_ee_error).c_str(), p.peak_wheel_torque, p.steps,
+                  opt(p.final_joint_error).c_str(), opt(p.final_ee_error).c_str(), goal, p.peak_wheel_torque, p.steps,
                   p.wall_time * 1e3);
     o << line;
   }
@@ -182,7 +183,7 @@ std::string reportJson(const Plan& plan, const SimResult& r, const std::string& 
       << ", \"max_energy_drift_J\": " << n(p.max_energy_drift) << ", \"max_quaternion_norm_error\": "
       << n(p.max_quaternion_norm_error) << ", \"final_joint_error\": " << n(p.final_joint_error)
       << ", \"final_ee_error_m\": " << n(p.final_ee_error)
-      << ", \"final_orientation_error_deg\": " << n(p.final_orientation_error * kRad2Deg) << ", \"goal_met\": " << (p.goal_met ? "true" : "false")
+      << ", \"final_orientation_error_deg\": " << n(p.final_orientation_error * kRad2Deg) << ", \"has_goal\": " << (p.hasGoal() ? "true" : "false") << ", \"goal_met\": " << (p.goal_met ? "true" : "false")
       << ", \"goal_reached\": " << (p.goal_met ? "true" : "false")  // deprecated spelling of goal_met
       << ", \"stalled\": " << (p.stalled ? "true" : "false") << ", \"final_drive_m2\": " << n(p.final_drive)
       << ", \"min_sigma_m\": " << n(p.min_sigma) << ", \"min_manipulability\": " << n(p.min_manipulability)

@@ -14,6 +14,7 @@
 /// quaternionRate (gain SimOptions::quaternion_gain); every use normalises it.
 #pragma once
 
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -192,6 +193,9 @@ struct PhaseReport : PhaseChecks {
   /// goals: final_joint_error <= joint_tolerance; true without a goal. JSON: also
   /// goal_reached (deprecated).
   bool goal_met = true;
+  /// The phase has a goal (a joint goal or an end-effector target; JSON has_goal, the
+  /// report's goal column), as the planar PhaseReport::has_goal.
+  bool hasGoal() const { return !std::isnan(final_joint_error) || !std::isnan(final_ee_error); }
   /// Rate with a target not reached: the transposed-Jacobian drive |J^T dx| vanishes
   /// relative to |dx| at the end (isStalled with SimOptions::stall_rel_tol): the law is at
   /// an equilibrium short of its target. final_drive is |J^T dx| there [m^2].
