@@ -19,6 +19,7 @@ option(RNSIM_BUILD_EXAMPLES "Build examples/cpp (and test examples/python)" ON)
 option(RNSIM_PYTHON "Build the Python package (pybind11; skipped with a note when pybind11 is not found)" ON)
 option(RNSIM_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang; see tools/fuzz)" OFF)
 option(RNSIM_UNITY_TESTS "Compile each unit-test executable as one translation unit (CI's sanitizer build: less CPU)" OFF)
+option(RNSIM_UNITY_FRONTENDS "Compile the CLI as one translation unit and the Python module as two (their files share CLI11 or pybind11 and rnsim's headers: about a third of the CPU); OFF: one per file, for quicker edits" ON)
 option(RNSIM_ARGUMENT_CHECKS "Check argument sizes of the public algorithms (rnsim/check.hpp)" ON)
 
 include(GNUInstallDirs)

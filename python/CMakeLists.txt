@@ -9,6 +9,10 @@ pybind11_add_module(rnsim_python MODULE
 target_link_libraries(rnsim_python PRIVATE rnsim::rnsim)
 target_include_directories(rnsim_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 set_target_properties(rnsim_python PROPERTIES OUTPUT_NAME _rnsim LIBRARY_OUTPUT_DIRECTORY ${RNSIM_PY_OUT})
+# Two translation units of four files (RNSIM_UNITY_FRONTENDS; two, for the two cores of the
+# CI machines): each file parsed pybind11 and rnsim's headers again (clang -O0: 128 CPU-s as
+# eight TUs, 40 s as two).
+set_target_properties(rnsim_python PROPERTIES UNITY_BUILD ${RNSIM_UNITY_FRONTENDS} UNITY_BUILD_BATCH_SIZE 4)
 target_compile_definitions(rnsim_python PRIVATE RNSIM_VERSION_STRING="${PROJECT_VERSION}")
 
 # the pure-Python files next to the extension (copied at build time, so edits are picked up)
