@@ -29,6 +29,13 @@ struct LawHandle {
   std::shared_ptr<const rnsim::RateLaw> law;
 };
 
+/// A task frame from Python's 'inertial' or 'A' (ValueError otherwise); both backends' laws.
+inline rnsim::TaskFrame frameFrom(const std::string& f) {
+  if (f == "inertial") return rnsim::TaskFrame::Inertial;
+  if (f == "A") return rnsim::TaskFrame::A;
+  throw py::value_error("frame must be 'inertial' or 'A', got '" + f + "'");
+}
+
 /// ValueError unless @p v has @p n entries: "FUNCTION: ARG must have shape (N,), got (M,)".
 void checkSize(const char* function, const char* arg, long size, long n);
 /// Polls Python's signal handlers (Ctrl-C) from C++ code that runs without the GIL; throws

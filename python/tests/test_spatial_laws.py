@@ -132,6 +132,8 @@ def test_reactionless_plan_runs_from_python():
     # the one constraint violated: the return drives joints past sat7.urdf's <limit velocity="0.3">
     bad = [ph for ph in res.report if ph["constraint_violated"]]
     assert not res.constraints_ok and [ph["name"] for ph in bad] == ["return"], res.report
+    parts = bad[0]["constraint_message"].split("; ")
+    assert len(parts) == len(bad[0]["limit_violations"]) > 0 and all(x.startswith("joint '") for x in parts), parts
     assert {v["kind"] for v in bad[0]["limit_violations"]} <= {"position", "velocity"}
     for ph in res.report:
         assert ph["max_attitude_change_deg"] < 1e-6 and ph["goal_reached"], ph

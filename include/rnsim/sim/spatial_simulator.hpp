@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "rnsim/control/rate_law.hpp"
+#include "rnsim/control/registry.hpp"  // kDefaultJointToleranceDeg
 #include "rnsim/control/servo.hpp"
 #include "rnsim/control/wheel.hpp"
 #include "rnsim/sim/integrator.hpp"
@@ -79,9 +80,8 @@ struct TorquePhase : TaskConstraints {
   double goal_tolerance = 1e-3;       ///< Rate with an end-effector target: reached within this [m]
   double orientation_tolerance = 1e-3;  ///< pose_law: and the orientation within this [rad]
   /// Joint goals (JointPd, Rate with `goal`): reached when every driven joint ends within
-  /// this of its goal [rad or m] (goal.tolerance_deg; 0.1 deg, the registry's
-  /// kDefaultJointToleranceDeg, as planar joint goals).
-  double joint_tolerance = 0.1 * M_PI / 180;
+  /// this of its goal [rad or m] (goal.tolerance_deg; as planar joint goals).
+  double joint_tolerance = kDefaultJointToleranceDeg * M_PI / 180;
   /// Controller name for reports ("torque", "joint_pd" or the rate law's kind).
   std::string controllerName() const {
     return law == Law::OpenLoop ? "torque"
@@ -112,7 +112,9 @@ struct SimOptions {
   double stop_error = 0;
   /// If > 0: a rate-law phase with an end-effector target ends early as stalled once it
   /// has met the stall test for this long [s] without progress (StallWatch,
-  /// rnsim/sim/stall_watch.hpp; sweeps' `stall_stop_window`), as planar SimOptions.
+  /// rnsim/sim/stall_watch.hpp; sweeps' `stall_stop_window`), as planar SimOptions. For
+  /// pose laws the watch (as stop_error) reads the position error, the drive ratio the
+  /// whole error: a stall of the orientation alone runs to the phase's end.
   double stall_stop_window = 0;
   /// Phase time before which StallWatch never ends a phase [s] (the law's ramp).
   double stall_stop_after = 0;

@@ -119,7 +119,7 @@ void bindFrames(py::module_& m) {
       "generalized_jacobian for the momentum-conserving one).");
 }
 
-void bindReduced(py::module_& m) {
+void bindPlanarReduced(py::module_& m) {
   m.def(
       "reduced_dynamics",
       [](const rnsim::Model& mo, rnsim::Data& d, RefV r, RefV rd, const Eigen::Vector2d& com) {
@@ -166,7 +166,7 @@ void bindReduced(py::module_& m) {
 void bindAlgorithms(py::module_& m) {
   bindRigidBody(m);
   bindFrames(m);
-  bindReduced(m);
+  bindPlanarReduced(m);
 }
 
 }  // namespace rnsim_py

@@ -7,13 +7,6 @@ namespace rnsim_py {
 
 namespace {
 
-
-rnsim::TaskFrame frameFrom(const std::string& f) {
-  if (f == "inertial") return rnsim::TaskFrame::Inertial;
-  if (f == "A") return rnsim::TaskFrame::A;
-  throw py::value_error("frame must be 'inertial' or 'A', got '" + f + "'");
-}
-
 py::list backendList(rnsim::BackendSet b) {
   py::list l;
   for (rnsim::Backend k : {rnsim::Backend::Planar, rnsim::Backend::Spatial})

@@ -24,12 +24,6 @@ double registryDefault(const std::string& controller, const std::string& key) {
   return p->default_value;
 }
 
-rnsim::TaskFrame frameFrom(const std::string& f) {
-  if (f == "inertial") return rnsim::TaskFrame::Inertial;
-  if (f == "A") return rnsim::TaskFrame::A;
-  throw py::value_error("frame must be 'inertial' or 'A', got '" + f + "'");
-}
-
 // The position (D = 3) or pose (D = 6) terms at s.
 template <int D = 3>
 rnsim::TaskTermsTpl<double, D> terms(const sp::Model& m, sp::Data& d, const Eigen::VectorXd& s, const V3& com,

@@ -209,7 +209,7 @@ void bindMomentum(py::module_& m) {
         "6 x nv, rows [linear; angular] in inertial axes (Pinocchio's LOCAL_WORLD_ALIGNED).");
 }
 
-void bindReduced(py::module_& m) {
+void bindSpatialReduced(py::module_& m) {
   auto check = [](const sp::Model& mo, RefV s, RefV rd, const char* fn) {
     checkSize(fn, "s", s.size(), 4 + mo.nj());
     checkSize(fn, "rd", rd.size(), mo.nr());
@@ -262,7 +262,7 @@ void bindSpatial(py::module_& parent) {
   bindRotations(m);
   bindDynamics(m);
   bindMomentum(m);
-  bindReduced(m);
+  bindSpatialReduced(m);
   bindSpatialSim(m);
   bindSpatialLaws(m);
 }

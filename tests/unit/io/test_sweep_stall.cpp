@@ -163,6 +163,25 @@ spatial::Plan spatialStallPlan() {
 }
 }  // namespace
 
+// A spatial sweep's stall_stop_window reaches its cases (spatial::runCase, with the law's
+// ramp_time as the wait): the stall case ends early, stalled as in the full run.
+TEST(StallWatch, SpatialSweepCasesEndEarlyWithTheSameOutcome) {
+  const std::string base =
+      "model: {urdf: ../paper_3r.urdf, backend: spatial}\ntime_limit: 60\n"
+      "laws: [{controller: far_transpose, kv: 10, ramp_time: 2}]\n"
+      "starts: {random: {count: 1, seed: 1}}\ntargets: [{random: {count: 1, seed: 2, region: inside}}]\n";
+  const std::string path = RNSIM_MODELS_DIR "/sweeps/inline.yaml";
+  const SweepPlan full_plan = loadSweepString(base, path), early_plan = loadSweepString(base + "stall_stop_window: 1\n", path);
+  SweepCase c;  // the stall plan's case
+  c.theta0 = Eigen::Vector3d(61.794, 33.501, 61.393) * M_PI / 180;
+  c.target_A = Eigen::Vector3d(1.2387, -0.7667, 0);
+  const CaseResult full = full_plan.runner()(c), early = early_plan.runner()(c);
+  ASSERT_EQ(full.outcome, Outcome::Stalled) << full.message;
+  EXPECT_EQ(early.outcome, Outcome::Stalled) << early.message;
+  EXPECT_LT(early.steps, full.steps);
+  EXPECT_LT(early.final_error - full.final_error, 0.1 * (early.final_error - 1e-3));
+}
+
 // Spatial lean samples skip the frames, momenta and energy; what a sweep row reads is
 // bit-identical.
 TEST(LeanSamples, SpatialSweepFiguresAreBitIdentical) {
