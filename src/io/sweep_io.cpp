@@ -75,6 +75,7 @@ void parseSweepSettings(const Field& top, Spec& spec) {
   spec.time_limit = positiveOr(top, "time_limit", spec.time_limit);
   spec.tolerance = positiveOr(top, "tolerance", spec.tolerance);
   spec.options.output_dt = positiveOr(top, "sample_dt", spec.options.output_dt);
+  spec.stall_stop_window = nonNegativeOr(top, "stall_stop_window", spec.stall_stop_window);
 }
 
 // laws: each {controller: one of @p names, its keys}, each controller once; @p parse(f,
@@ -413,7 +414,6 @@ void loadSpatialSweep(const Field& top, SweepPlan& sp) {
     top["model"]["urdf"].fail(e.what());
   }
   parseSweepSettings(top, *s);
-  s->stall_stop_window = nonNegativeOr(top, "stall_stop_window", s->stall_stop_window);
   s->laws = parseSweepLaws(top["laws"], s->model, sp.warnings);
   sp.starts = parseStarts(top["starts"], s->model);
   sp.targets = parseTargets(top["targets"], TargetSpace{3, 0, s->reach});
@@ -463,7 +463,6 @@ SweepPlan loadSweepString(const std::string& yaml, const std::string& path) {
       mf["urdf"].fail(e.what());
     }
     parseSweepSettings(top, spec);
-    spec.stall_stop_window = nonNegativeOr(top, "stall_stop_window", spec.stall_stop_window);
     spec.laws = parseSweepLaws(top["laws"], spec.model, sp.warnings);
     sp.starts = parseStarts(top["starts"], spec.model);
     sp.targets = parseTargets(top["targets"], TargetSpace{2, std::max(spec.r_ex, 0.0), spec.reach});
