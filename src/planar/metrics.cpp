@@ -5,8 +5,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "rnsim/io/format.hpp"
-
 namespace rnsim::sim {
 
 namespace {

@@ -70,11 +70,7 @@ CaseResult runCase(const SweepSpec& spec, const SweepCase& c) {
   ph[0].goal.tolerance = spec.tolerance;
   const EndEffectorTarget target{EndEffectorTarget::Frame::A, Eigen::Vector2d(c.target_A.head<2>())};
   ph[0].goal.target = target;
-  SimOptions opt = spec.options;
-  opt.stop_error = spec.tolerance;  // a reached case ends at the first sample within tolerance
-  opt.stall_stop_window = spec.stall_stop_window;  // a stalled one, once StallWatch says so
-  opt.lean_samples = true;                         // the row below needs no torques, no L_total
-  opt.stall_stop_after = sl.stallStopAfter();
+  const SimOptions opt = sweepCaseOptions(spec, sl);
   try {
     ph[0].law = makePtpLaw(sl, target, spec.model, c.theta0);  // a law that cannot start here: the case fails
     Simulator sim(spec.model, opt);

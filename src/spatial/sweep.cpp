@@ -21,11 +21,7 @@ CaseResult runCase(const SweepSpec& spec, const SweepCase& c) {
   ph[0].duration = spec.time_limit;
   ph[0].law = TorquePhase::Law::Rate;
   ph[0].goal_tolerance = spec.tolerance;
-  SimOptions opt = spec.options;
-  opt.stop_error = spec.tolerance;  // a reached case ends at the first sample within tolerance
-  opt.stall_stop_window = spec.stall_stop_window;  // a stalled one, once StallWatch says so
-  opt.stall_stop_after = sl.stallStopAfter();
-  opt.lean_samples = true;  // the row below needs no frames, momenta or energy
+  const SimOptions opt = sweepCaseOptions(spec, sl);
   try {
     if (c.target_A.size() != 3) throw ModelError("spatial::runCase: a spatial sweep's target has 3 coordinates");
     EndEffectorTarget target;

@@ -19,10 +19,21 @@ namespace rnsim {
 struct SweepLaw {
   std::string kind = "split_ptp";  ///< registry name, e.g. "split_ptp" (eq. 8), "far_transpose" (eq. 6)
   ControllerParams params;         ///< its keys; unset keys take the registry's defaults
-  /// The phase time before which a sweep's StallWatch never ends a case [s]: the law's
-  /// ramp_time (0 without one). Both backends' runCase.
-  double stallStopAfter() const { return params.spec && params.spec->param("ramp_time") ? params.number("ramp_time") : 0; }
 };
+
+/// The SimOptions of one case of law @p sl (both backends' runCase; @p Spec is either
+/// backend's SweepSpec): the spec's, ended at the first sample within the tolerance or, with
+/// stall_stop_window, once StallWatch calls it stalled after the law's ramp_time; lean
+/// samples (a sweep row needs no torques, momenta, energy or frames).
+template <typename Spec>
+auto sweepCaseOptions(const Spec& spec, const SweepLaw& sl) {
+  auto opt = spec.options;
+  opt.stop_error = spec.tolerance;
+  opt.stall_stop_window = spec.stall_stop_window;
+  opt.stall_stop_after = sl.params.spec && sl.params.spec->param("ramp_time") ? sl.params.number("ramp_time") : 0;
+  opt.lean_samples = true;
+  return opt;
+}
 
 /// The phase law for @p law driving to @p target on @p model (planar: D = 2, or
 /// spatial::Model: D = 3) from the start posture @p theta0 (where `attitude_joints: auto`
